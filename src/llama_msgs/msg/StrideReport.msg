@@ -1,0 +1,15 @@
+# One finished stride (one full gait cycle) as measured in the simulator.
+# This is what rosbag records for training the stride model.
+std_msgs/Header header             # stamp: end of the stride (sim time); frame_id: odom
+uint32 index                       # stride counter since the controller started
+bool startup                       # true for strides of the start-up transient (excluded from training)
+float64 f                          # commanded frequency during the stride [Hz]
+float64 dy                         # commanded turn gain during the stride [m]
+float64 duration                   # measured stride duration [s]
+geometry_msgs/Pose2D start_pose    # trunk pose at the stride start [m, m, rad]
+geometry_msgs/Pose2D end_pose      # trunk pose at the stride end [m, m, rad]
+float64 vx                         # mean forward velocity in the body frame of the start pose [m/s]
+float64 vy                         # mean lateral velocity in the body frame of the start pose [m/s]
+float64 omega                      # mean yaw rate [rad/s]
+float64 mean_power                 # mean total electrical power of the 12 motors [W]
+float64 energy                     # electrical energy spent during the stride [J]

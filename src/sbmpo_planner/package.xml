@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>sbmpo_planner</name>
+  <version>0.1.0</version>
+  <description>SBMPO global planner (LPA*, energy and distance costs, nav_core-like plugin) and the SBMPC tracker.</description>
+  <maintainer email="dev@llama-nav.example">LLAMA navigation developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>llama_msgs</depend>
+  <depend>stride_model</depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+</package>

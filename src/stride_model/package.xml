@@ -1,0 +1,14 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>stride_model</name>
+  <version>0.1.0</version>
+  <description>Stride model of LLAMA: strides in rosbags, an Eigen MLP trained by Levenberg-Marquardt, the model node.</description>
+  <maintainer email="dev@llama-nav.example">LLAMA navigation developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>roscpp</depend>
+  <depend>llama_msgs</depend>
+  <depend>llama_bullet_sim</depend>
+  <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
+</package>
