@@ -9,5 +9,5 @@
     <param name="publish_frequency" value="50"/>
   </node>
   <node pkg="llama_description" type="nominal_joint_state_publisher" name="nominal_joint_states"/>
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config)"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg rviz_config) -f base_link"/>
 </launch>

@@ -1,0 +1,129 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "llama_description/params.h"
+#include "stride_model/mlp.h"
+#include "stride_model/normalization.h"
+
+namespace stride_model {
+
+using llama_description::Status;
+
+/// Outputs of the network, in this order everywhere (rows of batched outputs, model file).
+enum class Output { kOmega = 0, kVx = 1, kVy = 2, kPower = 3 };
+constexpr int kNumOutputs = 4;
+/// "omega", "vx", "vy", "power".
+const char* outputName(int index);
+
+/// Predicted mean outcome of one stride (Section III-A outputs).
+struct Prediction {
+  double omega;  //!< mean yaw rate [rad/s]
+  double vx;     //!< mean forward velocity, body frame [m/s]
+  double vy;     //!< mean lateral velocity, body frame [m/s]
+  double power;  //!< mean electrical power of the 12 motors [W]
+};
+
+/// The controls the model was trained for (Section III-A); closed intervals.
+struct ControlDomain {
+  double f_min = 2.5;     //!< [Hz]
+  double f_max = 4.74;    //!< [Hz]
+  double dy_min = -0.12;  //!< [m]
+  double dy_max = 0.12;   //!< [m]
+  /// True when f in [f_min, f_max] and dy in [dy_min, dy_max] (NaN is outside).
+  bool contains(double f, double dy) const {
+    return f >= f_min && f <= f_max && dy >= dy_min && dy <= dy_max;
+  }
+  /// Finite bounds with min < max.
+  Status validate() const;
+  /// One line naming the bounds, e.g. "f in [2.5, 4.74] Hz, dy in [-0.12, 0.12] m".
+  std::string describe() const;
+};
+
+/// Coefficient of determination per output and their mean ("overall").
+struct R2Scores {
+  std::array<double, kNumOutputs> per_output{{0.0, 0.0, 0.0, 0.0}};  //!< order of Output
+  double overall = 0.0;  //!< mean of per_output
+};
+
+/// Where a model came from and how well it fits; stored in the model file.
+struct ModelMetadata {
+  std::string source;              //!< "simulation", "synthetic-provisional", ... (data provenance)
+  std::size_t samples = 0;         //!< strides used (after excluding start-up strides)
+  std::size_t train_samples = 0;
+  std::size_t validation_samples = 0;
+  std::size_t test_samples = 0;
+  double r2_validation = 0.0;      //!< overall R^2 on the validation split
+  R2Scores r2_train, r2_val, r2_test;
+  std::string dataset_hash;        //!< datasetHash() of the samples used, "fnv1a64:..."
+  std::uint64_t seed = 0;          //!< split and weight-initialisation seed
+  std::string training_date;       //!< ISO 8601 UTC, e.g. "2024-05-01T12:00:00Z"
+  int epochs = 0;                  //!< LM epochs run
+  int best_epoch = 0;              //!< epoch whose weights were kept (lowest validation error)
+  std::string stop_reason;         //!< why training stopped
+  std::vector<std::string> data_files;  //!< bag file names the samples came from
+};
+
+/// The learned stride model: (f, DY) -> (omega, vx, vy, P) with input/output normalisation.
+/// Immutable once built; thread-safe for concurrent const use.
+class StrideModel {
+ public:
+  using Jacobian = Eigen::Matrix<double, kNumOutputs, 2>;
+
+  /// A model with zero weights (predicts the output offsets); mainly for containers.
+  StrideModel();
+  /// @p input_norm / @p output_norm map raw <-> network units (normalised = (raw - offset) / scale).
+  StrideModel(const StrideMlp& network, const Normalization<2>& input_norm,
+              const Normalization<kNumOutputs>& output_norm, const ControlDomain& domain,
+              ModelMetadata metadata);
+
+  /// Reads a model file (JSON). On failure @p model is unchanged and the error names the problem
+  /// (file, field, expected vs found).
+  static Status load(const std::string& file, StrideModel* model);
+  /// Same as load() from JSON text; @p origin names the source in error messages.
+  static Status parse(const std::string& json_text, const std::string& origin, StrideModel* model);
+  /// Writes the model file (JSON, doubles in shortest round-trip form: load(save(m)) == m bit-exact).
+  /// Refuses non-finite numbers. Written to FILE.tmp then renamed, so a crash leaves no half file.
+  Status save(const std::string& file) const;
+  /// The JSON text save() writes.
+  std::string toJson() const;
+
+  /// @pre domain().contains(f, dy) (not checked in release builds; use predictChecked()).
+  Prediction predict(double f, double dy) const {
+    const Eigen::Vector2d xn = (Eigen::Vector2d(f, dy) - input_offset_).cwiseProduct(input_inv_scale_);
+    const Eigen::Vector4d y = network_.evaluate(xn).cwiseProduct(output_scale_) + output_offset_;
+    return {y(0), y(1), y(2), y(3)};
+  }
+  /// predict() after checking the domain; out-of-domain controls are refused, never extrapolated.
+  Status predictChecked(double f, double dy, Prediction* out) const;
+  /// Columns (f, dy) of @p controls -> columns (omega, vx, vy, P) of @p out (resized if needed).
+  /// @pre every column inside domain().
+  void predictBatch(const Eigen::Ref<const Eigen::Matrix2Xd>& controls, Eigen::Matrix4Xd* out) const;
+  /// d(omega, vx, vy, P) / d(f, dy) in raw units at (f, dy). @pre domain().contains(f, dy).
+  Jacobian jacobian(double f, double dy) const;
+
+  const ControlDomain& domain() const { return domain_; }
+  const ModelMetadata& metadata() const { return metadata_; }
+  const StrideMlp& network() const { return network_; }
+  const Normalization<2>& inputNormalization() const { return input_norm_; }
+  const Normalization<kNumOutputs>& outputNormalization() const { return output_norm_; }
+
+ private:
+  StrideMlp network_;
+  Normalization<2> input_norm_;
+  Normalization<kNumOutputs> output_norm_;
+  ControlDomain domain_;
+  ModelMetadata metadata_;
+  // Precomputed for the hot path.
+  Eigen::Vector2d input_offset_, input_inv_scale_;
+  Eigen::Vector4d output_offset_, output_scale_;
+};
+
+/// The installed default model: <share>/stride_model/models/default.json.
+std::string defaultModelFile();
+
+}  // namespace stride_model

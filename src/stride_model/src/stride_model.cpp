@@ -1,0 +1,444 @@
+#include "stride_model/stride_model.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace stride_model {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kFormat = "stride_model/mlp";
+constexpr int kFormatVersion = 1;
+const std::array<int, 4> kLayerSizes = {StrideMlp::kInputs, StrideMlp::kHidden1, StrideMlp::kHidden2,
+                                        StrideMlp::kOutputs};
+const std::array<const char*, 3> kActivations = {"logistic", "logistic", "linear"};
+const std::array<const char*, 2> kInputNames = {"f", "dy"};
+
+std::string num(double x) {
+  std::ostringstream os;
+  os.precision(17);
+  os << x;
+  return os.str();
+}
+
+// ---- writing ---------------------------------------------------------------------------------
+
+template <typename M>
+json matrixRows(const M& m) {
+  json rows = json::array();
+  for (Eigen::Index r = 0; r < m.rows(); ++r) {
+    json row = json::array();
+    for (Eigen::Index c = 0; c < m.cols(); ++c) row.push_back(m(r, c));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+template <typename V>
+json vectorArray(const V& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+json r2Json(const R2Scores& s) {
+  json o;
+  for (int k = 0; k < kNumOutputs; ++k) o[outputName(k)] = s.per_output[k];
+  o["overall"] = s.overall;
+  return o;
+}
+
+// ---- reading: each reader names the JSON path of what is wrong --------------------------------
+
+Status fieldOf(const json& obj, const std::string& path, const char* key, const json** out) {
+  if (!obj.is_object()) return Status::failure(path + " must be an object");
+  auto it = obj.find(key);
+  if (it == obj.end()) return Status::failure("missing field '" + (path.empty() ? "" : path + ".") + key + "'");
+  *out = &*it;
+  return Status::success();
+}
+
+Status readNumber(const json& v, const std::string& path, double* out) {
+  if (!v.is_number()) return Status::failure(path + " must be a number, got " + std::string(v.type_name()));
+  const double x = v.get<double>();
+  if (!std::isfinite(x)) return Status::failure(path + " is not a finite number");
+  *out = x;
+  return Status::success();
+}
+
+Status readString(const json& v, const std::string& path, std::string* out) {
+  if (!v.is_string()) return Status::failure(path + " must be a string");
+  *out = v.get<std::string>();
+  return Status::success();
+}
+
+Status readCount(const json& v, const std::string& path, std::uint64_t* out) {
+  if (!v.is_number_unsigned()) {
+    if (v.is_number_integer() && v.get<std::int64_t>() >= 0) {
+      *out = static_cast<std::uint64_t>(v.get<std::int64_t>());
+      return Status::success();
+    }
+    return Status::failure(path + " must be a non-negative integer");
+  }
+  *out = v.get<std::uint64_t>();
+  return Status::success();
+}
+
+#define STRIDE_MODEL_TRY(expr)         \
+  do {                                 \
+    const Status s_ = (expr);          \
+    if (!s_.ok()) return s_;           \
+  } while (0)
+
+Status readNumberField(const json& obj, const std::string& path, const char* key, double* out) {
+  const json* v;
+  STRIDE_MODEL_TRY(fieldOf(obj, path, key, &v));
+  return readNumber(*v, path + "." + key, out);
+}
+
+Status readCountField(const json& obj, const std::string& path, const char* key, std::uint64_t* out) {
+  const json* v;
+  STRIDE_MODEL_TRY(fieldOf(obj, path, key, &v));
+  return readCount(*v, path + "." + key, out);
+}
+
+Status readStringField(const json& obj, const std::string& path, const char* key, std::string* out) {
+  const json* v;
+  STRIDE_MODEL_TRY(fieldOf(obj, path, key, &v));
+  return readString(*v, path + "." + key, out);
+}
+
+template <typename V>
+Status readVector(const json& v, const std::string& path, V* out) {
+  if (!v.is_array()) return Status::failure(path + " must be an array");
+  if (static_cast<Eigen::Index>(v.size()) != out->size())
+    return Status::failure(path + " has " + std::to_string(v.size()) + " entries, expected " +
+                           std::to_string(out->size()));
+  for (Eigen::Index i = 0; i < out->size(); ++i)
+    STRIDE_MODEL_TRY(readNumber(v[static_cast<std::size_t>(i)], path + "[" + std::to_string(i) + "]", &(*out)(i)));
+  return Status::success();
+}
+
+template <typename M>
+Status readMatrix(const json& v, const std::string& path, M* out) {
+  if (!v.is_array()) return Status::failure(path + " must be an array of rows");
+  if (static_cast<Eigen::Index>(v.size()) != out->rows())
+    return Status::failure(path + " has " + std::to_string(v.size()) + " rows, expected " +
+                           std::to_string(out->rows()));
+  for (Eigen::Index r = 0; r < out->rows(); ++r) {
+    const json& row = v[static_cast<std::size_t>(r)];
+    const std::string rp = path + "[" + std::to_string(r) + "]";
+    if (!row.is_array()) return Status::failure(rp + " must be an array");
+    if (static_cast<Eigen::Index>(row.size()) != out->cols())
+      return Status::failure(rp + " has " + std::to_string(row.size()) + " columns, expected " +
+                             std::to_string(out->cols()));
+    for (Eigen::Index c = 0; c < out->cols(); ++c)
+      STRIDE_MODEL_TRY(readNumber(row[static_cast<std::size_t>(c)], rp + "[" + std::to_string(c) + "]", &(*out)(r, c)));
+  }
+  return Status::success();
+}
+
+template <typename W, typename B>
+Status readLayer(const json& layers, std::size_t i, W* w, B* b) {
+  const std::string path = "weights[" + std::to_string(i) + "]";
+  const json* wv;
+  const json* bv;
+  STRIDE_MODEL_TRY(fieldOf(layers[i], path, "W", &wv));
+  STRIDE_MODEL_TRY(readMatrix(*wv, path + ".W", w));
+  STRIDE_MODEL_TRY(fieldOf(layers[i], path, "b", &bv));
+  return readVector(*bv, path + ".b", b);
+}
+
+template <int kDim>
+Status readNormalization(const json& root, const char* key, Normalization<kDim>* n) {
+  const json* obj;
+  const json* v;
+  STRIDE_MODEL_TRY(fieldOf(root, "", key, &obj));
+  STRIDE_MODEL_TRY(fieldOf(*obj, key, "offset", &v));
+  STRIDE_MODEL_TRY(readVector(*v, std::string(key) + ".offset", &n->offset));
+  STRIDE_MODEL_TRY(fieldOf(*obj, key, "scale", &v));
+  STRIDE_MODEL_TRY(readVector(*v, std::string(key) + ".scale", &n->scale));
+  for (int i = 0; i < kDim; ++i)
+    if (!(n->scale(i) > 0.0))
+      return Status::failure(std::string(key) + ".scale[" + std::to_string(i) + "] must be positive, got " +
+                             num(n->scale(i)));
+  return Status::success();
+}
+
+Status readR2(const json& obj, const std::string& path, R2Scores* s) {
+  for (int k = 0; k < kNumOutputs; ++k)
+    STRIDE_MODEL_TRY(readNumberField(obj, path, outputName(k), &s->per_output[k]));
+  return readNumberField(obj, path, "overall", &s->overall);
+}
+
+Status readMetadata(const json& root, ModelMetadata* m) {
+  const json* md;
+  STRIDE_MODEL_TRY(fieldOf(root, "", "metadata", &md));
+  const std::string p = "metadata";
+  std::uint64_t count = 0;
+  STRIDE_MODEL_TRY(readStringField(*md, p, "source", &m->source));
+  STRIDE_MODEL_TRY(readCountField(*md, p, "samples", &count));
+  m->samples = count;
+  STRIDE_MODEL_TRY(readNumberField(*md, p, "r2_validation", &m->r2_validation));
+  const json* r2;
+  STRIDE_MODEL_TRY(fieldOf(*md, p, "r2", &r2));
+  const json* split;
+  STRIDE_MODEL_TRY(fieldOf(*r2, p + ".r2", "train", &split));
+  STRIDE_MODEL_TRY(readR2(*split, p + ".r2.train", &m->r2_train));
+  STRIDE_MODEL_TRY(fieldOf(*r2, p + ".r2", "validation", &split));
+  STRIDE_MODEL_TRY(readR2(*split, p + ".r2.validation", &m->r2_val));
+  STRIDE_MODEL_TRY(fieldOf(*r2, p + ".r2", "test", &split));
+  STRIDE_MODEL_TRY(readR2(*split, p + ".r2.test", &m->r2_test));
+  const json* splits;
+  STRIDE_MODEL_TRY(fieldOf(*md, p, "split_samples", &splits));
+  STRIDE_MODEL_TRY(readCountField(*splits, p + ".split_samples", "train", &count));
+  m->train_samples = count;
+  STRIDE_MODEL_TRY(readCountField(*splits, p + ".split_samples", "validation", &count));
+  m->validation_samples = count;
+  STRIDE_MODEL_TRY(readCountField(*splits, p + ".split_samples", "test", &count));
+  m->test_samples = count;
+  STRIDE_MODEL_TRY(readStringField(*md, p, "dataset_hash", &m->dataset_hash));
+  STRIDE_MODEL_TRY(readCountField(*md, p, "seed", &m->seed));
+  STRIDE_MODEL_TRY(readStringField(*md, p, "training_date", &m->training_date));
+  STRIDE_MODEL_TRY(readCountField(*md, p, "epochs", &count));
+  m->epochs = static_cast<int>(count);
+  STRIDE_MODEL_TRY(readCountField(*md, p, "best_epoch", &count));
+  m->best_epoch = static_cast<int>(count);
+  STRIDE_MODEL_TRY(readStringField(*md, p, "stop_reason", &m->stop_reason));
+  const json* files;
+  STRIDE_MODEL_TRY(fieldOf(*md, p, "data_files", &files));
+  if (!files->is_array()) return Status::failure(p + ".data_files must be an array of strings");
+  m->data_files.clear();
+  for (std::size_t i = 0; i < files->size(); ++i) {
+    std::string f;
+    STRIDE_MODEL_TRY(readString((*files)[i], p + ".data_files[" + std::to_string(i) + "]", &f));
+    m->data_files.push_back(f);
+  }
+  return Status::success();
+}
+
+Status checkStringList(const json& root, const char* key, const std::string* expected, std::size_t n) {
+  const json* v;
+  STRIDE_MODEL_TRY(fieldOf(root, "", key, &v));
+  json want = json::array();
+  for (std::size_t i = 0; i < n; ++i) want.push_back(expected[i]);
+  if (*v != want) return Status::failure(std::string(key) + " must be " + want.dump() + ", got " + v->dump());
+  return Status::success();
+}
+
+Status parseRoot(const json& root, StrideModel* model) {
+  if (!root.is_object()) return Status::failure("top level must be a JSON object");
+  std::string format;
+  STRIDE_MODEL_TRY(readStringField(root, "", "format", &format));
+  if (format != kFormat) return Status::failure("format must be \"" + std::string(kFormat) + "\", got \"" + format + "\"");
+  std::uint64_t version = 0;
+  STRIDE_MODEL_TRY(readCountField(root, "", "format_version", &version));
+  if (version != static_cast<std::uint64_t>(kFormatVersion))
+    return Status::failure("format_version " + std::to_string(version) + " is not supported (expected " +
+                           std::to_string(kFormatVersion) + ")");
+
+  const json* layers;
+  STRIDE_MODEL_TRY(fieldOf(root, "", "layers", &layers));
+  json want_layers = json::array();
+  for (int s : kLayerSizes) want_layers.push_back(s);
+  if (*layers != want_layers)
+    return Status::failure("layers must be " + want_layers.dump() + " (inputs, hidden, hidden, outputs), got " +
+                           layers->dump());
+  const std::string activations[] = {kActivations[0], kActivations[1], kActivations[2]};
+  STRIDE_MODEL_TRY(checkStringList(root, "activations", activations, 3));
+  const std::string inputs[] = {kInputNames[0], kInputNames[1]};
+  STRIDE_MODEL_TRY(checkStringList(root, "inputs", inputs, 2));
+  const std::string outputs[] = {outputName(0), outputName(1), outputName(2), outputName(3)};
+  STRIDE_MODEL_TRY(checkStringList(root, "outputs", outputs, kNumOutputs));
+
+  ControlDomain domain;
+  const json* d;
+  STRIDE_MODEL_TRY(fieldOf(root, "", "domain", &d));
+  STRIDE_MODEL_TRY(readNumberField(*d, "domain", "f_min", &domain.f_min));
+  STRIDE_MODEL_TRY(readNumberField(*d, "domain", "f_max", &domain.f_max));
+  STRIDE_MODEL_TRY(readNumberField(*d, "domain", "dy_min", &domain.dy_min));
+  STRIDE_MODEL_TRY(readNumberField(*d, "domain", "dy_max", &domain.dy_max));
+  STRIDE_MODEL_TRY(domain.validate());
+
+  Normalization<2> in_norm;
+  Normalization<kNumOutputs> out_norm;
+  STRIDE_MODEL_TRY(readNormalization(root, "input_normalization", &in_norm));
+  STRIDE_MODEL_TRY(readNormalization(root, "output_normalization", &out_norm));
+
+  const json* weights;
+  STRIDE_MODEL_TRY(fieldOf(root, "", "weights", &weights));
+  if (!weights->is_array() || weights->size() != 3)
+    return Status::failure("weights must be an array of 3 layers {W, b}");
+  StrideMlp net;
+  STRIDE_MODEL_TRY(readLayer(*weights, 0, &net.w1(), &net.b1()));
+  STRIDE_MODEL_TRY(readLayer(*weights, 1, &net.w2(), &net.b2()));
+  STRIDE_MODEL_TRY(readLayer(*weights, 2, &net.w3(), &net.b3()));
+
+  ModelMetadata metadata;
+  STRIDE_MODEL_TRY(readMetadata(root, &metadata));
+  *model = StrideModel(net, in_norm, out_norm, domain, std::move(metadata));
+  return Status::success();
+}
+
+bool allFinite(const StrideModel& m) {
+  const ModelMetadata& md = m.metadata();
+  bool ok = m.network().parameters().allFinite() && m.inputNormalization().offset.allFinite() &&
+            m.inputNormalization().scale.allFinite() && m.outputNormalization().offset.allFinite() &&
+            m.outputNormalization().scale.allFinite() && std::isfinite(md.r2_validation);
+  for (const R2Scores* s : {&md.r2_train, &md.r2_val, &md.r2_test}) {
+    ok = ok && std::isfinite(s->overall);
+    for (double x : s->per_output) ok = ok && std::isfinite(x);
+  }
+  return ok;
+}
+
+}  // namespace
+
+const char* outputName(int index) {
+  static const char* const kNames[kNumOutputs] = {"omega", "vx", "vy", "power"};
+  return (index >= 0 && index < kNumOutputs) ? kNames[index] : "?";
+}
+
+Status ControlDomain::validate() const {
+  for (double x : {f_min, f_max, dy_min, dy_max})
+    if (!std::isfinite(x)) return Status::failure("control domain bounds must be finite numbers");
+  if (!(f_min < f_max)) return Status::failure("control domain needs f_min < f_max, got " + describe());
+  if (!(dy_min < dy_max)) return Status::failure("control domain needs dy_min < dy_max, got " + describe());
+  return Status::success();
+}
+
+std::string ControlDomain::describe() const {
+  return "f in [" + num(f_min) + ", " + num(f_max) + "] Hz, dy in [" + num(dy_min) + ", " + num(dy_max) + "] m";
+}
+
+StrideModel::StrideModel()
+    : StrideModel(StrideMlp(), Normalization<2>(), Normalization<kNumOutputs>(), ControlDomain(), ModelMetadata()) {}
+
+StrideModel::StrideModel(const StrideMlp& network, const Normalization<2>& input_norm,
+                         const Normalization<kNumOutputs>& output_norm, const ControlDomain& domain,
+                         ModelMetadata metadata)
+    : network_(network),
+      input_norm_(input_norm),
+      output_norm_(output_norm),
+      domain_(domain),
+      metadata_(std::move(metadata)),
+      input_offset_(input_norm.offset),
+      input_inv_scale_(input_norm.scale.cwiseInverse()),
+      output_offset_(output_norm.offset),
+      output_scale_(output_norm.scale) {}
+
+Status StrideModel::predictChecked(double f, double dy, Prediction* out) const {
+  if (!domain_.contains(f, dy))
+    return Status::failure("control (f=" + num(f) + " Hz, dy=" + num(dy) +
+                           " m) is outside the model's domain " + domain_.describe() +
+                           "; the model does not extrapolate");
+  *out = predict(f, dy);
+  return Status::success();
+}
+
+void StrideModel::predictBatch(const Eigen::Ref<const Eigen::Matrix2Xd>& controls, Eigen::Matrix4Xd* out) const {
+  constexpr int kBlock = StrideMlp::kBatchBlock;
+  const Eigen::Index n = controls.cols();
+  if (out->cols() != n) out->resize(kNumOutputs, n);
+  Eigen::Index c = 0;
+  for (; c + kBlock <= n; c += kBlock) {
+    const Eigen::Matrix<double, 2, kBlock> xn =
+        (controls.middleCols<kBlock>(c).colwise() - input_offset_).cwiseProduct(input_inv_scale_.replicate<1, kBlock>());
+    auto y = out->middleCols<kBlock>(c);
+    network_.evaluateBatch(xn, y);
+    y = (y.array().colwise() * output_scale_.array()).colwise() + output_offset_.array();
+  }
+  for (; c < n; ++c) {
+    const Prediction p = predict(controls(0, c), controls(1, c));
+    out->col(c) << p.omega, p.vx, p.vy, p.power;
+  }
+}
+
+StrideModel::Jacobian StrideModel::jacobian(double f, double dy) const {
+  const Eigen::Vector2d xn = (Eigen::Vector2d(f, dy) - input_offset_).cwiseProduct(input_inv_scale_);
+  return output_scale_.asDiagonal() * network_.inputJacobian(xn) * input_inv_scale_.asDiagonal();
+}
+
+std::string StrideModel::toJson() const {
+  json root;
+  root["format"] = kFormat;
+  root["format_version"] = kFormatVersion;
+  root["layers"] = kLayerSizes;
+  root["activations"] = json::array({kActivations[0], kActivations[1], kActivations[2]});
+  root["inputs"] = json::array({kInputNames[0], kInputNames[1]});
+  root["outputs"] = json::array({outputName(0), outputName(1), outputName(2), outputName(3)});
+  root["domain"] = {{"f_min", domain_.f_min}, {"f_max", domain_.f_max},
+                    {"dy_min", domain_.dy_min}, {"dy_max", domain_.dy_max}};
+  root["input_normalization"] = {{"offset", vectorArray(input_norm_.offset)},
+                                 {"scale", vectorArray(input_norm_.scale)}};
+  root["output_normalization"] = {{"offset", vectorArray(output_norm_.offset)},
+                                  {"scale", vectorArray(output_norm_.scale)}};
+  root["weights"] = json::array({{{"W", matrixRows(network_.w1())}, {"b", vectorArray(network_.b1())}},
+                                 {{"W", matrixRows(network_.w2())}, {"b", vectorArray(network_.b2())}},
+                                 {{"W", matrixRows(network_.w3())}, {"b", vectorArray(network_.b3())}}});
+  const ModelMetadata& m = metadata_;
+  json md;
+  md["source"] = m.source;
+  md["samples"] = m.samples;
+  md["split_samples"] = {{"train", m.train_samples}, {"validation", m.validation_samples}, {"test", m.test_samples}};
+  md["r2_validation"] = m.r2_validation;
+  md["r2"] = {{"train", r2Json(m.r2_train)}, {"validation", r2Json(m.r2_val)}, {"test", r2Json(m.r2_test)}};
+  md["dataset_hash"] = m.dataset_hash;
+  md["seed"] = m.seed;
+  md["training_date"] = m.training_date;
+  md["epochs"] = m.epochs;
+  md["best_epoch"] = m.best_epoch;
+  md["stop_reason"] = m.stop_reason;
+  md["data_files"] = m.data_files;
+  root["metadata"] = md;
+  // nlohmann writes doubles in the shortest form that parses back to the same bits.
+  return root.dump(1) + "\n";
+}
+
+Status StrideModel::save(const std::string& file) const {
+  if (!allFinite(*this)) return Status::failure("refusing to save " + file + ": the model has non-finite numbers");
+  const std::string tmp = file + ".tmp";
+  {
+    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
+    if (!os) return Status::failure("cannot write " + tmp);
+    os << toJson();
+    os.flush();
+    if (!os) return Status::failure("error writing " + tmp);
+  }
+  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    return Status::failure("cannot rename " + tmp + " to " + file);
+  }
+  return Status::success();
+}
+
+Status StrideModel::parse(const std::string& json_text, const std::string& origin, StrideModel* model) {
+  json root;
+  try {
+    root = json::parse(json_text);
+  } catch (const json::parse_error& e) {
+    return Status::failure(origin + ": not valid JSON: " + e.what());
+  }
+  StrideModel parsed;
+  const Status s = parseRoot(root, &parsed);
+  if (!s.ok()) return Status::failure(origin + ": " + s.error);
+  *model = std::move(parsed);
+  return Status::success();
+}
+
+Status StrideModel::load(const std::string& file, StrideModel* model) {
+  std::ifstream is(file, std::ios::binary);
+  if (!is) return Status::failure("cannot open model file " + file);
+  std::stringstream buffer;
+  buffer << is.rdbuf();
+  return parse(buffer.str(), file, model);
+}
+
+std::string defaultModelFile() { return std::string(STRIDE_MODEL_SHARE_DIR) + "/models/default.json"; }
+
+}  // namespace stride_model
