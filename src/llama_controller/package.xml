@@ -9,6 +9,11 @@
   <depend>roscpp</depend>
   <depend>llama_description</depend>
   <depend>llama_msgs</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <build_depend>nlohmann-json-dev</build_depend>
+  <build_depend>cli11</build_depend>
+  <test_depend>urdfdom</test_depend>
+  <test_depend>benchmark</test_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>rostest</test_depend>
 </package>

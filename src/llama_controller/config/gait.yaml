@@ -1,0 +1,17 @@
+# Trot gait of LLAMA (Section II-B-2). The 11 optimised parameters and their
+# bounds are Table II of the paper; dy's bounds are the control domain
+# (Section III-A). A file may narrow a bound, never widen it beyond those.
+# Loaded by llama_controller::loadGaitParams(); every key is required.
+stroke_length:      {value: 0.156, min: 0.05,  max: 0.25}     # L_stroke [m]
+nominal_leg_length: {value: 0.40,  min: 0.25,  max: 0.45}     # L_nom [m]
+flight_offset:      {value: 0.169, min: 0.0,   max: 0.3}      # L_off [m], apex lift
+frequency:          {value: 4.74,  min: 1.0,   max: 10.0}     # f [Hz], first stride
+duty_cycle:         {value: 0.40,  min: 0.30,  max: 0.70}     # DC [-] (Table II: 40 %)
+k_r:                {value: 16000, min: 10000, max: 20000}    # K_R [N/m]
+k_phi:              {value: 695,   min: 100,   max: 1000}     # K_phi [N m/rad]
+k_psi:              {value: 500,   min: 100,   max: 1000}     # K_psi [N m/rad]
+b_r:                {value: 500,   min: 500,   max: 1000}     # B_R [N s/m]
+b_phi:              {value: 13.25, min: 1,     max: 50}       # B_phi [N m s/rad]
+b_psi:              {value: 49.8,  min: 1,     max: 50}       # B_psi [N m s/rad]
+dy:                 {value: 0.0,   min: -0.12, max: 0.12}     # DY [m], first stride; + turns left
+startup_duration:   {value: 1.0,   min: 0.0,   max: 10.0}     # [s] standing before the first stride

@@ -1,0 +1,85 @@
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "llama_controller/controller.h"
+#include "llama_controller/toe_trajectory.h"
+#include "llama_controller/virtual_pd.h"
+#include "llama_description/params.h"
+
+namespace llama_controller {
+
+/// Closed interval [min, max].
+struct Bounds {
+  double min = 0.0;
+  double max = 0.0;
+  bool contains(double value) const { return value >= min && value <= max; }
+};
+
+/// Gait parameters of the trot controller. Defaults: Table II values, DY = 0,
+/// 1 s standing start-up (Fig. 4 caption).
+struct GaitParams {
+  double stroke_length = 0.156;       //!< L_stroke [m]
+  double nominal_leg_length = 0.40;   //!< L_nom [m]
+  double flight_offset = 0.169;       //!< L_off [m], apex lift above the ground line
+  double frequency = 4.74;            //!< f [Hz], command of the first stride
+  double duty_cycle = 0.40;           //!< DC [-], stance fraction of the cycle (Table II: 40 %)
+  double k_r = 16000.0;               //!< K_R [N/m]
+  double k_phi = 695.0;               //!< K_phi [N m/rad]
+  double k_psi = 500.0;               //!< K_psi [N m/rad]
+  double b_r = 500.0;                 //!< B_R [N s/m]
+  double b_phi = 13.25;               //!< B_phi [N m s/rad]
+  double b_psi = 49.8;                //!< B_psi [N m s/rad]
+  double dy = 0.0;                    //!< DY [m], command of the first stride
+  double startup_duration = 1.0;      //!< [s] standing at L_nom before the first stride
+
+  /// Every value finite and inside its bound of gaitParamTable().
+  Status validate() const;
+  StrideCommand initialCommand() const { return {frequency, dy}; }
+  VirtualGains gains() const;
+  TrajectoryShape shape() const;
+};
+
+/// The bounds every gait file must respect: Table II for the 11 optimised
+/// parameters, the control domain for dy, and [0, 10] s for the start-up.
+/// A gait file may narrow a bound (e.g. for the optimiser), never widen it.
+struct GaitParamInfo {
+  const char* key;              //!< YAML key
+  double GaitParams::*member;   //!< the field it sets
+  Bounds bounds;                //!< allowed range
+  bool optimised;               //!< one of the 11 Table II parameters
+};
+constexpr int kNumGaitParams = 13;
+/// All parameters in YAML order (the 11 optimised ones first).
+const std::array<GaitParamInfo, kNumGaitParams>& gaitParamTable();
+
+/// The bounds read from a gait file, in gaitParamTable() order.
+using GaitBounds = std::array<Bounds, kNumGaitParams>;
+
+/// Control domain of the high-level command (Section III-A, DESIGN.md).
+struct ControlDomain {
+  Bounds frequency{2.5, 4.74};  //!< f [Hz]
+  Bounds dy{-0.12, 0.12};       //!< DY [m]
+};
+constexpr ControlDomain kControlDomain{};
+
+/// Fails with a message naming f or dy when @p command is outside the control
+/// domain or not finite (for the planner and the stride model, which reject).
+Status checkInDomain(const StrideCommand& command);
+/// Clamps @p command into the control domain (for the simulator's command
+/// topic, which clamps and warns). A NaN component is replaced by the default
+/// command's value (f = 4.74 Hz, dy = 0). @p warning (may be null) is set to a
+/// one-line description of what was changed, or cleared when nothing was.
+StrideCommand clampToDomain(const StrideCommand& command, std::string* warning);
+
+/// Loads a gait file. Each key of gaitParamTable() must be present as
+/// `key: {value: V, min: A, max: B}`; unknown or missing keys, non-finite
+/// numbers, min > max, bounds wider than gaitParamTable()'s and values outside
+/// the file's bounds are errors naming the key. Outputs are unchanged on failure.
+Status loadGaitParams(const std::string& yaml_file, GaitParams* params);
+Status loadGaitParams(const std::string& yaml_file, GaitParams* params, GaitBounds* bounds);
+/// The installed config/gait.yaml (Table II).
+std::string defaultGaitFile();
+
+}  // namespace llama_controller

@@ -1,0 +1,23 @@
+#pragma once
+
+#include <llama_msgs/GaitCommand.h>
+#include <ros/node_handle.h>
+
+#include <string>
+
+#include "llama_controller/gait_params.h"
+
+namespace llama_controller {
+
+/// Loads the gait file named by the parameter `gait_file` of @p nh (default:
+/// the installed config/gait.yaml).
+Status loadParams(const ros::NodeHandle& nh, GaitParams* params);
+
+/// Converts a GaitCommand into a StrideCommand clamped into the control domain.
+/// @p warning (may be null) says what was clamped, empty when nothing was.
+/// Fails, leaving @p command unchanged, when f or dy is NaN (such a message is
+/// dropped rather than guessed at).
+Status toStrideCommand(const llama_msgs::GaitCommand& msg, StrideCommand* command,
+                       std::string* warning);
+
+}  // namespace llama_controller

@@ -1,0 +1,87 @@
+#pragma once
+
+#include <Eigen/Core>
+
+#include "llama_description/robot_description.h"
+
+namespace llama_controller {
+
+using llama_description::Leg;
+
+/// The 3-point trajectory of one toe over one gait cycle, normalised: fore-aft
+/// coordinate u in units of L_stroke (+ = forward), lift h in units of L_off.
+struct TrajectorySample {
+  double u = 0.0;         //!< [-] in [-1/2, 1/2] during stance
+  double h = 0.0;         //!< [-] 0 on the ground line, 1 at the apex
+  double du = 0.0;        //!< du / d(leg phase) [-/cycle]
+  double dh = 0.0;        //!< dh / d(leg phase) [-/cycle]
+  bool stance = false;    //!< leg phase in [0, DC)
+};
+
+/// Toe target in the hip frame (base_link axes, origin at the ab/ad joint).
+struct ToeTarget {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  //!< [m]
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  //!< [m/s]
+  bool stance = false;
+};
+
+/// Shape parameters of Fig. 3b.
+struct TrajectoryShape {
+  double stroke_length = 0.156;       //!< L_stroke [m]
+  double nominal_leg_length = 0.40;   //!< L_nom [m]
+  double flight_offset = 0.169;       //!< L_off [m]
+  double duty_cycle = 0.40;           //!< DC [-], stance fraction of the cycle
+};
+
+/// 3-point toe trajectory (Fig. 3b), a function of the leg phase
+/// theta in [0, 1) (0 = touchdown):
+///  - touchdown (u, h) = (+1/2, 0), lift-off (-1/2, 0), apex (0, 1);
+///  - stance, theta in [0, DC): straight ground line, u = 1/2 - theta/DC
+///    (constant toe speed L_stroke f / DC backwards), h = 0;
+///  - flight, theta in [DC, 1): two cubic Hermite segments, lift-off -> apex
+///    -> touchdown, each half of the flight time. u leaves lift-off and enters
+///    touchdown with the stance slope -1/DC (velocity continuous at both
+///    stance ends) and crosses the apex with the mean flight slope 1/(1 - DC);
+///    h has zero slope at all three points.
+/// Position and velocity are continuous over the whole cycle.
+/// In the hip frame the toe is
+///   x = L_stroke u,  y = o + s DY u,  z = -L_nom + L_off h,
+/// with o the leg's abad_offset and s = +1 for front legs, -1 for rear legs
+/// (see dySign()).
+class ToeTrajectory {
+ public:
+  explicit ToeTrajectory(const TrajectoryShape& shape);
+
+  /// Normalised sample; @p leg_phase is wrapped into [0, 1).
+  TrajectorySample sample(double leg_phase) const;
+  /// Toe position and velocity (velocity = frequency * d/d(phase)).
+  ToeTarget target(double leg_phase, double frequency, double dy, double dy_sign,
+                   double lateral_offset) const;
+  /// Standing point (u, h) = (0, 0): the toe straight below the hip pitch joint at L_nom.
+  Eigen::Vector3d standPoint(double lateral_offset) const;
+  /// Hip-frame position of normalised (u, h).
+  Eigen::Vector3d point(double u, double h, double dy, double dy_sign, double lateral_offset) const;
+
+  /// Leg phases of the three points.
+  double touchdownPhase() const { return 0.0; }
+  double liftoffPhase() const { return shape_.duty_cycle; }
+  double apexPhase() const { return 0.5 * (1.0 + shape_.duty_cycle); }
+  const TrajectoryShape& shape() const { return shape_; }
+
+ private:
+  TrajectoryShape shape_;
+};
+
+/// +1 for the front legs, -1 for the rear legs: with DY > 0 the front toes
+/// sweep right and the rear toes left during stance, which yaws the body left (CCW).
+double dySign(Leg leg);
+/// True for the diagonal pair FL + RR (pair A); FR + RL is pair B.
+bool inPairA(Leg leg);
+/// Leg phase at stride phase @p stride_phase in [0, 1). A stride starts when
+/// pair A is at mid-stance and pair B at its apex -- the one instant of the
+/// cycle at which every toe has u = 0, so that a change of DY (and of f) at the
+/// boundary moves no target: pair A theta = stride_phase + DC/2, pair B
+/// theta = stride_phase + DC/2 + 1/2 (mod 1).
+double legPhase(Leg leg, double stride_phase, double duty_cycle);
+
+}  // namespace llama_controller

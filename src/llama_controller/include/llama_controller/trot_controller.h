@@ -1,0 +1,87 @@
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "llama_controller/controller.h"
+#include "llama_controller/gait_params.h"
+#include "llama_controller/leg_kinematics.h"
+#include "llama_controller/toe_trajectory.h"
+#include "llama_controller/trot_schedule.h"
+#include "llama_controller/virtual_pd.h"
+#include "llama_description/robot_description.h"
+
+namespace llama_controller {
+
+/// What the controller did for one leg in the last update() (for logging,
+/// plots and the simulator's stride bookkeeping).
+struct LegStatus {
+  double phase = 0.0;  //!< leg phase [0, 1), 0 = touchdown (start-up: where stride 1 starts)
+  bool stance = true;                                     //!< desired phase is stance (true in start-up)
+  bool clamped = false;                                   //!< target R clamped to the reachable range
+  Eigen::Vector3d toe_target = Eigen::Vector3d::Zero();   //!< hip frame [m]
+  Eigen::Vector3d toe_target_velocity = Eigen::Vector3d::Zero();  //!< [m/s]
+  VirtualVector desired = VirtualVector::Zero();          //!< (R, phi, psi) target
+  VirtualVector desired_rate = VirtualVector::Zero();     //!< its rate
+  VirtualVector measured = VirtualVector::Zero();         //!< (R, phi, psi) of the joint state
+  VirtualVector measured_rate = VirtualVector::Zero();    //!< J * qdot
+  VirtualVector force = VirtualVector::Zero();            //!< (F_R [N], tau_phi, tau_psi [N m])
+};
+
+/// The trot controller of Section II-B-2: per leg a virtual RRP leg with PD
+/// on (R, phi, psi) (Table II gains) mapped to joint torques by J^T, tracking
+/// the 3-point toe trajectory of Fig. 3b; diagonal pairs FL+RR and FR+RL half a
+/// cycle apart; a standing start-up at L_nom; (f, DY) commands applied at
+/// stride boundaries. The first trot stride ramps the trajectory amplitude
+/// (stroke, lift and DY) linearly from 0 to 1 so the targets leave the
+/// standing point continuously. update() allocates nothing.
+class TrotController : public Controller {
+ public:
+  /// @throws std::invalid_argument when params.validate() fails (message = its error).
+  TrotController(const llama_description::RobotDescription& description, const GaitParams& params);
+
+  /// Starts the start-up phase at state.time with the initial command (params.frequency, params.dy).
+  void reset(const RobotState& state) override;
+  /// Joint torques [N m] for state at state.time (dt is not integrated: the
+  /// clock is state.time). Calls reset() itself on the first call.
+  JointVector update(const RobotState& state, double dt) override;
+  /// Latches a command for the next stride boundary, clamped into the control
+  /// domain (clampToDomain()); see lastCommandWarning().
+  void setCommand(const StrideCommand& command) override;
+  StrideCommand activeCommand() const override { return schedule_.activeCommand(); }
+  int strideIndex() const override { return schedule_.strideIndex(); }
+  bool inStartup() const override { return schedule_.inStartup(); }
+  std::string name() const override { return "trot"; }
+
+  /// What the last setCommand() clamped, empty when nothing.
+  const std::string& lastCommandWarning() const { return command_warning_; }
+  /// Phase of the current stride [0, 1), 0 during start-up.
+  double stridePhase() const { return schedule_.stridePhase(); }
+  const TrotSchedule& schedule() const { return schedule_; }
+  const GaitParams& params() const { return params_; }
+  const LegKinematics& legKinematics(Leg leg) const { return legs_[static_cast<int>(leg)]; }
+  const LegStatus& legStatus(Leg leg) const { return status_[static_cast<int>(leg)]; }
+  /// Joint angles of the start-up stance (every toe at the standing point); also
+  /// a good initial pose for the simulator. @pre checkWorkspace() succeeded.
+  JointVector standingJointAngles() const;
+
+  /// Checks that the standing point and the whole trajectory, for every DY of
+  /// the control domain, are reachable by every leg within its joint limits
+  /// (targets that are not get clamped in R at run time).
+  static Status checkWorkspace(const llama_description::RobotDescription& description,
+                               const GaitParams& params);
+
+ private:
+  ToeTarget legTarget(Leg leg, double leg_phase, const LegKinematics& kinematics) const;
+
+  GaitParams params_;
+  VirtualGains gains_;
+  ToeTrajectory trajectory_;
+  TrotSchedule schedule_;
+  std::array<LegKinematics, llama_description::kNumLegs> legs_;
+  std::array<LegStatus, llama_description::kNumLegs> status_;
+  std::string command_warning_;
+  bool started_ = false;
+};
+
+}  // namespace llama_controller

@@ -1,0 +1,177 @@
+#include "llama_controller/gait_params.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+#ifndef LLAMA_CONTROLLER_SHARE_DIR
+#error "LLAMA_CONTROLLER_SHARE_DIR must be defined by the build"
+#endif
+
+namespace llama_controller {
+namespace {
+
+std::string describe(const Bounds& b) {
+  std::ostringstream os;
+  os << "[" << b.min << ", " << b.max << "]";
+  return os.str();
+}
+
+Status checkValue(const char* key, double value, const Bounds& bounds) {
+  if (!std::isfinite(value)) return Status::failure(std::string(key) + " is not a finite number");
+  if (!bounds.contains(value)) {
+    std::ostringstream os;
+    os << key << " = " << value << " outside its bounds " << describe(bounds);
+    return Status::failure(os.str());
+  }
+  return Status::success();
+}
+
+double clampReport(const char* key, double value, const Bounds& bounds, double fallback,
+                   std::string* report) {
+  double result = value;
+  if (std::isnan(value)) {
+    result = fallback;
+  } else if (value < bounds.min) {
+    result = bounds.min;
+  } else if (value > bounds.max) {
+    result = bounds.max;
+  }
+  if (result != value || std::isnan(value)) {
+    std::ostringstream os;
+    os << (report->empty() ? "" : "; ") << key << " " << value << " outside the control domain "
+       << describe(bounds) << ", using " << result;
+    *report += os.str();
+  }
+  return result;
+}
+
+/// Reads `{value, min, max}` of one key; all three sub-keys, nothing else.
+Status readEntry(const std::string& key, const YAML::Node& node, double* value, Bounds* bounds) {
+  if (!node.IsMap()) return Status::failure(key + ": expected {value: V, min: A, max: B}");
+  for (const auto& sub : node) {
+    const std::string name = sub.first.as<std::string>();
+    if (name != "value" && name != "min" && name != "max") {
+      return Status::failure(key + ": unknown key '" + name + "'");
+    }
+  }
+  double* outputs[3] = {value, &bounds->min, &bounds->max};
+  const char* names[3] = {"value", "min", "max"};
+  for (int i = 0; i < 3; ++i) {
+    if (!node[names[i]]) return Status::failure(key + ": missing key '" + names[i] + "'");
+    try {
+      *outputs[i] = node[names[i]].as<double>();
+    } catch (const YAML::Exception&) {
+      return Status::failure(key + "." + names[i] + " is not a number");
+    }
+    if (!std::isfinite(*outputs[i])) {
+      return Status::failure(key + "." + names[i] + " is not a finite number");
+    }
+  }
+  return Status::success();
+}
+
+}  // namespace
+
+const std::array<GaitParamInfo, kNumGaitParams>& gaitParamTable() {
+  static const std::array<GaitParamInfo, kNumGaitParams> kTable = {{
+      {"stroke_length", &GaitParams::stroke_length, {0.05, 0.25}, true},
+      {"nominal_leg_length", &GaitParams::nominal_leg_length, {0.25, 0.45}, true},
+      {"flight_offset", &GaitParams::flight_offset, {0.0, 0.3}, true},
+      {"frequency", &GaitParams::frequency, {1.0, 10.0}, true},
+      {"duty_cycle", &GaitParams::duty_cycle, {0.30, 0.70}, true},
+      {"k_r", &GaitParams::k_r, {10000.0, 20000.0}, true},
+      {"k_phi", &GaitParams::k_phi, {100.0, 1000.0}, true},
+      {"k_psi", &GaitParams::k_psi, {100.0, 1000.0}, true},
+      {"b_r", &GaitParams::b_r, {500.0, 1000.0}, true},
+      {"b_phi", &GaitParams::b_phi, {1.0, 50.0}, true},
+      {"b_psi", &GaitParams::b_psi, {1.0, 50.0}, true},
+      {"dy", &GaitParams::dy, kControlDomain.dy, false},
+      {"startup_duration", &GaitParams::startup_duration, {0.0, 10.0}, false},
+  }};
+  return kTable;
+}
+
+Status GaitParams::validate() const {
+  for (const GaitParamInfo& info : gaitParamTable()) {
+    Status s = checkValue(info.key, this->*info.member, info.bounds);
+    if (!s.ok()) return s;
+  }
+  return Status::success();
+}
+
+VirtualGains GaitParams::gains() const {
+  VirtualGains g;
+  g.stiffness = VirtualVector(k_r, k_phi, k_psi);
+  g.damping = VirtualVector(b_r, b_phi, b_psi);
+  return g;
+}
+
+TrajectoryShape GaitParams::shape() const {
+  return {stroke_length, nominal_leg_length, flight_offset, duty_cycle};
+}
+
+Status checkInDomain(const StrideCommand& command) {
+  Status s = checkValue("f", command.f, kControlDomain.frequency);
+  if (!s.ok()) return Status::failure("command " + s.error);
+  s = checkValue("dy", command.dy, kControlDomain.dy);
+  if (!s.ok()) return Status::failure("command " + s.error);
+  return s;
+}
+
+StrideCommand clampToDomain(const StrideCommand& command, std::string* warning) {
+  const StrideCommand fallback;
+  std::string report;
+  StrideCommand result;
+  result.f = clampReport("f", command.f, kControlDomain.frequency, fallback.f, &report);
+  result.dy = clampReport("dy", command.dy, kControlDomain.dy, fallback.dy, &report);
+  if (warning) *warning = report.empty() ? report : "command clamped: " + report;
+  return result;
+}
+
+Status loadGaitParams(const std::string& yaml_file, GaitParams* params) {
+  GaitBounds bounds;
+  return loadGaitParams(yaml_file, params, &bounds);
+}
+
+Status loadGaitParams(const std::string& yaml_file, GaitParams* params, GaitBounds* bounds) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(yaml_file);
+  } catch (const YAML::Exception& e) {
+    return Status::failure(yaml_file + ": " + e.what());
+  }
+  if (!root.IsMap()) return Status::failure(yaml_file + ": expected a map of gait parameters");
+  std::set<std::string> known;
+  for (const GaitParamInfo& info : gaitParamTable()) known.insert(info.key);
+  for (const auto& entry : root) {
+    const std::string key = entry.first.as<std::string>();
+    if (!known.count(key)) return Status::failure(yaml_file + ": unknown key '" + key + "'");
+  }
+  GaitParams p;
+  GaitBounds b;
+  for (int i = 0; i < kNumGaitParams; ++i) {
+    const GaitParamInfo& info = gaitParamTable()[i];
+    if (!root[info.key]) return Status::failure(yaml_file + ": missing key '" + info.key + "'");
+    Status s = readEntry(info.key, root[info.key], &(p.*info.member), &b[i]);
+    if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);
+    if (b[i].min > b[i].max) {
+      return Status::failure(yaml_file + ": " + info.key + " has min > max " + describe(b[i]));
+    }
+    if (!info.bounds.contains(b[i].min) || !info.bounds.contains(b[i].max)) {
+      return Status::failure(yaml_file + ": " + info.key + " bounds " + describe(b[i]) +
+                             " exceed the allowed " + describe(info.bounds));
+    }
+    s = checkValue(info.key, p.*info.member, b[i]);
+    if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);
+  }
+  *params = p;
+  *bounds = b;
+  return Status::success();
+}
+
+std::string defaultGaitFile() { return std::string(LLAMA_CONTROLLER_SHARE_DIR) + "/config/gait.yaml"; }
+
+}  // namespace llama_controller

@@ -1,0 +1,87 @@
+#include "llama_controller/toe_trajectory.h"
+
+#include <cmath>
+
+namespace llama_controller {
+namespace {
+
+/// Value and derivative (per unit of the segment parameter) of a cubic Hermite
+/// segment from p0 (slope m0) to p1 (slope m1), slopes already scaled to the segment.
+struct Hermite {
+  double value, slope;
+};
+
+Hermite hermite(double tau, double p0, double m0, double p1, double m1) {
+  const double t2 = tau * tau, t3 = t2 * tau;
+  return {(2 * t3 - 3 * t2 + 1) * p0 + (t3 - 2 * t2 + tau) * m0 + (-2 * t3 + 3 * t2) * p1 +
+              (t3 - t2) * m1,
+          (6 * t2 - 6 * tau) * p0 + (3 * t2 - 4 * tau + 1) * m0 + (-6 * t2 + 6 * tau) * p1 +
+              (3 * t2 - 2 * tau) * m1};
+}
+
+double wrapPhase(double phase) {
+  const double wrapped = phase - std::floor(phase);
+  return wrapped >= 1.0 ? 0.0 : wrapped;  // floor rounding can give exactly 1
+}
+
+}  // namespace
+
+ToeTrajectory::ToeTrajectory(const TrajectoryShape& shape) : shape_(shape) {}
+
+TrajectorySample ToeTrajectory::sample(double leg_phase) const {
+  const double theta = wrapPhase(leg_phase);
+  const double dc = shape_.duty_cycle;
+  const double stance_slope = -1.0 / dc;
+  TrajectorySample s;
+  if (theta < dc) {
+    s.u = 0.5 + stance_slope * theta;
+    s.du = stance_slope;
+    s.stance = true;
+    return s;
+  }
+  const double half = 0.5 * (1.0 - dc);  // phase length of each flight segment
+  const double apex_slope = 1.0 / (1.0 - dc);
+  const bool rising = theta < dc + half;
+  const double tau = (theta - (rising ? dc : dc + half)) / half;
+  const Hermite u = rising ? hermite(tau, -0.5, half * stance_slope, 0.0, half * apex_slope)
+                           : hermite(tau, 0.0, half * apex_slope, 0.5, half * stance_slope);
+  const Hermite h = rising ? hermite(tau, 0.0, 0.0, 1.0, 0.0) : hermite(tau, 1.0, 0.0, 0.0, 0.0);
+  s.u = u.value;
+  s.du = u.slope / half;
+  s.h = h.value;
+  s.dh = h.slope / half;
+  return s;
+}
+
+Eigen::Vector3d ToeTrajectory::point(double u, double h, double dy, double dy_sign,
+                                     double lateral_offset) const {
+  return {shape_.stroke_length * u, lateral_offset + dy_sign * dy * u,
+          -shape_.nominal_leg_length + shape_.flight_offset * h};
+}
+
+Eigen::Vector3d ToeTrajectory::standPoint(double lateral_offset) const {
+  return point(0.0, 0.0, 0.0, 0.0, lateral_offset);
+}
+
+ToeTarget ToeTrajectory::target(double leg_phase, double frequency, double dy, double dy_sign,
+                                double lateral_offset) const {
+  const TrajectorySample s = sample(leg_phase);
+  ToeTarget t;
+  t.position = point(s.u, s.h, dy, dy_sign, lateral_offset);
+  t.velocity = frequency * Eigen::Vector3d(shape_.stroke_length * s.du, dy_sign * dy * s.du,
+                                           shape_.flight_offset * s.dh);
+  t.stance = s.stance;
+  return t;
+}
+
+double dySign(Leg leg) {
+  return (leg == Leg::kFrontLeft || leg == Leg::kFrontRight) ? 1.0 : -1.0;
+}
+
+bool inPairA(Leg leg) { return leg == Leg::kFrontLeft || leg == Leg::kRearRight; }
+
+double legPhase(Leg leg, double stride_phase, double duty_cycle) {
+  return wrapPhase(stride_phase + 0.5 * duty_cycle + (inPairA(leg) ? 0.0 : 0.5));
+}
+
+}  // namespace llama_controller

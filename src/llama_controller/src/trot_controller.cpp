@@ -1,0 +1,158 @@
+#include "llama_controller/trot_controller.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
+
+namespace llama_controller {
+namespace {
+
+using llama_description::jointIndex;
+using llama_description::kAllLegs;
+using llama_description::LegJoint;
+using llama_description::RobotDescription;
+
+const GaitParams& validated(const GaitParams& params) {
+  const Status s = params.validate();
+  if (!s.ok()) throw std::invalid_argument("TrotController: " + s.error);
+  return params;
+}
+
+// Phase samples per cycle for the workspace check, besides the three points.
+constexpr int kWorkspaceSamples = 400;
+
+}  // namespace
+
+TrotController::TrotController(const RobotDescription& description, const GaitParams& params)
+    : params_(validated(params)),
+      gains_(params.gains()),
+      trajectory_(params.shape()),
+      schedule_(params.startup_duration, params.initialCommand()),
+      legs_{LegKinematics(description.legs[0]), LegKinematics(description.legs[1]),
+            LegKinematics(description.legs[2]), LegKinematics(description.legs[3])} {}
+
+void TrotController::reset(const RobotState& state) {
+  schedule_.reset(state.time);
+  status_.fill(LegStatus());
+  started_ = true;
+}
+
+void TrotController::setCommand(const StrideCommand& command) {
+  // The clamped command is always finite with f > 0, so the schedule accepts it.
+  schedule_.setCommand(clampToDomain(command, &command_warning_));
+}
+
+ToeTarget TrotController::legTarget(Leg leg, double leg_phase,
+                                    const LegKinematics& kinematics) const {
+  const double offset = kinematics.geometry().abad_offset;
+  ToeTarget target;
+  if (schedule_.inStartup()) {
+    target.position = trajectory_.standPoint(offset);
+    target.stance = true;
+    return target;
+  }
+  const double stride_phase = schedule_.stridePhase();
+  const StrideCommand& command = schedule_.activeCommand();
+  target = trajectory_.target(leg_phase, command.f, command.dy, dySign(leg), offset);
+  if (schedule_.strideIndex() == 1) {
+    // Amplitude ramp a = stride phase over the first stride (da/dt = f).
+    const Eigen::Vector3d stand = trajectory_.standPoint(offset);
+    const Eigen::Vector3d excursion = target.position - stand;
+    target.position = stand + stride_phase * excursion;
+    target.velocity = stride_phase * target.velocity + command.f * excursion;
+  }
+  return target;
+}
+
+JointVector TrotController::update(const RobotState& state, double /*dt*/) {
+  if (!started_) reset(state);
+  schedule_.advance(state.time);
+  JointVector torques;
+  for (Leg leg : kAllLegs) {
+    const int i = static_cast<int>(leg);
+    const int first = jointIndex(leg, LegJoint::kHipAbad);
+    const LegKinematics& kinematics = legs_[i];
+    LegStatus& s = status_[i];
+
+    Eigen::Matrix3d jacobian;
+    kinematics.evaluate(state.q.segment<3>(first), &s.measured, &jacobian);
+    s.measured_rate = jacobian * state.qd.segment<3>(first);
+
+    s.phase = legPhase(leg, schedule_.stridePhase(), params_.duty_cycle);
+    ToeTarget target = legTarget(leg, s.phase, kinematics);
+    s.stance = target.stance;
+    s.clamped = false;
+    // Keep the target below the hip by at least the shortest reachable leg, so
+    // that the branch of virtualFromToe() is the physical one.
+    if (target.position.z() > -kinematics.minLength()) {
+      target.position.z() = -kinematics.minLength();
+      target.velocity.z() = 0.0;
+      s.clamped = true;
+    }
+    s.toe_target = target.position;
+    s.toe_target_velocity = target.velocity;
+    s.desired = kinematics.virtualFromToe(target.position);
+    s.desired_rate = kinematics.virtualRateFromToe(s.desired, target.velocity);
+    const double r = s.desired(kVirtualR);
+    if (r < kinematics.minLength() || r > kinematics.maxLength()) {
+      s.desired(kVirtualR) = std::clamp(r, kinematics.minLength(), kinematics.maxLength());
+      s.desired_rate(kVirtualR) = 0.0;
+      s.clamped = true;
+    }
+    s.force = virtualPdForce(gains_, s.desired, s.desired_rate, s.measured, s.measured_rate);
+    torques.segment<3>(first) = jacobian.transpose() * s.force;
+  }
+  return torques;
+}
+
+JointVector TrotController::standingJointAngles() const {
+  JointVector q = JointVector::Zero();
+  for (Leg leg : kAllLegs) {
+    const LegKinematics& kinematics = legs_[static_cast<int>(leg)];
+    VirtualVector x =
+        kinematics.virtualFromToe(trajectory_.standPoint(kinematics.geometry().abad_offset));
+    x(kVirtualR) = std::clamp(x(kVirtualR), kinematics.minLength(), kinematics.maxLength());
+    LegJointVector leg_q = LegJointVector::Zero();
+    kinematics.jointAngles(x, &leg_q);  // @pre: reachable (checkWorkspace())
+    q.segment<3>(jointIndex(leg, LegJoint::kHipAbad)) = leg_q;
+  }
+  return q;
+}
+
+Status TrotController::checkWorkspace(const RobotDescription& description,
+                                      const GaitParams& params) {
+  const Status valid = params.validate();
+  if (!valid.ok()) return valid;
+  const ToeTrajectory trajectory(params.shape());
+  for (Leg leg : kAllLegs) {
+    const LegKinematics kinematics(description.legs[static_cast<int>(leg)]);
+    const double offset = kinematics.geometry().abad_offset;
+    auto reachable = [&](const Eigen::Vector3d& toe, const std::string& where) {
+      LegJointVector q;
+      Status s = toe.z() <= -kinematics.minLength()
+                     ? kinematics.jointAngles(kinematics.virtualFromToe(toe), &q)
+                     : Status::failure("toe less than the shortest leg below the hip");
+      if (s.ok()) return s;
+      return Status::failure(std::string("leg ") + llama_description::legPrefix(leg) + " " +
+                             where + ": " + s.error);
+    };
+    Status s = reachable(trajectory.standPoint(offset), "standing");
+    if (!s.ok()) return s;
+    for (double dy : {kControlDomain.dy.min, 0.0, kControlDomain.dy.max}) {
+      std::vector<double> phases = {trajectory.touchdownPhase(), trajectory.liftoffPhase(),
+                                    trajectory.apexPhase()};
+      for (int k = 0; k < kWorkspaceSamples; ++k) phases.push_back(k / double(kWorkspaceSamples));
+      for (double phase : phases) {
+        const ToeTarget t = trajectory.target(phase, params.frequency, dy, dySign(leg), offset);
+        std::ostringstream where;
+        where << "at leg phase " << phase << " with dy " << dy;
+        s = reachable(t.position, where.str());
+        if (!s.ok()) return s;
+      }
+    }
+  }
+  return Status::success();
+}
+
+}  // namespace llama_controller

@@ -1,0 +1,140 @@
+// 3-point toe trajectory: the points, continuity, stance timing, DY rule, leg phasing.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "llama_controller/gait_params.h"
+#include "llama_controller/toe_trajectory.h"
+
+namespace llama_controller {
+namespace {
+
+using llama_description::kAllLegs;
+
+constexpr double kOffset = 0.08;  // a left leg's lateral offset [m]
+constexpr double kDy = 0.1;
+constexpr double kF = 4.74;
+
+TrajectoryShape tableII() { return GaitParams().shape(); }
+
+Eigen::Vector3d positionAt(const ToeTrajectory& t, double phase, double dy_sign = 1.0) {
+  return t.target(phase, kF, kDy, dy_sign, kOffset).position;
+}
+
+TEST(ToeTrajectoryTest, PassesThroughTheThreePoints) {
+  const ToeTrajectory t(tableII());
+  const TrajectoryShape& s = t.shape();
+  const Eigen::Vector3d touchdown(s.stroke_length / 2, kOffset + kDy / 2, -s.nominal_leg_length);
+  const Eigen::Vector3d liftoff(-s.stroke_length / 2, kOffset - kDy / 2, -s.nominal_leg_length);
+  const Eigen::Vector3d apex(0.0, kOffset, -s.nominal_leg_length + s.flight_offset);
+  EXPECT_LT((positionAt(t, t.touchdownPhase()) - touchdown).norm(), 1e-12);
+  EXPECT_LT((positionAt(t, t.liftoffPhase()) - liftoff).norm(), 1e-12);
+  EXPECT_LT((positionAt(t, t.apexPhase()) - apex).norm(), 1e-12);
+  EXPECT_LT((positionAt(t, 1.0) - touchdown).norm(), 1e-12);  // wraps
+  EXPECT_NEAR(t.apexPhase(), 0.5 * (1.0 + s.duty_cycle), 1e-15);
+}
+
+TEST(ToeTrajectoryTest, PositionAndVelocityContinuousThroughThePointsAndTheWrap) {
+  for (double dc : {0.30, 0.40, 0.55, 0.70}) {
+    TrajectoryShape shape = tableII();
+    shape.duty_cycle = dc;
+    const ToeTrajectory t(shape);
+    for (double phase : {t.touchdownPhase(), t.liftoffPhase(), t.apexPhase(), 1.0}) {
+      const double e = 1e-9;
+      const ToeTarget before = t.target(phase - e, kF, kDy, 1.0, kOffset);
+      const ToeTarget after = t.target(phase + e, kF, kDy, 1.0, kOffset);
+      EXPECT_LT((before.position - after.position).norm(), 1e-7) << "dc " << dc << " at " << phase;
+      EXPECT_LT((before.velocity - after.velocity).norm(), 1e-5) << "dc " << dc << " at " << phase;
+    }
+    // Everywhere: consecutive fine samples differ by no more than speed * step.
+    const int n = 20000;
+    double max_speed = 0.0;
+    for (int i = 0; i < n; ++i) {
+      max_speed = std::max(max_speed, t.target(i / double(n), kF, kDy, 1.0, kOffset).velocity.norm());
+    }
+    for (int i = 0; i < n; ++i) {
+      const Eigen::Vector3d a = positionAt(t, i / double(n)), b = positionAt(t, (i + 1) / double(n));
+      EXPECT_LE((b - a).norm(), 1.01 * max_speed / (kF * n)) << "dc " << dc << " at " << i;
+    }
+  }
+}
+
+TEST(ToeTrajectoryTest, VelocityIsTheTimeDerivativeOfPosition) {
+  const ToeTrajectory t(tableII());
+  const double h = 1e-7;  // in phase
+  for (int i = 1; i < 1000; ++i) {
+    const double phase = i / 1000.0;
+    const Eigen::Vector3d numeric = (positionAt(t, phase + h) - positionAt(t, phase - h)) / (2 * h) * kF;
+    EXPECT_LT((t.target(phase, kF, kDy, 1.0, kOffset).velocity - numeric).norm(), 1e-5) << phase;
+  }
+}
+
+TEST(ToeTrajectoryTest, StanceLastsTheDutyCycleOnTheGroundLine) {
+  for (double dc : {0.30, 0.40, 0.55, 0.70}) {
+    TrajectoryShape shape = tableII();
+    shape.duty_cycle = dc;
+    const ToeTrajectory t(shape);
+    const int n = 10000;
+    int stance = 0, switches = 0;
+    bool previous = t.sample((n - 0.5) / n).stance;  // counts the switch at the wrap
+    for (int i = 0; i < n; ++i) {
+      const double phase = (i + 0.5) / n;
+      const ToeTarget target = t.target(phase, kF, kDy, 1.0, kOffset);
+      if (target.stance) {
+        ++stance;
+        // Ground line at L_nom, toe moving backwards at the constant stroke speed.
+        EXPECT_NEAR(target.position.z(), -shape.nominal_leg_length, 1e-12);
+        EXPECT_NEAR(target.velocity.x(), -shape.stroke_length * kF / dc, 1e-9);
+        EXPECT_NEAR(target.velocity.z(), 0.0, 1e-12);
+      } else {
+        EXPECT_GE(target.position.z(), -shape.nominal_leg_length - 1e-12);  // never below ground
+      }
+      switches += target.stance != previous;
+      previous = target.stance;
+    }
+    EXPECT_NEAR(stance / double(n), dc, 1.0 / n) << "dc " << dc;
+    EXPECT_EQ(switches, 2) << "one stance interval per cycle, dc " << dc;
+  }
+}
+
+TEST(ToeTrajectoryTest, PositiveDyYawsTheBodyLeft) {
+  // A planted toe at body position r moving at v relative to the body means the
+  // body yaws at omega = -v_y / r_x (front: r_x > 0, rear: r_x < 0).
+  const ToeTrajectory t(tableII());
+  const double hip_x[2] = {0.25, -0.25};
+  for (double dy : {0.12, 0.05, -0.05, -0.12}) {
+    for (Leg leg : kAllLegs) {
+      const bool front = dySign(leg) > 0;
+      const ToeTarget stance = t.target(0.1, kF, dy, dySign(leg), kOffset);
+      ASSERT_TRUE(stance.stance);
+      const double omega = -stance.velocity.y() / hip_x[front ? 0 : 1];
+      EXPECT_GT(omega * dy, 0.0) << "dy " << dy << " leg " << static_cast<int>(leg);
+    }
+  }
+  EXPECT_EQ(dySign(Leg::kFrontLeft), 1.0);
+  EXPECT_EQ(dySign(Leg::kFrontRight), 1.0);
+  EXPECT_EQ(dySign(Leg::kRearLeft), -1.0);
+  EXPECT_EQ(dySign(Leg::kRearRight), -1.0);
+}
+
+TEST(ToeTrajectoryTest, DiagonalLegsInPhasePairsHalfACycleApart) {
+  const double dc = 0.4;
+  for (int i = 0; i < 1000; ++i) {
+    const double stride = i / 1000.0;
+    const double fl = legPhase(Leg::kFrontLeft, stride, dc), rr = legPhase(Leg::kRearRight, stride, dc);
+    const double fr = legPhase(Leg::kFrontRight, stride, dc), rl = legPhase(Leg::kRearLeft, stride, dc);
+    EXPECT_EQ(fl, rr);
+    EXPECT_EQ(fr, rl);
+    EXPECT_NEAR(std::abs(std::remainder(fr - fl, 1.0)), 0.5, 1e-12) << stride;  // half a cycle
+    EXPECT_GE(fl, 0.0);
+    EXPECT_LT(fl, 1.0);
+  }
+  // At a stride boundary pair A is at mid-stance and pair B at its apex: u = 0 for all.
+  const ToeTrajectory t(tableII());
+  for (Leg leg : kAllLegs) EXPECT_NEAR(t.sample(legPhase(leg, 0.0, dc)).u, 0.0, 1e-12);
+  EXPECT_TRUE(t.sample(legPhase(Leg::kFrontLeft, 0.0, dc)).stance);
+  EXPECT_NEAR(t.sample(legPhase(Leg::kFrontRight, 0.0, dc)).h, 1.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace llama_controller

@@ -1,0 +1,262 @@
+// The trot controller: standing, leg phasing, command timing, continuity of the targets.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "llama_controller/gait_analysis.h"
+#include "llama_controller/trot_controller.h"
+#include "test_util.h"
+
+namespace llama_controller {
+namespace {
+
+using llama_description::jointIndex;
+using llama_description::JointVector;
+using llama_description::kAllLegs;
+using llama_description::kNumLegs;
+using llama_description::LegJoint;
+
+constexpr double kDt = 0.0005;
+
+class TrotControllerTest : public ::testing::Test {
+ protected:
+  void SetUp() override { description_ = loadDescription(); }
+
+  RobotState standingState(const TrotController& c, double time) const {
+    RobotState s;
+    s.time = time;
+    s.q = c.standingJointAngles();
+    return s;
+  }
+
+  llama_description::RobotDescription description_;
+};
+
+TEST_F(TrotControllerTest, RejectsInvalidParamsNamingTheKey) {
+  GaitParams p;
+  p.k_r = 5.0;
+  try {
+    TrotController c(description_, p);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("k_r"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(TrotControllerTest, WorkspaceCheck) {
+  const Status s = TrotController::checkWorkspace(description_, GaitParams());
+  EXPECT_TRUE(s.ok()) << s.error;
+  GaitParams high_apex;  // inside Table II, but the apex would be above the hip
+  high_apex.nominal_leg_length = 0.25;
+  high_apex.flight_offset = 0.3;
+  const Status bad = TrotController::checkWorkspace(description_, high_apex);
+  EXPECT_FALSE(bad.ok());
+  EXPECT_NE(bad.error.find("leg fl"), std::string::npos) << bad.error;
+}
+
+TEST_F(TrotControllerTest, StandingPoseNeedsNoTorqueDuringStartup) {
+  TrotController c(description_, GaitParams());
+  // The stance of the start-up is the description's own standing pose at L_nom.
+  EXPECT_LT((c.standingJointAngles() - llama_description::standingPose(description_, 0.40))
+                .cwiseAbs()
+                .maxCoeff(),
+            1e-12);
+  for (double t : {0.0, 0.3, 0.9}) {
+    const JointVector tau = c.update(standingState(c, t), kDt);
+    EXPECT_TRUE(c.inStartup());
+    EXPECT_LT(tau.cwiseAbs().maxCoeff(), 1e-9) << "t = " << t;
+  }
+}
+
+TEST_F(TrotControllerTest, CompressedLegPushesBackWithTheRadialStiffness) {
+  const GaitParams params;
+  TrotController c(description_, params);
+  RobotState s = standingState(c, 0.0);
+  const LegKinematics& k = c.legKinematics(Leg::kRearLeft);
+  LegJointVector q;
+  ASSERT_TRUE(k.jointAngles({params.nominal_leg_length - 0.01, 0.0, 0.0}, &q).ok());
+  const int first = jointIndex(Leg::kRearLeft, LegJoint::kHipAbad);
+  s.q.segment<3>(first) = q;
+  const JointVector tau = c.update(s, kDt);
+  const LegStatus& status = c.legStatus(Leg::kRearLeft);
+  EXPECT_NEAR(status.force(kVirtualR), params.k_r * 0.01, 1e-6);
+  EXPECT_NEAR(status.force(kVirtualPhi), 0.0, 1e-9);
+  EXPECT_LT((tau.segment<3>(first) - k.jointTorques(q, status.force)).norm(), 1e-12);
+  EXPECT_GT(tau(jointIndex(Leg::kRearLeft, LegJoint::kKnee)), 0.0);  // straightens the knee
+  // The other legs are where they should be.
+  EXPECT_LT(tau.segment<3>(jointIndex(Leg::kFrontLeft, LegJoint::kHipAbad)).norm(), 1e-9);
+}
+
+TEST_F(TrotControllerTest, TrackingTheTargetExactlyNeedsNoTorque) {
+  // A state on the desired trajectory with the desired rates: spring and damper both relax.
+  TrotController c(description_, GaitParams());
+  c.setCommand({3.5, 0.08});
+  for (double t = 0.0; t < 3.0; t += 0.0371) {
+    c.update(standingState(c, t), kDt);
+    RobotState on_target = standingState(c, t);
+    for (Leg leg : kAllLegs) {
+      const LegStatus& status = c.legStatus(leg);
+      ASSERT_FALSE(status.clamped);
+      const LegKinematics& k = c.legKinematics(leg);
+      LegJointVector q;
+      ASSERT_TRUE(k.jointAngles(status.desired, &q).ok()) << t;
+      const int first = jointIndex(leg, LegJoint::kHipAbad);
+      on_target.q.segment<3>(first) = q;
+      on_target.qd.segment<3>(first) = k.jacobian(q).inverse() * status.desired_rate;
+    }
+    const JointVector tau = c.update(on_target, kDt);  // same time: same targets
+    EXPECT_LT(tau.cwiseAbs().maxCoeff(), 1e-6) << "t = " << t;
+  }
+}
+
+/// Stride index and desired stance flags after one update.
+struct StepRecord {
+  double time;
+  int stride;
+  bool stance[kNumLegs];
+};
+
+TEST_F(TrotControllerTest, TrotsDiagonalPairsWithCommandsAtBoundariesAndContinuousTargets) {
+  const GaitParams params;
+  TrotController c(description_, params);
+  struct Request {
+    double time;
+    StrideCommand command;
+  };
+  const std::vector<Request> requests = {
+      {1.6, {3.0, 0.12}}, {2.3, {4.74, -0.12}}, {2.31, {2.5, -0.12}}, {3.1, {4.0, 0.0}}};
+  size_t next_request = 0;
+  StrideCommand requested = params.initialCommand();
+  bool pending = false;
+
+  std::vector<StepRecord> records;
+  std::vector<Eigen::Vector3d> previous_target(kNumLegs), previous_velocity(kNumLegs);
+  double expected_boundary = params.startup_duration;
+  const int steps = static_cast<int>(std::lround(4.0 / kDt));
+  for (int k = 0; k <= steps; ++k) {
+    const double t = k * kDt;
+    if (next_request < requests.size() && t >= requests[next_request].time) {
+      c.setCommand(requests[next_request].command);
+      EXPECT_TRUE(c.lastCommandWarning().empty());
+      requested = requests[next_request++].command;
+      pending = true;
+    }
+    const StrideCommand active_before = c.activeCommand();
+    const int stride_before = c.strideIndex();
+    c.update(standingState(c, t), kDt);
+
+    // The stride index moves exactly at the boundary times 1 s + sum of 1/f_k.
+    if (t >= expected_boundary - 1e-9) {
+      ASSERT_EQ(c.strideIndex(), stride_before + 1) << "t = " << t;
+      if (pending) {
+        EXPECT_EQ(c.activeCommand().f, requested.f);
+        EXPECT_EQ(c.activeCommand().dy, requested.dy);
+        pending = false;
+      }
+      expected_boundary += 1.0 / c.activeCommand().f;
+    } else {
+      ASSERT_EQ(c.strideIndex(), stride_before) << "t = " << t;
+      EXPECT_EQ(c.activeCommand().f, active_before.f) << "t = " << t;
+      EXPECT_EQ(c.activeCommand().dy, active_before.dy) << "t = " << t;
+    }
+    EXPECT_EQ(c.inStartup(), t < params.startup_duration - 1e-9);
+
+    StepRecord r{t, c.strideIndex(), {}};
+    for (Leg leg : kAllLegs) {
+      const int i = static_cast<int>(leg);
+      const LegStatus& status = c.legStatus(leg);
+      r.stance[i] = status.stance;
+      EXPECT_FALSE(status.clamped);
+      // Targets move continuously, also across start-up -> trot and f/DY changes:
+      // no step moves a target farther than its speed allows.
+      if (k > 0) {
+        const double speed = std::max(previous_velocity[i].norm(), status.toe_target_velocity.norm());
+        EXPECT_LE((status.toe_target - previous_target[i]).norm(), 1.05 * speed * kDt + 1e-6)
+            << "leg " << i << " t = " << t;
+      }
+      previous_target[i] = status.toe_target;
+      previous_velocity[i] = status.toe_target_velocity;
+    }
+    // Diagonal pairs in phase; the pairs never share stance while trotting (DC < 1/2).
+    EXPECT_EQ(r.stance[0], r.stance[3]) << t;
+    EXPECT_EQ(r.stance[1], r.stance[2]) << t;
+    if (!c.inStartup()) {
+      EXPECT_FALSE(r.stance[0] && r.stance[1]) << t;
+    }
+    records.push_back(r);
+  }
+  EXPECT_GE(c.strideIndex(), 10);
+
+  // In every complete stride after the first, FL is in stance DC of the stride's steps.
+  for (int stride = 2; stride < c.strideIndex(); ++stride) {
+    int total = 0, stance = 0;
+    for (const StepRecord& r : records) {
+      if (r.stride != stride) continue;
+      ++total;
+      stance += r.stance[0];
+    }
+    EXPECT_NEAR(stance / double(total), params.duty_cycle, 1.5 / total) << "stride " << stride;
+  }
+}
+
+TEST_F(TrotControllerTest, OutOfDomainCommandIsClampedWithAWarning) {
+  TrotController c(description_, GaitParams());
+  c.update(standingState(c, 0.0), kDt);
+  c.setCommand({7.0, -0.5});
+  EXPECT_NE(c.lastCommandWarning().find("f 7"), std::string::npos) << c.lastCommandWarning();
+  EXPECT_NE(c.lastCommandWarning().find("dy -0.5"), std::string::npos) << c.lastCommandWarning();
+  c.update(standingState(c, 1.0), kDt);
+  EXPECT_EQ(c.activeCommand().f, kControlDomain.frequency.max);
+  EXPECT_EQ(c.activeCommand().dy, kControlDomain.dy.min);
+  c.setCommand({3.0, 0.0});
+  EXPECT_TRUE(c.lastCommandWarning().empty());
+}
+
+TEST_F(TrotControllerTest, InitialCommandMayLieOutsideTheControlDomain) {
+  // The optimiser searches f over Table II's [1, 10] Hz; only commands are clamped.
+  GaitParams p;
+  p.frequency = 6.0;
+  TrotController c(description_, p);
+  c.update(standingState(c, 1.0), kDt);
+  EXPECT_EQ(c.activeCommand().f, 6.0);
+}
+
+TEST_F(TrotControllerTest, ConformsToTheControllerInterface) {
+  std::unique_ptr<Controller> c = std::make_unique<TrotController>(description_, GaitParams());
+  EXPECT_EQ(c->name(), "trot");
+  RobotState s;
+  s.q = llama_description::standingPose(description_, 0.40);
+  c->reset(s);
+  EXPECT_TRUE(c->inStartup());
+  EXPECT_EQ(c->strideIndex(), 0);
+  s.time = 1.0;
+  c->update(s, kDt);
+  EXPECT_EQ(c->strideIndex(), 1);
+  EXPECT_FALSE(c->inStartup());
+}
+
+TEST_F(TrotControllerTest, GaitAnalysisOfTableII) {
+  const GaitParams p;
+  const GaitAnalysis a = analyseGait(description_, p, {4.74, 0.0});
+  EXPECT_TRUE(a.workspace.ok()) << a.workspace.error;
+  // Shortest at the apex, longest near the ends of the stroke.
+  EXPECT_NEAR(a.min_leg_length, p.nominal_leg_length - p.flight_offset, 1e-9);
+  EXPECT_GE(a.max_leg_length, std::hypot(p.nominal_leg_length, p.stroke_length / 2) - 1e-9);
+  EXPECT_LT(a.min_u, -0.5);  // the swing keeps moving back a little after lift-off
+  EXPECT_GT(a.max_u, 0.5);
+  EXPECT_NEAR(a.stance_toe_speed, p.stroke_length * 4.74 / p.duty_cycle, 1e-12);
+  EXPECT_EQ(a.joint_velocity_limit, description_.joint_velocity_limit);
+  // Joint speeds scale with the stride frequency.
+  const GaitAnalysis slow = analyseGait(description_, p, {2.5, 0.0});
+  const GaitAnalysis fast = analyseGait(description_, p, {5.0, 0.0});
+  EXPECT_LT((fast.peak_joint_speed - 2.0 * slow.peak_joint_speed).norm(), 1e-9);
+  EXPECT_LT(slow.peak_joint_speed(0), 1e-12);  // no ab/ad motion without DY
+  EXPECT_GT(analyseGait(description_, p, {2.5, 0.12}).peak_joint_speed(0), 0.0);
+}
+
+}  // namespace
+}  // namespace llama_controller
