@@ -320,4 +320,28 @@ OccupancyGrid rasterize(const Scenario& scenario) {
   return g;
 }
 
+std::vector<Obstacle> mapObstacles(const OccupancyGrid& grid, double height) {
+  std::vector<Obstacle> boxes;
+  for (int iy = 0; iy < grid.height; ++iy) {
+    int ix = 0;
+    while (ix < grid.width) {
+      if (grid.at(ix, iy) != 100) {
+        ++ix;
+        continue;
+      }
+      const int run_start = ix;
+      while (ix < grid.width && grid.at(ix, iy) == 100) ++ix;
+      Obstacle o;
+      o.type = ObstacleType::kBox;
+      o.size_x = (ix - run_start) * grid.resolution;
+      o.size_y = grid.resolution;
+      o.height = height;
+      o.x = grid.origin_x + run_start * grid.resolution + o.size_x / 2;
+      o.y = grid.origin_y + (iy + 0.5) * grid.resolution;
+      boxes.push_back(o);
+    }
+  }
+  return boxes;
+}
+
 }  // namespace llama_bullet_sim

@@ -95,4 +95,9 @@ Status loadMap(const std::string& yaml_file, OccupancyGrid* grid);
 /// diagonal, so no obstacle falls between cells).
 OccupancyGrid rasterize(const Scenario& scenario);
 
+/// Boxes of height @p height [m] covering the occupied cells (value 100) of
+/// @p grid, one box per maximal run of occupied cells along a row, so that a
+/// map scenario has the same walls in the physics world as on the map.
+std::vector<Obstacle> mapObstacles(const OccupancyGrid& grid, double height);
+
 }  // namespace llama_bullet_sim

@@ -1,0 +1,69 @@
+#pragma once
+
+#include <optional>
+
+#include "llama_bullet_sim/scenario.h"
+#include "llama_controller/controller.h"
+
+namespace llama_bullet_sim {
+
+/// The high-level control domain of Section III-A.
+constexpr double kMinStrideFrequency = 2.5;   //!< [Hz]
+constexpr double kMaxStrideFrequency = 4.74;  //!< [Hz]
+constexpr double kMaxTurnGain = 0.12;         //!< |DY| [m]
+
+/// @p command clamped into the control domain; @p clamped (optional) tells
+/// whether anything changed. Non-finite values become the nearest bound
+/// (NaN frequency -> kMaxStrideFrequency, NaN DY -> 0).
+llama_controller::StrideCommand clampToControlDomain(const llama_controller::StrideCommand& command,
+                                                     bool* clamped = nullptr);
+
+/// One finished stride (the fields of llama_msgs/StrideReport).
+struct StrideRecord {
+  int index = 0;            //!< Controller::strideIndex() during the stride
+  bool startup = false;     //!< the controller was in its start-up phase when the stride began
+  double f = 0.0;           //!< commanded frequency [Hz]
+  double dy = 0.0;          //!< commanded turn gain [m]
+  double start_time = 0.0;  //!< [s]
+  double duration = 0.0;    //!< measured [s]
+  Pose2D start_pose, end_pose;
+  double vx = 0.0;          //!< mean velocity in the body frame of the start pose [m/s]
+  double vy = 0.0;          //!< [m/s]
+  double omega = 0.0;       //!< mean yaw rate [rad/s]
+  double mean_power = 0.0;  //!< [W]
+  double energy = 0.0;      //!< [J]
+};
+
+/// Cuts the motion into strides at Controller::strideIndex() changes.
+///
+/// Call update() once per physics step, after the controller ran on the
+/// step's start state: a change of the stride index closes the open stride at
+/// that state (time, pose) and opens the next; the step's power then counts
+/// toward the new stride. Means are over the stride: vx, vy are the
+/// displacement rotated into the start pose's frame over the duration, omega
+/// the unwrapped yaw change over the duration, mean_power energy / duration.
+class StrideTracker {
+ public:
+  /// @param time, pose  the step's start state; @param power  total power of the step [W];
+  /// @param dt  step length [s]. Returns the stride that just finished, if any.
+  std::optional<StrideRecord> update(double time, const Pose2D& pose, int stride_index,
+                                     const llama_controller::StrideCommand& active, bool startup,
+                                     double power, double dt);
+  /// True between the first boundary and the end.
+  bool striding() const { return open_; }
+  double firstStrideStart() const { return first_start_; }  //!< [s], -1 before any stride
+
+ private:
+  bool open_ = false;
+  bool seen_index_ = false;
+  int last_index_ = 0;
+  StrideRecord current_;
+  double yaw_change_ = 0.0;
+  double last_yaw_ = 0.0;
+  double first_start_ = -1.0;
+};
+
+/// Angle wrapped into (-pi, pi].
+double wrapAngle(double a);
+
+}  // namespace llama_bullet_sim
