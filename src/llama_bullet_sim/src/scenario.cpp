@@ -202,6 +202,7 @@ Status loadMap(const std::string& yaml_file, OccupancyGrid* grid) {
 }
 
 Status loadScenario(const std::string& file, Scenario* scenario) {
+  if (!std::ifstream(file)) return Status::failure(file + ": cannot open scenario file");
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);

@@ -1,5 +1,7 @@
 #include "llama_bullet_sim/simulator.h"
 
+#include "llama_controller/gait_params.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -63,6 +65,9 @@ Status SimConfig::validate() const {
   }
   if (!(map_obstacle_height > 0.0)) return Status::failure("sim: map_obstacle_height must be positive");
   if (!(collision_debounce >= 0.0)) return Status::failure("sim: collision_debounce must not be negative");
+  if (initial_joint_positions && !initial_joint_positions->allFinite()) {
+    return Status::failure("sim: initial_joint_positions must be finite");
+  }
   if (!std::isfinite(start.x) || !std::isfinite(start.y) || !std::isfinite(start.yaw)) {
     return Status::failure("sim: start pose must be finite");
   }
@@ -203,7 +208,9 @@ Status Simulator::create(const SimConfig& config, std::unique_ptr<Simulator>* si
   for (const Obstacle& o : impl->obstacles) w.addObstacle(o);
 
   // Standing pose, then lift the body so that the lowest foot clears the ground.
-  const JointVector q0 = llama_description::standingPose(impl->description, config.stand_leg_length);
+  const JointVector q0 = config.initial_joint_positions
+                             ? *config.initial_joint_positions
+                             : llama_description::standingPose(impl->description, config.stand_leg_length);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(impl->efforts.size());
   for (int i = 0; i < kNumJoints; ++i) q[impl->world_joint[i]] = q0[i];
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
@@ -231,8 +238,10 @@ void Simulator::setController(std::unique_ptr<Controller> controller) {
 
 Controller* Simulator::controller() const { return impl_->controller.get(); }
 
-StrideCommand Simulator::setCommand(const StrideCommand& command, bool* clamped) {
-  const StrideCommand c = clampToControlDomain(command, clamped);
+StrideCommand Simulator::setCommand(const StrideCommand& command, std::string* warning) {
+  std::string text;
+  const StrideCommand c = llama_controller::clampToDomain(command, &text);
+  if (warning) *warning = text;
   if (impl_->controller) impl_->controller->setCommand(c);
   return c;
 }

@@ -10,18 +10,6 @@ double wrapAngle(double a) {
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }
 
-llama_controller::StrideCommand clampToControlDomain(const llama_controller::StrideCommand& command,
-                                                     bool* clamped) {
-  llama_controller::StrideCommand out = command;
-  if (std::isnan(out.f)) out.f = kMaxStrideFrequency;
-  if (std::isnan(out.dy)) out.dy = 0.0;
-  out.f = std::clamp(out.f, kMinStrideFrequency, kMaxStrideFrequency);
-  out.dy = std::clamp(out.dy, -kMaxTurnGain, kMaxTurnGain);
-  // Compare bit patterns so that a NaN input counts as changed.
-  if (clamped) *clamped = !(out.f == command.f && out.dy == command.dy);
-  return out;
-}
-
 std::optional<StrideRecord> StrideTracker::update(double time, const Pose2D& pose, int stride_index,
                                                   const llama_controller::StrideCommand& active,
                                                   bool startup, double power, double dt) {

@@ -240,18 +240,22 @@ TEST(Simulator, MobilityRefreshIntervalDoesNotChangeTheStance) {
 }
 
 TEST(Simulator, CommandsAreClampedIntoTheControlDomain) {
-  bool clamped = false;
-  StrideCommand c = clampToControlDomain({6.0, -0.3}, &clamped);
-  EXPECT_TRUE(clamped);
-  EXPECT_DOUBLE_EQ(c.f, 4.74);
-  EXPECT_DOUBLE_EQ(c.dy, -0.12);
-  c = clampToControlDomain({3.0, 0.05}, &clamped);
-  EXPECT_FALSE(clamped);
-  EXPECT_DOUBLE_EQ(c.f, 3.0);
-  c = clampToControlDomain({std::nan(""), std::nan("")}, &clamped);
-  EXPECT_TRUE(clamped);
-  EXPECT_DOUBLE_EQ(c.f, 4.74);
-  EXPECT_DOUBLE_EQ(c.dy, 0.0);
+  SimConfig c = tableOneConfig();
+  auto sim = makeSim(c);
+  auto rocking = std::make_unique<RockingController>(
+      llama_description::standingPose(sim->description(), c.stand_leg_length), 2.0);
+  sim->setController(std::move(rocking));
+  std::string warning;
+  StrideCommand sent = sim->setCommand({6.0, -0.3}, &warning);
+  EXPECT_FALSE(warning.empty());
+  EXPECT_DOUBLE_EQ(sent.f, 4.74);
+  EXPECT_DOUBLE_EQ(sent.dy, -0.12);
+  sent = sim->setCommand({3.0, 0.05}, &warning);
+  EXPECT_TRUE(warning.empty()) << warning;
+  EXPECT_DOUBLE_EQ(sent.f, 3.0);
+  sent = sim->setCommand({std::nan(""), std::nan("")}, &warning);
+  EXPECT_FALSE(warning.empty());
+  EXPECT_TRUE(std::isfinite(sent.f) && std::isfinite(sent.dy));
 }
 
 TEST(Simulator, BadConfigurationIsRejected) {

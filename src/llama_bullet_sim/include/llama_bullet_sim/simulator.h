@@ -41,6 +41,8 @@ struct SimConfig {
   std::optional<Scenario> scenario;       //!< obstacles, map and start; none = open ground
   Pose2D start;                           //!< start pose on open ground (a scenario brings its own)
   double stand_leg_length = 0.40;   //!< hip-pitch-to-foot-centre distance of the initial pose [m] (L_nom)
+  /// Initial joint angles; unset: standingPose(stand_leg_length).
+  std::optional<JointVector> initial_joint_positions;
   double initial_clearance = 0.005; //!< height of the lowest foot above the ground at t = 0 [m]
   double map_obstacle_height = 1.0; //!< height of the boxes spawned for occupied map cells [m]
   double collision_debounce = 0.05; //!< a link-obstacle pair must be apart this long for a new event [s]
@@ -102,9 +104,10 @@ class Simulator {
   /// Hosts @p controller (reset with the current state). Without one the joints are limp.
   void setController(std::unique_ptr<Controller> controller);
   Controller* controller() const;
-  /// Clamps @p command into the control domain and hands it to the controller,
-  /// which applies it at its next stride boundary. Returns what was sent.
-  StrideCommand setCommand(const StrideCommand& command, bool* clamped = nullptr);
+  /// Clamps @p command into the control domain (llama_controller::clampToDomain())
+  /// and hands it to the controller, which applies it at its next stride
+  /// boundary. Returns what was sent; @p warning (optional) says what was clamped.
+  StrideCommand setCommand(const StrideCommand& command, std::string* warning = nullptr);
 
   void step();                 //!< one physics step
   void run(double until);      //!< steps while time() < until [s]

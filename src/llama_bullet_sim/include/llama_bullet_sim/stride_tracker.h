@@ -7,17 +7,6 @@
 
 namespace llama_bullet_sim {
 
-/// The high-level control domain of Section III-A.
-constexpr double kMinStrideFrequency = 2.5;   //!< [Hz]
-constexpr double kMaxStrideFrequency = 4.74;  //!< [Hz]
-constexpr double kMaxTurnGain = 0.12;         //!< |DY| [m]
-
-/// @p command clamped into the control domain; @p clamped (optional) tells
-/// whether anything changed. Non-finite values become the nearest bound
-/// (NaN frequency -> kMaxStrideFrequency, NaN DY -> 0).
-llama_controller::StrideCommand clampToControlDomain(const llama_controller::StrideCommand& command,
-                                                     bool* clamped = nullptr);
-
 /// One finished stride (the fields of llama_msgs/StrideReport).
 struct StrideRecord {
   int index = 0;            //!< Controller::strideIndex() during the stride

@@ -1,0 +1,21 @@
+<launch>
+  <!-- LLAMA in the Bullet simulator: the sim node (physics + trot controller),
+       robot_state_publisher for the leg frames, optionally rviz. -->
+  <arg name="scenario" default="" doc="scenario file; empty = open ground"/>
+  <arg name="rviz" default="false"/>
+  <arg name="real_time_factor" default="1.0" doc="1 = wall-clock pace, 0 = as fast as possible"/>
+  <arg name="controller" default="trot" doc="trot or stand"/>
+
+  <param name="use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(find llama_description)/urdf/llama.urdf"/>
+
+  <node pkg="llama_bullet_sim" type="llama_sim_node" name="llama_sim" output="screen" required="true">
+    <param name="scenario" value="$(arg scenario)"/>
+    <param name="real_time_factor" value="$(arg real_time_factor)"/>
+    <param name="controller" value="$(arg controller)"/>
+  </node>
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <param name="publish_frequency" value="50"/>
+  </node>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find llama_description)/rviz/llama.rviz"/>
+</launch>

@@ -1,0 +1,203 @@
+#include "llama_bullet_sim/ros/llama_sim_ros.h"
+
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/JointState.h>
+
+#include <cmath>
+
+#include "llama_bullet_sim/ros/conversions.h"
+#include "llama_controller/ros/gait_ros.h"
+
+namespace llama_bullet_sim {
+namespace {
+
+template <typename T>
+Status readParam(const ros::NodeHandle& nh, const std::string& key, T* value) {
+  if (!nh.hasParam(key)) return Status::success();
+  if (!nh.getParam(key, *value)) return Status::failure("parameter ~" + key + " has the wrong type");
+  return Status::success();
+}
+
+geometry_msgs::TransformStamped transform(const std::string& parent, const std::string& child, double time,
+                                          const Eigen::Vector3d& p, const Eigen::Quaterniond& q) {
+  geometry_msgs::TransformStamped t;
+  t.header.stamp = ros::Time(time);
+  t.header.frame_id = parent;
+  t.child_frame_id = child;
+  t.transform.translation.x = p.x();
+  t.transform.translation.y = p.y();
+  t.transform.translation.z = p.z();
+  t.transform.rotation.x = q.x();
+  t.transform.rotation.y = q.y();
+  t.transform.rotation.z = q.z();
+  t.transform.rotation.w = q.w();
+  return t;
+}
+
+}  // namespace
+
+Status SimRosParams::validate() const {
+  if (!(std::isfinite(real_time_factor) && real_time_factor >= 0.0)) {
+    return Status::failure("~real_time_factor must be >= 0 (0 = as fast as possible)");
+  }
+  if (!(publish_rate > 0.0)) return Status::failure("~publish_rate must be positive");
+  if (!(clock_rate > 0.0)) return Status::failure("~clock_rate must be positive");
+  if (!(open_ground_size > 0.0)) return Status::failure("~open_ground_size must be positive");
+  ControllerType type;
+  return parseControllerType(controller, &type);
+}
+
+Status loadParams(const ros::NodeHandle& pnh, SimRosParams* params) {
+  SimRosParams p;
+  for (Status s : {readParam(pnh, "scenario", &p.scenario), readParam(pnh, "real_time_factor", &p.real_time_factor),
+                   readParam(pnh, "publish_rate", &p.publish_rate), readParam(pnh, "clock_rate", &p.clock_rate),
+                   readParam(pnh, "controller", &p.controller), readParam(pnh, "gait_file", &p.gait_file),
+                   readParam(pnh, "open_ground_size", &p.open_ground_size)}) {
+    if (!s.ok()) return s;
+  }
+  Status s = p.validate();
+  if (!s.ok()) return s;
+  *params = p;
+  return Status::success();
+}
+
+LlamaSimRos::LlamaSimRos(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(std::move(nh)), pnh_(std::move(pnh)) {}
+
+Status LlamaSimRos::init() {
+  Status s = loadParams(pnh_, &params_);
+  if (!s.ok()) return s;
+  SimConfig config;
+  s = loadTableOneParams(&config);
+  if (!s.ok()) return s;
+  if (!params_.scenario.empty()) {
+    Scenario scenario;
+    s = loadScenario(params_.scenario, &scenario);
+    if (!s.ok()) return s;
+    config.scenario = scenario;
+  }
+  ControllerChoice choice;
+  parseControllerType(params_.controller, &choice.type);
+  choice.gait_file = params_.gait_file;
+  s = createSimulation(config, choice, &sim_);
+  if (!s.ok()) return s;
+
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
+  power_pub_ = nh_.advertise<llama_msgs::PowerState>("llama/power", 10);
+  stride_pub_ = nh_.advertise<llama_msgs::StrideReport>("llama/stride", 100);
+  map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
+  marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("obstacles", 1, true);
+  command_sub_ = nh_.subscribe("llama/gait_command", 10, &LlamaSimRos::onGaitCommand, this);
+  sim_->setStrideCallback([this](const StrideRecord& r) { stride_pub_.publish(toStrideReport(r)); });
+
+  OccupancyGrid grid;
+  std::string frame = "map";
+  if (config.scenario) {
+    grid = rasterize(*config.scenario);
+    frame = config.scenario->frame_id;
+  } else {
+    // Open ground: a free square around the start.
+    grid.resolution = 0.05;
+    grid.width = grid.height = static_cast<int>(std::ceil(params_.open_ground_size / grid.resolution));
+    grid.origin_x = config.start.x - params_.open_ground_size / 2;
+    grid.origin_y = config.start.y - params_.open_ground_size / 2;
+    grid.data.assign(static_cast<size_t>(grid.width) * grid.height, 0);
+  }
+  map_pub_.publish(toOccupancyGrid(grid, frame, sim_->time()));
+  marker_pub_.publish(toMarkers(sim_->obstacles(), frame, sim_->time()));
+  static_tf_.sendTransform(
+      transform(frame, "odom", sim_->time(), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()));
+  ROS_INFO_STREAM("llama_sim: " << (config.scenario ? "scenario '" + config.scenario->name + "'" : "open ground")
+                                << ", " << sim_->obstacles().size() << " obstacles, controller "
+                                << sim_->controller()->name() << ", step " << sim_->timeStep() * 1e3
+                                << " ms, real_time_factor " << params_.real_time_factor);
+  return Status::success();
+}
+
+void LlamaSimRos::onGaitCommand(const llama_msgs::GaitCommand& msg) {
+  StrideCommand command;
+  std::string warning;
+  const Status s = llama_controller::toStrideCommand(msg, &command, &warning);
+  if (!s.ok()) {
+    ROS_WARN_STREAM("llama_sim: gait command dropped: " << s.error);
+    return;
+  }
+  if (!warning.empty()) ROS_WARN_STREAM("llama_sim: gait command clamped: " << warning);
+  sim_->setCommand(command);
+}
+
+void LlamaSimRos::publishClock() {
+  rosgraph_msgs::Clock c;
+  c.clock = ros::Time(sim_->time());
+  clock_pub_.publish(c);
+}
+
+void LlamaSimRos::publishState() {
+  const double t = sim_->time();
+  const RobotState& s = sim_->state();
+  sensor_msgs::JointState js;
+  js.header.stamp = ros::Time(t);
+  for (int i = 0; i < kNumJoints; ++i) {
+    js.name.push_back(llama_description::jointName(i));
+    js.position.push_back(s.q[i]);
+    js.velocity.push_back(s.qd[i]);
+    js.effort.push_back(sim_->appliedTorques()[i]);
+  }
+  joint_pub_.publish(js);
+
+  tf_.sendTransform(transform("odom", "base_link", t, s.base_position, s.base_orientation));
+  nav_msgs::Odometry odom;
+  odom.header.stamp = ros::Time(t);
+  odom.header.frame_id = "odom";
+  odom.child_frame_id = "base_link";
+  odom.pose.pose.position.x = s.base_position.x();
+  odom.pose.pose.position.y = s.base_position.y();
+  odom.pose.pose.position.z = s.base_position.z();
+  odom.pose.pose.orientation.x = s.base_orientation.x();
+  odom.pose.pose.orientation.y = s.base_orientation.y();
+  odom.pose.pose.orientation.z = s.base_orientation.z();
+  odom.pose.pose.orientation.w = s.base_orientation.w();
+  // Twist in the child frame (REP-105 / nav_msgs convention).
+  const Eigen::Vector3d v = s.base_orientation.conjugate() * s.base_linear_velocity;
+  const Eigen::Vector3d w = s.base_orientation.conjugate() * s.base_angular_velocity;
+  odom.twist.twist.linear.x = v.x();
+  odom.twist.twist.linear.y = v.y();
+  odom.twist.twist.linear.z = v.z();
+  odom.twist.twist.angular.x = w.x();
+  odom.twist.twist.angular.y = w.y();
+  odom.twist.twist.angular.z = w.z();
+  odom_pub_.publish(odom);
+  power_pub_.publish(toPowerState(sim_->power(), sim_->energy(), t));
+  if (sim_->fallen() && !fall_reported_) {
+    fall_reported_ = true;
+    ROS_WARN_STREAM("llama_sim: the robot fell at t = " << sim_->fall().time << " s: " << sim_->fall().reason);
+  }
+}
+
+void LlamaSimRos::spin() {
+  const double dt = sim_->timeStep();
+  const long publish_every = std::max(1L, std::lround(1.0 / (params_.publish_rate * dt)));
+  const long clock_every = std::max(1L, std::lround(1.0 / (params_.clock_rate * dt)));
+  const ros::WallTime wall_start = ros::WallTime::now();
+  const double sim_start = sim_->time();
+  publishClock();
+  publishState();
+  while (ros::ok()) {
+    for (long i = 0; i < publish_every; ++i) {
+      sim_->step();
+      if (sim_->stepCount() % clock_every == 0) publishClock();
+    }
+    publishState();
+    ros::spinOnce();
+    if (params_.real_time_factor > 0.0) {
+      const ros::WallTime due = wall_start + ros::WallDuration((sim_->time() - sim_start) / params_.real_time_factor);
+      const ros::WallTime now = ros::WallTime::now();
+      if (due > now) (due - now).sleep();
+    }
+  }
+}
+
+}  // namespace llama_bullet_sim
