@@ -9,7 +9,7 @@ PACKAGES=(
   python3-colcon-bash python3-colcon-library-path python3-colcon-recursive-crawl
   python3-colcon-metadata python3-colcon-defaults catkin python3-catkin-pkg
   # ROS 1 (Debian's own packages)
-  ros-core-dev ros-message-generation ros-robot-state-publisher rosbash rosbash
+  ros-core-dev ros-message-generation ros-robot-state-publisher rosbash
   librosbag-dev python3-rosbag librostest-dev python3-rostest python3-rostopic
   libtf2-ros-dev libtf2-geometry-msgs-dev python3-tf2-ros pluginlib-dev libactionlib-dev
   libmove-base-msgs-dev libnav-msgs-dev libvisualization-msgs-dev libsensor-msgs-dev

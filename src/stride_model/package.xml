@@ -7,8 +7,18 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <depend>rosbag_storage</depend>
+  <depend>std_msgs</depend>
+  <depend>std_srvs</depend>
   <depend>llama_msgs</depend>
-  <depend>llama_bullet_sim</depend>
+  <depend>llama_description</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>nlohmann-json-dev</depend>
+  <build_depend>cli11</build_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>benchmark</test_depend>
 </package>

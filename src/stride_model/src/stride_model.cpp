@@ -1,5 +1,7 @@
 #include "stride_model/stride_model.h"
 
+#include "stride_model/json_io.h"
+
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -19,12 +21,8 @@ const std::array<int, 4> kLayerSizes = {StrideMlp::kInputs, StrideMlp::kHidden1,
 const std::array<const char*, 3> kActivations = {"logistic", "logistic", "linear"};
 const std::array<const char*, 2> kInputNames = {"f", "dy"};
 
-std::string num(double x) {
-  std::ostringstream os;
-  os.precision(17);
-  os << x;
-  return os.str();
-}
+// Shortest text that reads back as the same double.
+std::string num(double x) { return json(x).dump(); }
 
 // ---- writing ---------------------------------------------------------------------------------
 
@@ -44,13 +42,6 @@ json vectorArray(const V& v) {
   json a = json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
   return a;
-}
-
-json r2Json(const R2Scores& s) {
-  json o;
-  for (int k = 0; k < kNumOutputs; ++k) o[outputName(k)] = s.per_output[k];
-  o["overall"] = s.overall;
-  return o;
 }
 
 // ---- reading: each reader names the JSON path of what is wrong --------------------------------
@@ -299,6 +290,13 @@ bool allFinite(const StrideModel& m) {
 
 }  // namespace
 
+json r2ToJson(const R2Scores& s) {
+  json o;
+  for (int k = 0; k < kNumOutputs; ++k) o[outputName(k)] = s.per_output[k];
+  o["overall"] = s.overall;
+  return o;
+}
+
 const char* outputName(int index) {
   static const char* const kNames[kNumOutputs] = {"omega", "vx", "vy", "power"};
   return (index >= 0 && index < kNumOutputs) ? kNames[index] : "?";
@@ -316,6 +314,33 @@ std::string ControlDomain::describe() const {
   return "f in [" + num(f_min) + ", " + num(f_max) + "] Hz, dy in [" + num(dy_min) + ", " + num(dy_max) + "] m";
 }
 
+namespace detail {
+
+PackedStrideMlp packStrideMlp(const StrideMlp& network, const Normalization<2>& input_norm,
+                              const Normalization<kNumOutputs>& output_norm) {
+  PackedStrideMlp p{};
+  for (int j = 0; j < kKernelIn; ++j)
+    for (int i = 0; i < kKernelH1; ++i) p.w1[j][i] = network.w1()(i, j);
+  for (int j = 0; j < kKernelH1; ++j)
+    for (int i = 0; i < kKernelH2; ++i) p.w2[j][i] = network.w2()(i, j);
+  for (int j = 0; j < kKernelH2; ++j)
+    for (int k = 0; k < kKernelOut; ++k) p.w3[j][k] = network.w3()(k, j);
+  for (int i = 0; i < kKernelH1; ++i) p.b1[i] = network.b1()(i);
+  for (int i = 0; i < kKernelH2; ++i) p.b2[i] = network.b2()(i);
+  for (int k = 0; k < kKernelOut; ++k) {
+    p.b3[k] = network.b3()(k);
+    p.out_offset[k] = output_norm.offset(k);
+    p.out_scale[k] = output_norm.scale(k);
+  }
+  for (int j = 0; j < kKernelIn; ++j) {
+    p.in_offset[j] = input_norm.offset(j);
+    p.in_inv_scale[j] = 1.0 / input_norm.scale(j);
+  }
+  return p;
+}
+
+}  // namespace detail
+
 StrideModel::StrideModel()
     : StrideModel(StrideMlp(), Normalization<2>(), Normalization<kNumOutputs>(), ControlDomain(), ModelMetadata()) {}
 
@@ -327,10 +352,15 @@ StrideModel::StrideModel(const StrideMlp& network, const Normalization<2>& input
       output_norm_(output_norm),
       domain_(domain),
       metadata_(std::move(metadata)),
-      input_offset_(input_norm.offset),
-      input_inv_scale_(input_norm.scale.cwiseInverse()),
-      output_offset_(output_norm.offset),
-      output_scale_(output_norm.scale) {}
+      packed_(detail::packStrideMlp(network, input_norm, output_norm)),
+      kernel_(detail::selectPredictKernel()) {}
+
+Prediction StrideModel::predict(double f, double dy) const {
+  const double control[2] = {f, dy};
+  double y[4];
+  kernel_(packed_, control, 1, y);
+  return {y[0], y[1], y[2], y[3]};
+}
 
 Status StrideModel::predictChecked(double f, double dy, Prediction* out) const {
   if (!domain_.contains(f, dy))
@@ -342,26 +372,19 @@ Status StrideModel::predictChecked(double f, double dy, Prediction* out) const {
 }
 
 void StrideModel::predictBatch(const Eigen::Ref<const Eigen::Matrix2Xd>& controls, Eigen::Matrix4Xd* out) const {
-  constexpr int kBlock = StrideMlp::kBatchBlock;
   const Eigen::Index n = controls.cols();
   if (out->cols() != n) out->resize(kNumOutputs, n);
-  Eigen::Index c = 0;
-  for (; c + kBlock <= n; c += kBlock) {
-    const Eigen::Matrix<double, 2, kBlock> xn =
-        (controls.middleCols<kBlock>(c).colwise() - input_offset_).cwiseProduct(input_inv_scale_.replicate<1, kBlock>());
-    auto y = out->middleCols<kBlock>(c);
-    network_.evaluateBatch(xn, y);
-    y = (y.array().colwise() * output_scale_.array()).colwise() + output_offset_.array();
-  }
-  for (; c < n; ++c) {
-    const Prediction p = predict(controls(0, c), controls(1, c));
-    out->col(c) << p.omega, p.vx, p.vy, p.power;
+  if (controls.outerStride() == 2) {
+    kernel_(packed_, controls.data(), static_cast<long>(n), out->data());
+  } else {
+    for (Eigen::Index c = 0; c < n; ++c) kernel_(packed_, controls.col(c).data(), 1, out->col(c).data());
   }
 }
 
 StrideModel::Jacobian StrideModel::jacobian(double f, double dy) const {
-  const Eigen::Vector2d xn = (Eigen::Vector2d(f, dy) - input_offset_).cwiseProduct(input_inv_scale_);
-  return output_scale_.asDiagonal() * network_.inputJacobian(xn) * input_inv_scale_.asDiagonal();
+  const Eigen::Vector2d xn = input_norm_.normalize(Eigen::Vector2d(f, dy));
+  return output_norm_.scale.asDiagonal() * network_.inputJacobian(xn) *
+         input_norm_.scale.cwiseInverse().asDiagonal();
 }
 
 std::string StrideModel::toJson() const {
@@ -387,7 +410,7 @@ std::string StrideModel::toJson() const {
   md["samples"] = m.samples;
   md["split_samples"] = {{"train", m.train_samples}, {"validation", m.validation_samples}, {"test", m.test_samples}};
   md["r2_validation"] = m.r2_validation;
-  md["r2"] = {{"train", r2Json(m.r2_train)}, {"validation", r2Json(m.r2_val)}, {"test", r2Json(m.r2_test)}};
+  md["r2"] = {{"train", r2ToJson(m.r2_train)}, {"validation", r2ToJson(m.r2_val)}, {"test", r2ToJson(m.r2_test)}};
   md["dataset_hash"] = m.dataset_hash;
   md["seed"] = m.seed;
   md["training_date"] = m.training_date;
@@ -421,7 +444,7 @@ Status StrideModel::parse(const std::string& json_text, const std::string& origi
   json root;
   try {
     root = json::parse(json_text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse errors, and number overflow such as 1e999
     return Status::failure(origin + ": not valid JSON: " + e.what());
   }
   StrideModel parsed;

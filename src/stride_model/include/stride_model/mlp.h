@@ -2,18 +2,22 @@
 
 #include <Eigen/Core>
 
+#include "stride_model/detail/sigmoid.h"
+
 namespace stride_model {
 
-/// Logistic sigmoid 1 / (1 + exp(-z)), element-wise, vectorised by Eigen.
-template <typename Derived>
-auto logistic(const Eigen::ArrayBase<Derived>& z) {
-  return (1.0 + (-z).exp()).inverse();
+/// Logistic sigmoid 1 / (1 + exp(-z)) of every coefficient of a fixed-size matrix
+/// (detail::sigmoid, the same function the prediction kernels use).
+template <int kRows, int kCols>
+Eigen::Matrix<double, kRows, kCols> sigmoid(Eigen::Matrix<double, kRows, kCols> z) {
+  detail::sigmoidInPlace(z.data(), kRows * kCols);
+  return z;
 }
 
 /// Feed-forward network with two logistic hidden layers and a linear output layer,
 /// working in normalised units (normalisation is the caller's business, see StrideModel).
 ///
-///   h1 = logistic(W1 x + b1),  h2 = logistic(W2 h1 + b2),  y = W3 h2 + b3
+///   h1 = sigmoid(W1 x + b1),  h2 = sigmoid(W2 h1 + b2),  y = W3 h2 + b3,  sigmoid = logistic
 ///
 /// Sizes are compile-time constants so that evaluation allocates nothing.
 /// Parameter vector layout (used by the trainer and the model file order):
@@ -48,8 +52,8 @@ class Mlp {
 
   /// Network output for one input.
   Output evaluate(const Input& x) const {
-    const B1Vector h1 = logistic((w1_ * x + b1_).array()).matrix();
-    const B2Vector h2 = logistic((w2_ * h1 + b2_).array()).matrix();
+    const B1Vector h1 = sigmoid<kH1, 1>(w1_ * x + b1_);
+    const B2Vector h2 = sigmoid<kH2, 1>(w2_ * h1 + b2_);
     return w3_ * h2 + b3_;
   }
 
@@ -62,9 +66,8 @@ class Mlp {
     Eigen::Index c = 0;
     for (; c + kBatchBlock <= n; c += kBatchBlock) {
       const Eigen::Matrix<double, kH1, kBatchBlock> h1 =
-          logistic(((w1_ * x.template middleCols<kBatchBlock>(c)).colwise() + b1_).array()).matrix();
-      const Eigen::Matrix<double, kH2, kBatchBlock> h2 =
-          logistic(((w2_ * h1).colwise() + b2_).array()).matrix();
+          sigmoid<kH1, kBatchBlock>((w1_ * x.template middleCols<kBatchBlock>(c)).colwise() + b1_);
+      const Eigen::Matrix<double, kH2, kBatchBlock> h2 = sigmoid<kH2, kBatchBlock>((w2_ * h1).colwise() + b2_);
       y.template middleCols<kBatchBlock>(c).noalias() = (w3_ * h2).colwise() + b3_;
     }
     for (; c < n; ++c) y.col(c) = evaluate(x.col(c));
@@ -75,8 +78,8 @@ class Mlp {
   template <typename JacDerived>
   Output evaluateWithParamJacobian(const Input& x, Eigen::MatrixBase<JacDerived> const& jac_out) const {
     auto& jac = const_cast<Eigen::MatrixBase<JacDerived>&>(jac_out);
-    const B1Vector h1 = logistic((w1_ * x + b1_).array()).matrix();
-    const B2Vector h2 = logistic((w2_ * h1 + b2_).array()).matrix();
+    const B1Vector h1 = sigmoid<kH1, 1>(w1_ * x + b1_);
+    const B2Vector h2 = sigmoid<kH2, 1>(w2_ * h1 + b2_);
     // delta2(k, i) = d y_k / d z2_i, delta1(k, i) = d y_k / d z1_i.
     const Eigen::Matrix<double, kOut, kH2> delta2 =
         w3_ * (h2.array() * (1.0 - h2.array())).matrix().asDiagonal();
@@ -106,8 +109,8 @@ class Mlp {
 
   /// d output / d input at @p x.
   InputJacobian inputJacobian(const Input& x) const {
-    const B1Vector h1 = logistic((w1_ * x + b1_).array()).matrix();
-    const B2Vector h2 = logistic((w2_ * h1 + b2_).array()).matrix();
+    const B1Vector h1 = sigmoid<kH1, 1>(w1_ * x + b1_);
+    const B2Vector h2 = sigmoid<kH2, 1>(w2_ * h1 + b2_);
     const Eigen::Matrix<double, kOut, kH2> delta2 =
         w3_ * (h2.array() * (1.0 - h2.array())).matrix().asDiagonal();
     return (delta2 * w2_) * (h1.array() * (1.0 - h1.array())).matrix().asDiagonal() * w1_;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "llama_description/params.h"
+#include "stride_model/detail/mlp_kernel.h"
 #include "stride_model/mlp.h"
 #include "stride_model/normalization.h"
 
@@ -69,7 +70,9 @@ struct ModelMetadata {
 };
 
 /// The learned stride model: (f, DY) -> (omega, vx, vy, P) with input/output normalisation.
-/// Immutable once built; thread-safe for concurrent const use.
+/// Immutable once built; thread-safe for concurrent const use. predict() and predictBatch() run a
+/// plain-array kernel (AVX-512 or AVX2+FMA where the CPU has it) of the same network that network()
+/// evaluates with Eigen; both use detail::sigmoid and agree to rounding (~1e-15 relative).
 class StrideModel {
  public:
   using Jacobian = Eigen::Matrix<double, kNumOutputs, 2>;
@@ -92,12 +95,8 @@ class StrideModel {
   /// The JSON text save() writes.
   std::string toJson() const;
 
-  /// @pre domain().contains(f, dy) (not checked in release builds; use predictChecked()).
-  Prediction predict(double f, double dy) const {
-    const Eigen::Vector2d xn = (Eigen::Vector2d(f, dy) - input_offset_).cwiseProduct(input_inv_scale_);
-    const Eigen::Vector4d y = network_.evaluate(xn).cwiseProduct(output_scale_) + output_offset_;
-    return {y(0), y(1), y(2), y(3)};
-  }
+  /// @pre domain().contains(f, dy) (not checked; use predictChecked() for untrusted input).
+  Prediction predict(double f, double dy) const;
   /// predict() after checking the domain; out-of-domain controls are refused, never extrapolated.
   Status predictChecked(double f, double dy, Prediction* out) const;
   /// Columns (f, dy) of @p controls -> columns (omega, vx, vy, P) of @p out (resized if needed).
@@ -118,10 +117,16 @@ class StrideModel {
   Normalization<kNumOutputs> output_norm_;
   ControlDomain domain_;
   ModelMetadata metadata_;
-  // Precomputed for the hot path.
-  Eigen::Vector2d input_offset_, input_inv_scale_;
-  Eigen::Vector4d output_offset_, output_scale_;
+  // The hot path: the same network as plain arrays, evaluated by the fastest kernel of this CPU.
+  detail::PackedStrideMlp packed_;
+  detail::PredictKernel kernel_;
 };
+
+namespace detail {
+/// The network and normalisation in the prediction kernels' layout.
+PackedStrideMlp packStrideMlp(const StrideMlp& network, const Normalization<2>& input_norm,
+                              const Normalization<kNumOutputs>& output_norm);
+}  // namespace detail
 
 /// The installed default model: <share>/stride_model/models/default.json.
 std::string defaultModelFile();

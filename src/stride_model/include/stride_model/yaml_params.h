@@ -1,0 +1,51 @@
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "llama_description/params.h"
+#include "stride_model/stride_model.h"
+
+namespace stride_model {
+
+using llama_description::Status;
+
+/// Binds keys of a flat YAML map to variables. read() fails, naming the key, on unknown keys,
+/// values of the wrong type and non-finite numbers; keys absent from the file keep their value.
+class YamlFields {
+ public:
+  void number(const std::string& key, double* target);
+  void integer(const std::string& key, int* target);
+  void unsignedInteger(const std::string& key, std::uint64_t* target);
+  /// A YAML sequence of finite numbers (flow [a, b] or block style).
+  void numberList(const std::string& key, std::vector<double>* target);
+  Status read(const std::string& yaml_file) const;
+  /// Binds f_min, f_max, dy_min, dy_max.
+  void controlDomain(ControlDomain* domain);
+
+  /// read() into the variables bound to @p candidate, then candidate.validate(); on success
+  /// copies @p candidate to @p out. Errors name the file.
+  template <class Params>
+  Status readValidated(const std::string& yaml_file, const Params& candidate, Params* out) const {
+    Status s = read(yaml_file);
+    if (!s.ok()) return s;
+    s = candidate.validate();
+    if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);
+    *out = candidate;
+    return Status::success();
+  }
+
+ private:
+  /// Parses the scalar texts of a key (one for a scalar key) into its target.
+  struct Field {
+    bool list = false;
+    std::function<Status(const std::string& key, const std::vector<std::string>& texts)> set;
+  };
+  void scalar(const std::string& key, std::function<Status(const std::string&, const std::string&)> parse);
+  std::map<std::string, Field> fields_;
+};
+
+}  // namespace stride_model

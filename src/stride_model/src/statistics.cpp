@@ -1,0 +1,28 @@
+#include "stride_model/statistics.h"
+
+#include <limits>
+
+namespace stride_model {
+
+double rSquared(const Eigen::Ref<const Eigen::VectorXd>& target,
+                const Eigen::Ref<const Eigen::VectorXd>& prediction) {
+  if (target.size() == 0) return std::numeric_limits<double>::quiet_NaN();
+  const double ss_res = (target - prediction).squaredNorm();
+  const double ss_tot = (target.array() - target.mean()).square().sum();
+  if (ss_tot == 0.0) return ss_res == 0.0 ? 1.0 : 0.0;
+  return 1.0 - ss_res / ss_tot;
+}
+
+R2Scores r2Scores(const Eigen::Ref<const Eigen::Matrix4Xd>& targets,
+                  const Eigen::Ref<const Eigen::Matrix4Xd>& predictions) {
+  R2Scores s;
+  double sum = 0.0;
+  for (int k = 0; k < kNumOutputs; ++k) {
+    s.per_output[k] = rSquared(targets.row(k).transpose(), predictions.row(k).transpose());
+    sum += s.per_output[k];
+  }
+  s.overall = sum / kNumOutputs;
+  return s;
+}
+
+}  // namespace stride_model

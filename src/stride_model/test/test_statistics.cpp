@@ -1,0 +1,82 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "stride_model/statistics.h"
+#include "stride_model/stride_sample.h"
+
+namespace stride_model {
+namespace {
+
+TEST(RSquared, HandComputedValues) {
+  Eigen::VectorXd t(4), p(4);
+  t << 1, 2, 3, 4;
+  p << 1.1, 1.9, 3.2, 3.8;
+  // mean 2.5: SS_tot = 2.25 + 0.25 + 0.25 + 2.25 = 5; SS_res = 0.01 + 0.01 + 0.04 + 0.04 = 0.1
+  EXPECT_NEAR(rSquared(t, p), 1.0 - 0.1 / 5.0, 1e-14);
+  EXPECT_DOUBLE_EQ(rSquared(t, t), 1.0);
+  EXPECT_DOUBLE_EQ(rSquared(t, Eigen::VectorXd::Constant(4, 2.5)), 0.0);  // the mean predicts nothing
+  p << 4, 3, 2, 1;  // SS_res = 9 + 1 + 1 + 9 = 20 -> 1 - 20/5 = -3
+  EXPECT_NEAR(rSquared(t, p), -3.0, 1e-14);
+}
+
+TEST(RSquared, ConstantAndEmptyTargets) {
+  const Eigen::VectorXd c = Eigen::VectorXd::Constant(3, 2.0);
+  EXPECT_EQ(rSquared(c, c), 1.0);
+  EXPECT_EQ(rSquared(c, Eigen::VectorXd::Constant(3, 2.5)), 0.0);
+  EXPECT_TRUE(std::isnan(rSquared(Eigen::VectorXd(), Eigen::VectorXd())));
+}
+
+TEST(RSquared, ScoresPerOutputAndOverallMean) {
+  Eigen::Matrix4Xd t(4, 4), p(4, 4);
+  t.row(0) << 1, 2, 3, 4;
+  p.row(0) << 1.1, 1.9, 3.2, 3.8;  // 0.98
+  t.row(1) << 1, 2, 3, 4;
+  p.row(1) << 1, 2, 3, 4;          // 1
+  t.row(2) << 1, 2, 3, 4;
+  p.row(2).setConstant(2.5);       // 0
+  t.row(3) << 1, 2, 3, 4;
+  p.row(3) << 4, 3, 2, 1;          // -3
+  const R2Scores s = r2Scores(t, p);
+  EXPECT_NEAR(s.per_output[0], 0.98, 1e-14);
+  EXPECT_DOUBLE_EQ(s.per_output[1], 1.0);
+  EXPECT_DOUBLE_EQ(s.per_output[2], 0.0);
+  EXPECT_NEAR(s.per_output[3], -3.0, 1e-14);
+  EXPECT_NEAR(s.overall, (0.98 + 1.0 + 0.0 - 3.0) / 4.0, 1e-14);
+}
+
+TEST(TrainingData, SelectionExcludesStartupNonFiniteAndOutOfDomain) {
+  std::vector<StrideSample> samples(6);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    samples[i].f = 3.0;
+    samples[i].dy = 0.01 * static_cast<double>(i);
+    samples[i].vx = static_cast<double>(i);
+  }
+  samples[1].startup = true;
+  samples[2].power = std::nan("");
+  samples[3].f = 5.0;
+  SampleFilterReport r;
+  const TrainingData d = selectTrainingData(samples, 2.5, 4.74, -0.12, 0.12, &r);
+  EXPECT_EQ(r.kept, 3u);
+  EXPECT_EQ(r.startup, 1u);
+  EXPECT_EQ(r.non_finite, 1u);
+  EXPECT_EQ(r.out_of_domain, 1u);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d.targets(1, 0), 0.0);  // vx of samples 0, 4, 5 in order
+  EXPECT_EQ(d.targets(1, 1), 4.0);
+  EXPECT_EQ(d.targets(1, 2), 5.0);
+}
+
+TEST(TrainingData, HashIsFnv1aOfTheSamples) {
+  EXPECT_EQ(datasetHash(TrainingData{Eigen::Matrix2Xd(2, 0), Eigen::Matrix4Xd(4, 0)}),
+            "fnv1a64:cbf29ce484222325");  // the FNV-1a offset basis: nothing hashed
+  TrainingData a{Eigen::Matrix2Xd::Constant(2, 3, 0.5), Eigen::Matrix4Xd::Constant(4, 3, 1.5)};
+  TrainingData b = a;
+  EXPECT_EQ(datasetHash(a), datasetHash(b));
+  b.targets(3, 2) = std::nextafter(1.5, 2.0);
+  EXPECT_NE(datasetHash(a), datasetHash(b));
+  EXPECT_EQ(datasetHash(a).size(), 8u + 16u);
+}
+
+}  // namespace
+}  // namespace stride_model

@@ -1,0 +1,134 @@
+// End-to-end tests of the installed command-line tools (no roscore needed).
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "stride_model/stride_model.h"
+#include "test_helpers.h"
+
+namespace stride_model {
+namespace {
+
+struct Output {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& file) {
+  std::ifstream is(file);
+  std::stringstream ss;
+  ss << is.rdbuf();
+  return ss.str();
+}
+
+/// Runs an installed tool with @p args (a shell fragment).
+Output runTool(const std::string& tool, const std::string& args) {
+  const std::string out = test::tempPath("stdout"), err = test::tempPath("stderr");
+  const std::string cmd = std::string(STRIDE_MODEL_BIN_DIR) + "/" + tool + " " + args + " >" + out + " 2>" + err;
+  const int status = std::system(cmd.c_str());
+  Output o;
+  o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  o.out = slurp(out);
+  o.err = slurp(err);
+  std::remove(out.c_str());
+  std::remove(err.c_str());
+  return o;
+}
+
+int lineCount(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST(PredictTool, PrintsTheModelsPredictionAsJson) {
+  StrideModel model;
+  ASSERT_TRUE(StrideModel::load(defaultModelFile(), &model).ok());
+  const Output o = runTool("predict", "--json -- 3.5 -0.05");
+  ASSERT_EQ(o.code, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  const Prediction p = model.predict(3.5, -0.05);
+  EXPECT_EQ(j.at("f").get<double>(), 3.5);
+  EXPECT_EQ(j.at("dy").get<double>(), -0.05);
+  EXPECT_EQ(j.at("omega_radps").get<double>(), p.omega);
+  EXPECT_EQ(j.at("vx_mps").get<double>(), p.vx);
+  EXPECT_EQ(j.at("vy_mps").get<double>(), p.vy);
+  EXPECT_EQ(j.at("power_W").get<double>(), p.power);
+  const Output line = runTool("predict", "4.74 0");
+  ASSERT_EQ(line.code, 0);
+  EXPECT_NE(line.out.find("power="), std::string::npos);
+}
+
+TEST(PredictTool, RefusesOutOfDomainAndBadInputWithOneLine) {
+  for (const char* args : {"5.0 0", "-- 3.0 -0.2", "3.0", "abc 0", "--model /nonexistent.json 3 0"}) {
+    const Output o = runTool("predict", args);
+    EXPECT_NE(o.code, 0) << args;
+    EXPECT_EQ(lineCount(o.err), 1) << args << ": " << o.err;
+    EXPECT_EQ(o.out, "") << args;
+  }
+  EXPECT_NE(runTool("predict", "5.0 0").err.find("outside the model's domain"), std::string::npos);
+}
+
+TEST(CollectTool, SimulatorSourceFailsClearlyUntilIntegrated) {
+  const std::string bag = test::tempPath("sim.bag");
+  const Output o = runTool("collect", "--out " + bag + " --jobs 1");
+  EXPECT_NE(o.code, 0);
+  EXPECT_NE(o.err.find("simulator not available yet"), std::string::npos) << o.err;
+  EXPECT_EQ(lineCount(o.err), 1) << o.err;
+  struct stat st;
+  EXPECT_NE(::stat((bag + ".parts").c_str(), &st), 0);  // nothing written
+}
+
+TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {
+  const std::string dir = test::tempPath("pipeline");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  {
+    std::ofstream os(dir + "/collect.yaml");
+    os << "sweep_f: [2.5, 3.5, 4.74]\nsweep_dy_step: 0.06\nsweep_strides: 6\nrandom_runs: 3\nrandom_strides: 8\n";
+    std::ofstream ts(dir + "/train.yaml");
+    ts << "max_epochs: 8\n";
+  }
+  const std::string bag = dir + "/strides.bag";
+  const Output c = runTool("collect", "--source synthetic --jobs 2 --json --config " + dir + "/collect.yaml --out " + bag);
+  ASSERT_EQ(c.code, 0) << c.err;
+  const nlohmann::json cj = nlohmann::json::parse(c.out);
+  EXPECT_EQ(cj.at("runs").get<int>(), 3 * 5 + 3);
+  EXPECT_EQ(cj.at("strides").get<int>(), 3 * 5 * (3 + 6) + 3 * (3 + 8));
+  EXPECT_EQ(cj.at("source").get<std::string>(), "synthetic-provisional");
+  EXPECT_NE(c.err.find("[ 18/ 18]"), std::string::npos) << c.err;  // progress lines
+
+  const std::string model = dir + "/model.json";
+  const Output t = runTool("train", "--json --seed 5 --config " + dir + "/train.yaml --bag " + bag +
+                                        " --out " + model + " --plot-dir " + dir + "/plots");
+  ASSERT_EQ(t.code, 0) << t.err;
+  const nlohmann::json tj = nlohmann::json::parse(t.out);
+  EXPECT_EQ(tj.at("samples").get<int>(), 3 * 5 * 6 + 3 * 8);  // start-up strides excluded
+  EXPECT_EQ(tj.at("excluded").at("startup").get<int>(), 18 * 3);
+  EXPECT_EQ(tj.at("seed").get<int>(), 5);
+  EXPECT_EQ(tj.at("source").get<std::string>(), "synthetic-provisional");
+  EXPECT_TRUE(tj.at("r2").at("test").contains("power"));
+  EXPECT_NE(t.err.find("epoch    8"), std::string::npos) << t.err;  // a progress line per epoch
+  StrideModel trained;
+  ASSERT_TRUE(StrideModel::load(model, &trained).ok());
+  EXPECT_EQ(trained.metadata().r2_validation, tj.at("r2_validation").get<double>());
+  struct stat st;
+  EXPECT_EQ(::stat((dir + "/plots/fig7_training_curve.png").c_str(), &st), 0);
+  EXPECT_EQ(::stat((dir + "/plots/fig5_relationships.png").c_str(), &st), 0);
+
+  const Output p = runTool("predict", "--json --model " + model + " 3.0 0.0");
+  ASSERT_EQ(p.code, 0) << p.err;
+  EXPECT_EQ(nlohmann::json::parse(p.out).at("power_W").get<double>(), trained.predict(3.0, 0.0).power);
+
+  const Output bad = runTool("train", "--bag /nonexistent.bag --out " + model);
+  EXPECT_NE(bad.code, 0);
+  EXPECT_EQ(lineCount(bad.err), 1) << bad.err;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+}  // namespace
+}  // namespace stride_model
