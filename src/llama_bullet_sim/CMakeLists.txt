@@ -73,7 +73,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_motor_model.cpp
     test/test_ground_contact.cpp
     test/test_physics_world.cpp
-    test/test_simulator.cpp)
+    test/test_simulator.cpp
+    test/test_run.cpp)
   target_link_libraries(test_llama_bullet_sim llama_bullet_sim_core ${urdfdom_LIBRARIES} gtest_main)
   target_include_directories(test_llama_bullet_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
   target_compile_definitions(test_llama_bullet_sim PRIVATE

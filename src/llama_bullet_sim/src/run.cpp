@@ -38,6 +38,7 @@ RunSummary RunMonitor::summary(const Simulator& sim) const {
   s.fall_reason = sim.fall().reason;
   s.strides = static_cast<int>(sim.strides().size());
   s.sim_time_s = sim.time();
+  s.min_contact_mass_kg = sim.world().minContactEffectiveMass();
   s.motion_start_s = striding_ ? sim.firstStrideStart() : 0.0;
   s.duration_s = sim.time() - s.motion_start_s;
   s.distance_m = striding_ ? stride_distance_ : distance_;

@@ -249,6 +249,8 @@ StrideCommand Simulator::setCommand(const StrideCommand& command, std::string* w
 void Simulator::step() {
   Impl& m = *impl_;
   const double dt = m.world->params().time_step;
+  // A stride that begins as the start-up ends (the trot's amplitude ramp) is a start-up stride.
+  const bool was_startup = m.controller && m.controller->inStartup();
   JointVector command = m.controller ? m.controller->update(m.state, dt) : JointVector::Zero();
   m.power.total = 0.0;
   for (int i = 0; i < kNumJoints; ++i) {
@@ -262,7 +264,7 @@ void Simulator::step() {
   if (m.controller) {
     std::optional<StrideRecord> done =
         m.tracker.update(m.state.time, pose(), m.controller->strideIndex(), m.controller->activeCommand(),
-                         m.controller->inStartup(), m.power.total, dt);
+                         was_startup || m.controller->inStartup(), m.power.total, dt);
     if (done) {
       m.strides.push_back(*done);
       if (m.stride_callback) m.stride_callback(*done);

@@ -153,7 +153,8 @@ TEST(Simulator, StridesFollowTheControllersBoundaries) {
     EXPECT_EQ(r.index, static_cast<int>(i) + 1);
     EXPECT_NEAR(r.duration, 1.0 / f, 1e-9);
     EXPECT_NEAR(r.start_time, 0.5 * (i + 1), 1e-9);
-    EXPECT_EQ(r.startup, i == 0) << "inStartup() while stride " << r.index << " began";
+    // inStartup() holds for strides 0 and 1: stride 1 begins inside it, stride 2 at its end.
+    EXPECT_EQ(r.startup, i <= 1) << "stride " << r.index;
     EXPECT_DOUBLE_EQ(r.f, 3.0);
     EXPECT_DOUBLE_EQ(r.dy, 0.05);
     EXPECT_NEAR(r.mean_power * r.duration, r.energy, 1e-9);

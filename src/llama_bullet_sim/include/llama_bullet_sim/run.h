@@ -28,6 +28,9 @@ struct RunSummary {
   double mean_power_W = 0.0;      //!< energy / duration [W]
   double sim_time_s = 0.0;        //!< simulated time of the whole run [s]
   double wall_time_s = 0.0;       //!< wall-clock time of the stepping [s]
+  /// Smallest effective mass seen at a ground contact [kg]; the contact springs
+  /// are stable while K dt^2 / m < 4 (docs/simulator.md).
+  double min_contact_mass_kg = 0.0;
 };
 
 /// Accumulates a RunSummary while a Simulator steps: call update() after every step.

@@ -10,7 +10,9 @@ namespace llama_bullet_sim {
 /// One finished stride (the fields of llama_msgs/StrideReport).
 struct StrideRecord {
   int index = 0;            //!< Controller::strideIndex() during the stride
-  bool startup = false;     //!< the controller was in its start-up phase when the stride began
+  /// The stride began during or right at the end of the controller's start-up
+  /// (for the trot controller: stride 1, its amplitude ramp). Not for training.
+  bool startup = false;
   double f = 0.0;           //!< commanded frequency [Hz]
   double dy = 0.0;          //!< commanded turn gain [m]
   double start_time = 0.0;  //!< [s]

@@ -89,7 +89,7 @@ Status LlamaSimRos::init() {
   power_pub_ = nh_.advertise<llama_msgs::PowerState>("llama/power", 10);
   stride_pub_ = nh_.advertise<llama_msgs::StrideReport>("llama/stride", 100);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
-  marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("obstacles", 1, true);
+  marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("llama/obstacles", 1, true);
   command_sub_ = nh_.subscribe("llama/gait_command", 10, &LlamaSimRos::onGaitCommand, this);
   sim_->setStrideCallback([this](const StrideRecord& r) { stride_pub_.publish(toStrideReport(r)); });
 

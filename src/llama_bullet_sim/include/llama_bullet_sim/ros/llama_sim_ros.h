@@ -31,7 +31,7 @@ Status loadParams(const ros::NodeHandle& pnh, SimRosParams* params);
 
 /// The simulator as a ROS node: steps the core Simulator with its hosted
 /// controller and publishes /clock, /joint_states, /tf (map -> odom -> base_link),
-/// /odom, /llama/power, /llama/stride, the latched /map and ~obstacles markers;
+/// /odom, /llama/power, /llama/stride, the latched /map and /llama/obstacles markers;
 /// takes /llama/gait_command (clamped into the control domain, applied at the
 /// next stride boundary).
 class LlamaSimRos {
