@@ -369,7 +369,17 @@ Status PhysicsWorld::Impl::addShapes(int bullet_link, const LinkModel& m) {
 void PhysicsWorld::Impl::refresh(bool teleported) {
   // After a step Bullet has placed the colliders already; link frames are refreshed here.
   body->forwardKinematics(fk_rot, fk_pos);
-  if (teleported) body->updateCollisionObjectWorldTransforms(fk_rot, fk_pos);
+  if (teleported) {
+    body->updateCollisionObjectWorldTransforms(fk_rot, fk_pos);
+    // The contact mobilities use the articulated inertias of the last forward-dynamics
+    // pass; redo it for the new configuration (dt = 0 leaves the velocities alone, and
+    // no forces are pending between steps).
+    body->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r, scratch_v, scratch_m, false, false,
+                                                              false);
+    // A set velocity is no acceleration to extrapolate.
+    has_prev.assign(contact_points.size(), 0);
+    mobility_step.assign(contact_points.size(), -1);
+  }
   for (size_t i = 0; i < joint_link.size(); ++i) {
     q[i] = body->getJointPos(joint_link[i]);
     qd[i] = body->getJointVel(joint_link[i]);
@@ -626,12 +636,6 @@ void PhysicsWorld::setJointEfforts(const Eigen::VectorXd& effort) {
 
 void PhysicsWorld::step() {
   Impl& m = *impl_;
-  if (m.steps == 0) {
-    // The mobility of the contact points uses the articulated inertias of the
-    // last forward-dynamics pass; compute one before the first step.
-    m.body->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, m.scratch_r, m.scratch_v, m.scratch_m,
-                                                                false, false, false);
-  }
   m.applyGroundForces();
   for (size_t i = 0; i < m.joint_link.size(); ++i) m.body->addJointTorque(m.joint_link[i], m.effort[i]);
   m.world->stepSimulation(m.params.time_step, 0, m.params.time_step);
