@@ -1,7 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(stride_model)
 
-find_package(catkin REQUIRED COMPONENTS roscpp rosbag_storage std_msgs std_srvs llama_msgs llama_description)
+find_package(catkin REQUIRED COMPONENTS roscpp rosbag_storage std_msgs std_srvs llama_msgs llama_description
+  llama_controller llama_bullet_sim)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -9,7 +10,7 @@ find_package(CLI11 REQUIRED)
 find_package(benchmark QUIET)
 find_package(Threads REQUIRED)
 llama_default_build_settings()
-llama_core_libraries(CORE_DEPS llama_description)
+llama_core_libraries(CORE_DEPS llama_description llama_controller llama_bullet_sim)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -21,7 +22,8 @@ catkin_package(
 set(SHARE_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}")
 set(BIN_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
 
-# ROS-free core: MLP, LM trainer, model file, run plan, collection machinery, synthetic source.
+# ROS-free core: MLP, LM trainer, model file, run plan, collection machinery, stride sources
+# (headless simulator with the trot controller, provisional synthetic relation).
 add_library(stride_model_core
   src/collector.cpp
   src/mlp_kernel_baseline.cpp
@@ -36,7 +38,8 @@ add_library(stride_model_core
   src/training.cpp
   src/yaml_params.cpp)
 target_include_directories(stride_model_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${llama_description_INCLUDE_DIRS})
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${llama_description_INCLUDE_DIRS}
+  ${llama_controller_INCLUDE_DIRS} ${llama_bullet_sim_INCLUDE_DIRS})
 target_include_directories(stride_model_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(stride_model_core PUBLIC ${CORE_DEPS} nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp Threads::Threads)

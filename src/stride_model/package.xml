@@ -12,6 +12,8 @@
   <depend>std_srvs</depend>
   <depend>llama_msgs</depend>
   <depend>llama_description</depend>
+  <depend>llama_controller</depend>
+  <depend>llama_bullet_sim</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>

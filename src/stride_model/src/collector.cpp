@@ -1,5 +1,6 @@
 #include "stride_model/collector.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -8,7 +9,7 @@
 namespace stride_model {
 
 Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& factory, RunStore* store,
-                   int jobs, const std::function<void(const CollectProgress&)>& on_progress,
+                   int jobs, bool keep_going, const std::function<void(const CollectProgress&)>& on_progress,
                    CollectResult* result) {
   if (jobs < 1) return Status::failure("--jobs must be at least 1, got " + std::to_string(jobs));
   const auto start = std::chrono::steady_clock::now();
@@ -24,21 +25,35 @@ Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& 
   std::atomic<bool> failed{false};
   std::mutex mutex;  // guards everything below
   Status first_error;
+  std::vector<std::string> failures;
   CollectProgress progress;
   progress.runs_total = static_cast<int>(plan.size());
 
-  auto finish = [&](const RunSpec& run, std::size_t strides, bool skipped) {
+  auto finish = [&](const RunSpec& run, std::size_t strides, bool skipped, const std::string& error) {
     std::lock_guard<std::mutex> lock(mutex);
     ++progress.runs_done;
     if (skipped) ++progress.runs_skipped;
+    if (!error.empty()) ++progress.runs_failed;
     progress.strides += strides;
     progress.elapsed_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     progress.last_run = run.describe();
+    progress.last_error = error;
     if (on_progress) on_progress(progress);
   };
+  // Returns true when the workers should go on.
   auto fail = [&](const RunSpec& run, const Status& s) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (!failed.exchange(true)) first_error = Status::failure(run.describe() + ": " + s.error);
+    const std::string message = run.describe() + ": " + s.error;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      failures.push_back(message);
+      if (first_error.ok()) first_error = Status::failure(message);
+    }
+    if (!keep_going) {
+      failed = true;
+      return false;
+    }
+    finish(run, 0, false, s.error);
+    return true;
   };
 
   auto work = [&](StrideSource* source) {
@@ -47,7 +62,7 @@ Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& 
       if (i >= plan.size()) return;
       const RunSpec& run = plan[i];
       if (store->hasRun(run)) {
-        finish(run, 0, true);
+        finish(run, 0, true, "");
         continue;
       }
       std::unique_ptr<RunWriter> writer;
@@ -60,11 +75,12 @@ Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& 
         });
       }
       if (s.ok()) s = writer->commit();
+      writer.reset();  // an uncommitted run is dropped here
       if (!s.ok()) {
-        fail(run, s);
-        return;
+        if (!fail(run, s)) return;
+        continue;
       }
-      finish(run, strides, false);
+      finish(run, strides, false, "");
     }
   };
 
@@ -74,13 +90,15 @@ Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& 
   for (auto& t : threads) t.join();
 
   if (result) {
-    result->runs_recorded = progress.runs_done - progress.runs_skipped;
+    result->runs_recorded = progress.runs_done - progress.runs_skipped - progress.runs_failed;
     result->runs_skipped = progress.runs_skipped;
     result->strides = progress.strides;
     result->source = source_name;
     result->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::sort(failures.begin(), failures.end());
+    result->failures = failures;
   }
-  return failed ? first_error : Status::success();
+  return first_error;
 }
 
 }  // namespace stride_model

@@ -1,13 +1,106 @@
 #include "stride_model/sim_stride_source.h"
 
+#include <cmath>
+#include <sstream>
+
+#include "llama_bullet_sim/controller_factory.h"
+#include "llama_bullet_sim/simulator.h"
+
 namespace stride_model {
 
-// llama_bullet_sim offers no headless run-with-stride-callback API yet; the simulator
-// integration replaces this body with a StrideSource that drives it.
-Status makeSimulatorStrideSource(std::unique_ptr<StrideSource>* /*source*/) {
-  return Status::failure(
-      "simulator not available yet: stride_model is not linked against a headless llama_bullet_sim "
-      "stride API (use --source synthetic for the provisional synthetic data set)");
+namespace {
+
+StrideSample toSample(const llama_bullet_sim::StrideRecord& r) {
+  StrideSample s;
+  s.stamp = r.start_time + r.duration;
+  s.index = static_cast<std::uint32_t>(r.index);
+  s.startup = r.startup;
+  s.f = r.f;
+  s.dy = r.dy;
+  s.duration = r.duration;
+  s.start_pose = {r.start_pose.x, r.start_pose.y, r.start_pose.yaw};
+  s.end_pose = {r.end_pose.x, r.end_pose.y, r.end_pose.yaw};
+  s.vx = r.vx;
+  s.vy = r.vy;
+  s.omega = r.omega;
+  s.power = r.mean_power;
+  s.energy = r.energy;
+  return s;
+}
+
+/// Runs the headless simulator (Table I motors and contact, open ground) with the trot
+/// controller (Table II gait) through the strides of a RunSpec.
+class SimulatorStrideSource : public StrideSource {
+ public:
+  explicit SimulatorStrideSource(llama_bullet_sim::SimConfig config) : config_(std::move(config)) {}
+
+  Status run(const RunSpec& spec, const StrideSink& sink) override {
+    // One command per stride, in order.
+    std::vector<llama_controller::StrideCommand> commands;
+    double planned_time = 0.0;
+    for (const Segment& seg : spec.segments) {
+      for (int k = 0; k < seg.strides; ++k) commands.push_back({seg.f, seg.dy});
+      planned_time += seg.strides / seg.f;
+    }
+    if (commands.empty()) return Status::success();
+    std::unique_ptr<llama_bullet_sim::Simulator> sim;
+    Status s = llama_bullet_sim::createSimulation(config_, llama_bullet_sim::ControllerChoice(), &sim);
+    if (!s.ok()) return s;
+
+    std::size_t started = 0, finished = 0;
+    Status sink_status;
+    sim->setCommand(commands[0]);
+    sim->setStrideCallback([&](const llama_bullet_sim::StrideRecord& record) {
+      if (!sink_status.ok() || finished >= commands.size()) return;
+      StrideSample sample = toSample(record);
+      sample.startup = sample.startup || static_cast<int>(finished) < spec.startup_strides;
+      ++finished;
+      sink_status = sink(sample);
+    });
+    // Generous bound: the plan's stride time twice over plus the start-up.
+    const double time_limit = 10.0 + 2.0 * planned_time;
+    int last_index = sim->controller()->strideIndex();
+    while (finished < commands.size()) {
+      sim->step();
+      if (!sink_status.ok()) return sink_status;
+      if (sim->fallen()) {
+        std::ostringstream os;
+        os << "the robot fell at t = " << sim->time() << " s after " << finished << " strides: " << sim->fall().reason;
+        return Status::failure(os.str());
+      }
+      const int index = sim->controller()->strideIndex();
+      if (index != last_index) {
+        // Stride `started` has just begun with the command sent before; a command takes effect
+        // at the next boundary, so send the one for the stride after it now.
+        last_index = index;
+        ++started;
+        sim->setCommand(commands[std::min(started, commands.size() - 1)]);
+      }
+      if (sim->time() > time_limit) {
+        std::ostringstream os;
+        os << "only " << finished << " of " << commands.size() << " strides after " << sim->time() << " s";
+        return Status::failure(os.str());
+      }
+    }
+    return Status::success();
+  }
+
+  std::string source() const override { return "simulation"; }
+
+ private:
+  llama_bullet_sim::SimConfig config_;
+};
+
+}  // namespace
+
+Status makeSimulatorStrideSource(std::unique_ptr<StrideSource>* source) {
+  llama_bullet_sim::SimConfig config;
+  Status s = llama_bullet_sim::loadTableOneParams(&config);
+  if (!s.ok()) return Status::failure("simulator configuration: " + s.error);
+  s = config.validate();
+  if (!s.ok()) return Status::failure("simulator configuration: " + s.error);
+  *source = std::make_unique<SimulatorStrideSource>(std::move(config));
+  return Status::success();
 }
 
 }  // namespace stride_model

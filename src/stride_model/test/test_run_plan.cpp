@@ -93,10 +93,34 @@ TEST(SyntheticSource, FollowsItsRelationAndFlagsStartup) {
   EXPECT_EQ(calls, 3);
 }
 
-TEST(SimulatorSeam, ReportsThatTheSimulatorIsNotAvailableYet) {
+TEST(SimulatorSource, RunsTheTrotThroughThePlannedCommands) {
   std::unique_ptr<StrideSource> source;
-  const Status s = makeSimulatorStrideSource(&source);
-  EXPECT_NE(s.error.find("simulator not available yet"), std::string::npos);
+  const Status made = makeSimulatorStrideSource(&source);
+  ASSERT_TRUE(made.ok()) << made.error;
+  EXPECT_EQ(source->source(), "simulation");
+  RunSpec spec;
+  spec.id = 5;
+  spec.kind = "random";
+  spec.startup_strides = 2;
+  spec.segments = {{4.0, 0.0, 4}, {3.0, 0.1, 3}, {4.74, -0.06, 2}};
+  std::vector<StrideSample> strides;
+  const Status s = source->run(spec, [&](const StrideSample& x) { strides.push_back(x); return Status::success(); });
+  ASSERT_TRUE(s.ok()) << s.error;
+  ASSERT_EQ(strides.size(), 9u);
+  const double planned_f[] = {4.0, 4.0, 4.0, 4.0, 3.0, 3.0, 3.0, 4.74, 4.74};
+  const double planned_dy[] = {0.0, 0.0, 0.0, 0.0, 0.1, 0.1, 0.1, -0.06, -0.06};
+  for (std::size_t i = 0; i < strides.size(); ++i) {
+    EXPECT_EQ(strides[i].f, planned_f[i]) << "stride " << i;  // each stride ran its own command
+    EXPECT_EQ(strides[i].dy, planned_dy[i]) << "stride " << i;
+    if (i < 2) {
+      EXPECT_TRUE(strides[i].startup);
+    }
+    EXPECT_NEAR(strides[i].duration, 1.0 / planned_f[i], 0.05 / planned_f[i]);
+    EXPECT_GT(strides[i].power, 0.0);
+    EXPECT_NEAR(strides[i].energy, strides[i].power * strides[i].duration, 1e-6 * strides[i].energy);
+  }
+  EXPECT_GT(strides[3].vx, 0.5);      // trotting forward at 4 Hz
+  EXPECT_GT(strides[6].omega, 0.05);  // turning left with dy > 0
 }
 
 /// Keeps runs in memory; the ones in `done` count as recorded before.
@@ -158,7 +182,7 @@ TEST(Collector, RunsThePlanInParallelAndResumes) {
   store.done = {1, 4};
   std::vector<int> progress_done;
   CollectResult result;
-  const Status s = collectRuns(plan, syntheticFactory(), &store, 2,
+  const Status s = collectRuns(plan, syntheticFactory(), &store, 2, false,
                                [&](const CollectProgress& p) { progress_done.push_back(p.runs_done); }, &result);
   ASSERT_TRUE(s.ok()) << s.error;
   EXPECT_EQ(result.runs_recorded, 11);
@@ -176,14 +200,15 @@ TEST(Collector, RunsThePlanInParallelAndResumes) {
   for (std::size_t i = 0; i < progress_done.size(); ++i) EXPECT_EQ(progress_done[i], static_cast<int>(i + 1));
   // The same plan twice gives the same strides (per-run seeds, whatever the thread schedule).
   MemoryStore again;
-  ASSERT_TRUE(collectRuns(plan, syntheticFactory(), &again, 1, {}, nullptr).ok());
+  ASSERT_TRUE(collectRuns(plan, syntheticFactory(), &again, 1, false, {}, nullptr).ok());
   EXPECT_EQ(again.runs[7].back().power, store.runs[7].back().power);
 }
 
 class FailingSource : public StrideSource {
  public:
-  Status run(const RunSpec& spec, const StrideSink&) override {
-    return spec.id == 2 ? Status::failure("robot fell") : Status::success();
+  Status run(const RunSpec& spec, const StrideSink& sink) override {
+    if (spec.id == 2) return Status::failure("robot fell");
+    return sink(StrideSample());
   }
   std::string source() const override { return "failing"; }
 };
@@ -193,12 +218,27 @@ TEST(Collector, StopsAtTheFirstFailureNamingTheRun) {
   const Status s = collectRuns(smallPlan(), [](std::unique_ptr<StrideSource>* out) {
     *out = std::make_unique<FailingSource>();
     return Status::success();
-  }, &store, 1, {}, nullptr);
+  }, &store, 1, false, {}, nullptr);
   EXPECT_NE(s.error.find("run 2 sweep"), std::string::npos) << s.error;
   EXPECT_NE(s.error.find("robot fell"), std::string::npos);
   EXPECT_EQ(store.runs.size(), 2u);  // runs 0 and 1, nothing after the failure
-  EXPECT_FALSE(collectRuns(smallPlan(), makeSimulatorStrideSource, &store, 1, {}, nullptr).ok());
-  EXPECT_FALSE(collectRuns(smallPlan(), syntheticFactory(), &store, 0, {}, nullptr).ok());
+  // keep_going tries every run, records all but the failed one and lists it.
+  MemoryStore all;
+  CollectResult r;
+  const Status kept = collectRuns(smallPlan(), [](std::unique_ptr<StrideSource>* out) {
+    *out = std::make_unique<FailingSource>();
+    return Status::success();
+  }, &all, 2, true, {}, &r);
+  EXPECT_NE(kept.error.find("robot fell"), std::string::npos);
+  EXPECT_EQ(all.runs.size(), smallPlan().size() - 1);
+  EXPECT_EQ(all.runs.count(2), 0u);
+  ASSERT_EQ(r.failures.size(), 1u);
+  EXPECT_NE(r.failures[0].find("run 2 sweep"), std::string::npos);
+  EXPECT_EQ(r.runs_recorded, static_cast<int>(smallPlan().size()) - 1);
+  EXPECT_FALSE(collectRuns(smallPlan(), [](std::unique_ptr<StrideSource>*) {
+    return Status::failure("no source");
+  }, &store, 1, false, {}, nullptr).ok());
+  EXPECT_FALSE(collectRuns(smallPlan(), syntheticFactory(), &store, 0, false, {}, nullptr).ok());
 }
 
 }  // namespace

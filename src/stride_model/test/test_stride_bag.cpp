@@ -142,11 +142,11 @@ TEST(StrideBag, RunStoreCollectsResumesAndMergesInPlanOrder) {
   };
   BagRunStore store(dir);
   CollectResult r;
-  ASSERT_TRUE(collectRuns(plan, factory, &store, 2, {}, &r).ok());
+  ASSERT_TRUE(collectRuns(plan, factory, &store, 2, false, {}, &r).ok());
   EXPECT_EQ(r.runs_recorded, 4);
   // An interrupted collection lost run 2: the next one records only that run.
   std::remove(store.runFile(plan[2]).c_str());
-  ASSERT_TRUE(collectRuns(plan, factory, &store, 2, {}, &r).ok());
+  ASSERT_TRUE(collectRuns(plan, factory, &store, 2, false, {}, &r).ok());
   EXPECT_EQ(r.runs_recorded, 1);
   EXPECT_EQ(r.runs_skipped, 3);
 

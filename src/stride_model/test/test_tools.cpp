@@ -74,14 +74,31 @@ TEST(PredictTool, RefusesOutOfDomainAndBadInputWithOneLine) {
   EXPECT_NE(runTool("predict", "5.0 0").err.find("outside the model's domain"), std::string::npos);
 }
 
-TEST(CollectTool, SimulatorSourceFailsClearlyUntilIntegrated) {
-  const std::string bag = test::tempPath("sim.bag");
-  const Output o = runTool("collect", "--out " + bag + " --jobs 1");
-  EXPECT_NE(o.code, 0);
-  EXPECT_NE(o.err.find("simulator not available yet"), std::string::npos) << o.err;
-  EXPECT_EQ(lineCount(o.err), 1) << o.err;
-  struct stat st;
-  EXPECT_NE(::stat((bag + ".parts").c_str(), &st), 0);  // nothing written
+TEST(CollectTool, CollectsSimulatedStridesAndResumes) {
+  const std::string dir = test::tempPath("simcollect");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  {
+    std::ofstream os(dir + "/collect.yaml");
+    os << "sweep_f: [4.74]\nsweep_dy_step: 0.12\nsweep_strides: 3\nrandom_runs: 1\nrandom_strides: 4\n"
+          "startup_strides: 2\n";
+  }
+  const std::string bag = dir + "/sim.bag";
+  const std::string args = "--jobs 2 --json --keep-parts --config " + dir + "/collect.yaml --out " + bag;
+  const Output c = runTool("collect", args);
+  ASSERT_EQ(c.code, 0) << c.err;
+  const nlohmann::json j = nlohmann::json::parse(c.out);
+  EXPECT_EQ(j.at("source").get<std::string>(), "simulation");
+  EXPECT_EQ(j.at("runs").get<int>(), 4);
+  EXPECT_EQ(j.at("strides").get<int>(), 3 * (2 + 3) + (2 + 4));
+  // A second collection into the same parts finds every run recorded.
+  const Output again = runTool("collect", args);
+  ASSERT_EQ(again.code, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out).at("runs_resumed").get<int>(), 4);
+  EXPECT_EQ(nlohmann::json::parse(again.out).at("strides").get<int>(), j.at("strides").get<int>());
+  const Output bad = runTool("collect", "--jobs 0 --out " + bag);
+  EXPECT_NE(bad.code, 0);
+  EXPECT_EQ(lineCount(bad.err), 1) << bad.err;
+  std::system(("rm -rf '" + dir + "'").c_str());
 }
 
 TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {

@@ -37,6 +37,8 @@ struct CollectProgress {
   std::size_t strides = 0;  //!< recorded in this collection so far
   double elapsed_s = 0.0;   //!< wall time
   std::string last_run;     //!< RunSpec::describe() of the run just finished
+  std::string last_error;   //!< why it failed (keep_going only), empty when it was recorded
+  int runs_failed = 0;      //!< of runs_done: failed and not recorded (keep_going only)
 };
 
 struct CollectResult {
@@ -45,13 +47,16 @@ struct CollectResult {
   std::size_t strides = 0;
   std::string source;      //!< StrideSource::source() of the workers
   double wall_time_s = 0.0;
+  std::vector<std::string> failures;  //!< "run N ...: reason" of every failed run (keep_going)
 };
 
 /// Runs @p plan on @p jobs worker threads (each with its own source from @p factory), writing
-/// each run through @p store and skipping runs it already holds. The first failure stops the
-/// dispatch of further runs; runs in flight finish; the error is returned.
+/// each run through @p store and skipping runs it already holds. A failed run (e.g. the robot
+/// fell) is not recorded. Without @p keep_going the first failure stops the dispatch of further
+/// runs (runs in flight finish); with it every run is tried and the failures are listed in
+/// @p result. Returns the first failure, if any.
 Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& factory, RunStore* store,
-                   int jobs, const std::function<void(const CollectProgress&)>& on_progress,
+                   int jobs, bool keep_going, const std::function<void(const CollectProgress&)>& on_progress,
                    CollectResult* result);
 
 }  // namespace stride_model

@@ -6,9 +6,10 @@
 
 namespace stride_model {
 
-/// The seam to the headless simulator: creates a StrideSource that runs llama_bullet_sim with
-/// the trot controller for a RunSpec and reports its strides. Fails with a reason while the
-/// simulator integration is not linked (see docs/stride_model.md).
+/// Creates a StrideSource that runs the headless llama_bullet_sim simulator (Table I motors and
+/// contact, open ground) with the trot controller (Table II gait) for each RunSpec, one stride
+/// command per stride, and reports every stride (source "simulation"). A run in which the robot
+/// falls, or that does not finish its strides in twice the planned time, fails naming why.
 Status makeSimulatorStrideSource(std::unique_ptr<StrideSource>* source);
 
 }  // namespace stride_model
