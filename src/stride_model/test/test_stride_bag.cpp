@@ -171,9 +171,7 @@ TEST(StrideBag, RunStoreCollectsResumesAndMergesInPlanOrder) {
   // Parts of another source are not merged silently.
   const Status s = mergeStrideBags(parts, merged, "simulation", &count);
   EXPECT_NE(s.error.find("not 'simulation'"), std::string::npos) << s.error;
-  for (const std::string& p : parts) std::remove(p.c_str());
-  std::remove(merged.c_str());
-  ::rmdir(dir.c_str());
+  std::system(("rm -rf '" + dir + "'").c_str());
 }
 
 }  // namespace
