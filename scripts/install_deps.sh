@@ -19,6 +19,8 @@ PACKAGES=(
   libyaml-cpp-dev libgtest-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libompl-dev
   # plots, headless rendering
   python3-matplotlib python3-yaml python3-numpy xvfb x11-apps imagemagick
+  python3-nav-msgs python3-geometry-msgs python3-visualization-msgs python3-sensor-msgs
+  python3-move-base-msgs python3-actionlib-msgs python3-actionlib
 )
 missing=()
 for p in "${PACKAGES[@]}"; do
