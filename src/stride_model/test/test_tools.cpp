@@ -49,7 +49,7 @@ int lineCount(const std::string& s) {
 TEST(PredictTool, PrintsTheModelsPredictionAsJson) {
   StrideModel model;
   ASSERT_TRUE(StrideModel::load(defaultModelFile(), &model).ok());
-  const Output o = runTool("predict", "--json -- 3.5 -0.05");
+  const Output o = runTool("predict", "--json 3.5 -0.05");
   ASSERT_EQ(o.code, 0) << o.err;
   const nlohmann::json j = nlohmann::json::parse(o.out);
   const Prediction p = model.predict(3.5, -0.05);
