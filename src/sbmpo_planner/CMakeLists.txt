@@ -1,20 +1,79 @@
 cmake_minimum_required(VERSION 3.16)
 project(sbmpo_planner)
 
-find_package(catkin REQUIRED COMPONENTS roscpp llama_msgs stride_model)
+find_package(catkin REQUIRED COMPONENTS roscpp llama_description llama_msgs llama_bullet_sim stride_model
+  geometry_msgs nav_msgs visualization_msgs pluginlib tf2_ros)
 find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
 llama_default_build_settings()
 
-catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS roscpp llama_msgs stride_model)
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES sbmpo_planner_core sbmpo_planner_ros
+  CATKIN_DEPENDS roscpp llama_description llama_msgs llama_bullet_sim stride_model geometry_msgs nav_msgs
+    visualization_msgs pluginlib tf2_ros
+)
 
-# ROS-free core (filled by its issue); header-only for now.
-add_library(sbmpo_planner_core INTERFACE)
-target_include_directories(sbmpo_planner_core INTERFACE
+set(SHARE_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}")
+
+# ROS-free core: SBMPO, LPA*, samplers, costs, collision checking, plan I/O.
+llama_core_libraries(CORE_DEPS llama_bullet_sim llama_description stride_model)
+add_library(sbmpo_planner_core
+  src/model.cpp src/sampler.cpp src/collision.cpp src/cost.cpp src/params.cpp src/planner.cpp src/heuristic.cpp src/plan_io.cpp
+  src/stride_model_adapter.cpp)
+target_include_directories(sbmpo_planner_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
+target_include_directories(sbmpo_planner_core SYSTEM PUBLIC
+  ${llama_bullet_sim_INCLUDE_DIRS} ${llama_description_INCLUDE_DIRS} ${stride_model_INCLUDE_DIRS})
+target_link_libraries(sbmpo_planner_core PUBLIC ${CORE_DEPS} yaml-cpp nlohmann_json::nlohmann_json)
+target_compile_definitions(sbmpo_planner_core PRIVATE SBMPO_PLANNER_SHARE_DIR="${SHARE_DIR}")
 
-# ROS wrapper.
-add_library(sbmpo_planner_ros INTERFACE)
-target_include_directories(sbmpo_planner_ros INTERFACE ${catkin_INCLUDE_DIRS})
-target_link_libraries(sbmpo_planner_ros INTERFACE sbmpo_planner_core ${catkin_LIBRARIES})
+# Headless command-line tool (no ROS).
+add_executable(sbmpo_plan src/tools/sbmpo_plan.cpp)
+target_link_libraries(sbmpo_plan sbmpo_planner_core CLI11::CLI11)
 
+# ROS wrapper: message conversions, the BaseGlobalPlanner implementation, the node.
+add_library(sbmpo_planner_ros src/ros/params_ros.cpp src/ros/conversions.cpp src/ros/sbmpo_global_planner.cpp
+  src/ros/planner_ros.cpp)
+target_include_directories(sbmpo_planner_ros PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_include_directories(sbmpo_planner_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_link_libraries(sbmpo_planner_ros PUBLIC sbmpo_planner_core ${catkin_LIBRARIES})
+add_dependencies(sbmpo_planner_ros ${catkin_EXPORTED_TARGETS})
+
+# The pluginlib plugin (sbmpo_planner_plugins.xml).
+add_library(sbmpo_planner_plugin src/ros/plugin_export.cpp)
+target_link_libraries(sbmpo_planner_plugin sbmpo_planner_ros)
+
+add_executable(sbmpo_planner_node src/ros/sbmpo_planner_node.cpp)
+target_link_libraries(sbmpo_planner_node sbmpo_planner_ros)
+
+install(TARGETS sbmpo_planner_core sbmpo_plan sbmpo_planner_ros sbmpo_planner_plugin sbmpo_planner_node
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/sbmpo_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY config launch scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES sbmpo_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_sbmpo_core
+    test/test_sampler.cpp test/test_model.cpp test/test_collision.cpp test/test_planner.cpp)
+  target_link_libraries(test_sbmpo_core sbmpo_planner_core gtest_main)
+  # Scenarios with the installed stride model, plan files and the command-line tool.
+  catkin_add_gtest(test_sbmpo_scenarios test/test_scenarios.cpp)
+  target_link_libraries(test_sbmpo_scenarios sbmpo_planner_core gtest_main)
+  target_compile_definitions(test_sbmpo_scenarios PRIVATE SBMPO_PLAN_EXE="$<TARGET_FILE:sbmpo_plan>"
+    SBMPO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  add_dependencies(test_sbmpo_scenarios sbmpo_plan)
+
+  # Node and plugin tests (rostest).
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_planner_node test/ros/planner_node.test test/ros/test_planner_node.cpp)
+  target_link_libraries(test_planner_node sbmpo_planner_ros)
+  add_dependencies(test_planner_node sbmpo_planner_node)
+  add_rostest_gtest(test_plugin test/ros/plugin.test test/ros/test_plugin.cpp)
+  target_link_libraries(test_plugin sbmpo_planner_ros)
+  add_dependencies(test_plugin sbmpo_planner_plugin)
+endif()

@@ -7,8 +7,18 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
+  <depend>llama_description</depend>
   <depend>llama_msgs</depend>
+  <depend>llama_bullet_sim</depend>
   <depend>stride_model</depend>
+  <depend>geometry_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <depend>pluginlib</depend>
+  <depend>tf2_ros</depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <export>
+    <sbmpo_planner plugin="${prefix}/sbmpo_planner_plugins.xml"/>
+  </export>
 </package>

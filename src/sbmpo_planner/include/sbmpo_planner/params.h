@@ -1,0 +1,43 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "sbmpo_planner/collision.h"
+#include "sbmpo_planner/types.h"
+
+namespace sbmpo_planner {
+
+/// Everything the planner is configured with (config/sbmpo.yaml holds the same defaults).
+struct PlannerParams {
+  std::string cost = "energy";          //!< "energy" (Eq. 1) or "distance"
+  std::string sampler = "halton";       //!< "halton", "grid" or "random"
+  int samples_per_expansion = 8;        //!< controls propagated per expansion
+  std::uint64_t seed = 0;               //!< Halton skip / random seed
+  double xy_resolution = 0.25;          //!< implicit grid cell size in x and y [m]
+  int heading_cells = 48;               //!< implicit grid cells over 2 pi of heading
+  std::string propagation = "paper";    //!< "paper" (Eq. 6-8) or "arc"
+  std::string heuristic = "geodesic";   //!< "geodesic" (around large walls), "euclidean" or "none"
+  double wall_min_length = 2.0;         //!< [m] shortest wall the geodesic heuristic goes around
+  int max_walls = 8;                    //!< walls the geodesic heuristic uses at most
+  FootprintParams footprint;            //!< robot footprint for collision checking
+  int max_expansions = 200000;          //!< per solve() / replan() call
+  double time_limit = 1.0;              //!< [s] deadline of solve() / replan() when none is given
+  bool allow_approximate = false;       //!< on a limit, return the path to the node nearest the goal
+  double goal_tolerance = 0.5;          //!< [m] goal radius used when a request gives none
+
+  /// Readable error naming the first bad field, or success.
+  Status validate() const;
+};
+
+/// Reads a YAML file with the keys of PlannerParams (footprint as a map with length, width,
+/// inflation). Missing keys keep their defaults; unknown keys and bad values are errors naming the
+/// key. The result is validated. @p params is unchanged on failure.
+Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params);
+
+/// The installed config/sbmpo.yaml.
+std::string defaultParamsFile();
+/// The installed scenarios directory (gap.yaml, scattered.yaml).
+std::string scenariosDir();
+
+}  // namespace sbmpo_planner

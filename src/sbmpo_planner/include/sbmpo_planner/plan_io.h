@@ -1,0 +1,40 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "llama_bullet_sim/scenario.h"
+#include "sbmpo_planner/planner.h"
+
+namespace sbmpo_planner {
+
+/// A planning problem read from a scenario file (DESIGN.md "Scenario").
+struct PlanningProblem {
+  std::string name;
+  OccupancyGrid grid;  //!< rasterised like the simulator does
+  State start;
+  GoalRegion goal;
+};
+
+/// The grid, start and goal of a loaded scenario.
+PlanningProblem problemFromScenario(const llama_bullet_sim::Scenario& scenario);
+
+/// Parses a status name ("exact", ...).
+Status parsePlanStatus(const std::string& text, PlanStatus* out);
+
+/// The plan as DESIGN.md's "Plan" JSON: scenario, cost, status, planning_time_ms, expansions,
+/// predicted {distance_m, energy_J, duration_s}, strides [{f, dy, duration_s, x, y, yaw}] (pose at
+/// each stride's end); also message, model, start, goal and per stride energy_J and distance_m.
+nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const std::string& cost,
+                          const std::string& model = "");
+
+/// Inverse of planToJson() for what a follower needs (status, start, goal, strides with their
+/// predictions' totals); errors name the missing or bad field.
+Status planFromJson(const nlohmann::json& json, Plan* plan);
+
+/// Writes @p json to @p file (pretty-printed); the error names the file.
+Status writeJsonFile(const std::string& file, const nlohmann::json& json);
+/// Reads a plan file written by writeJsonFile(planToJson(...)).
+Status loadPlanFile(const std::string& file, Plan* plan);
+
+}  // namespace sbmpo_planner

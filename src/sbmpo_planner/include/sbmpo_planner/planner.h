@@ -1,0 +1,154 @@
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sbmpo_planner/collision.h"
+#include "sbmpo_planner/cost.h"
+#include "sbmpo_planner/model.h"
+#include "sbmpo_planner/params.h"
+#include "sbmpo_planner/sampler.h"
+#include "sbmpo_planner/types.h"
+
+namespace sbmpo_planner {
+
+/// Outcome of solve() / replan().
+enum class PlanStatus {
+  kExact,         //!< a path into the goal region, optimal over the search graph
+  kApproximate,   //!< a limit stopped the search; the path ends at the node nearest the goal
+                  //!< (or reaches the goal without proof of optimality)
+  kTimeout,       //!< the deadline passed before any path into the goal region was found
+  kNoPath,        //!< the search space is exhausted, or max_expansions was reached, without a path
+  kInvalidStart,  //!< start outside the map or its footprint in collision
+  kInvalidGoal,   //!< goal outside the map, inside an obstacle, or no free pose in its region
+};
+/// "exact", "approximate", "timeout", "no_path", "invalid_start", "invalid_goal".
+const char* toString(PlanStatus status);
+
+/// One stride of a plan: the control and what the model predicts for it.
+struct PlannedStride {
+  Control control;
+  Prediction prediction;
+  double duration = 0.0;  //!< [s]
+  double energy = 0.0;    //!< [J]
+  double length = 0.0;    //!< [m]
+  double cost = 0.0;      //!< stepCost of the planner's cost function
+  State end;              //!< predicted pose at the end of the stride
+};
+
+/// A plan: the stride sequence and its predicted totals.
+struct Plan {
+  PlanStatus status = PlanStatus::kNoPath;
+  std::string message;              //!< one line describing the outcome
+  State start;
+  GoalRegion goal;
+  std::vector<PlannedStride> strides;
+  double cost = 0.0;                //!< sum of stride costs (J or m)
+  double energy = 0.0;              //!< sum of stride energies [J]
+  double distance = 0.0;            //!< sum of stride lengths [m]
+  double duration = 0.0;            //!< sum of stride durations [s]
+  std::size_t expansions = 0;       //!< nodes expanded by this call
+  double planning_time_ms = 0.0;    //!< wall time of this call [ms]
+  /// exact or approximate: strides hold a path.
+  bool found() const { return status == PlanStatus::kExact || status == PlanStatus::kApproximate; }
+};
+
+/// Counters of the current search.
+struct SearchStats {
+  std::size_t nodes = 0;            //!< grid cells touched (including the virtual goal)
+  std::size_t edges = 0;            //!< live strides in the graph (blocked ones included)
+  std::size_t edges_rechecked = 0;  //!< strides re-checked by the last replan()
+  std::size_t total_expansions = 0; //!< since the last solve(), replans included
+  std::size_t state_changes = 0;    //!< expansions that moved a node's state (cheaper merge), last call
+  std::size_t underconsistent = 0;  //!< expansions that raised g to infinity, last call
+  std::size_t dropped_controls = 0; //!< sampled controls refused (non-positive cost or speed)
+  double heuristic_cost_per_metre = 0.0;  //!< the heuristic's multiplier
+};
+
+/// One branch of the search tree (Fig. 1): a propagated stride.
+struct TreeEdge {
+  State from;
+  State to;
+  bool blocked = false;  //!< the stride collides
+};
+
+/// SBMPO (Section II-A): sample controls, propagate them through the model stride by stride,
+/// merge the resulting states on an implicit (x, y, theta) grid, and optimise with LPA*.
+///
+/// Graph: a node is a grid cell; its state is the end state of its cheapest incoming stride
+/// (a new state in an occupied cell replaces the old one only when it is cheaper), and its
+/// strides start from that state. The goal region is one virtual node reached at zero cost from
+/// every node whose state lies in it. LPA* keeps g and rhs per node; when a node's state changes
+/// its old strides are removed and new ones generated, so the graph stays consistent with the
+/// costs. After updateMap(), replan() re-checks only the strides near the changed cells and
+/// repairs the previous search instead of starting over.
+///
+/// Not thread-safe; one planner per thread (the model may be shared).
+class Planner {
+ public:
+  using Clock = std::chrono::steady_clock;
+
+  /// @pre params.validate() is ok and the sampler's domain lies inside the model's domain.
+  Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sampler,
+          std::unique_ptr<CostFunction> cost, const PlannerParams& params);
+  ~Planner();
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  /// Builds the sampler and cost function named by @p params (validated) over @p model.
+  static Status create(const PlannerParams& params, std::shared_ptr<const Model> model,
+                       std::unique_ptr<Planner>* out);
+
+  /// New map (any geometry); discards the search.
+  Status setMap(const OccupancyGrid& grid);
+  /// Obstacles changed in a map of the same geometry: keeps the search so that replan() can repair
+  /// it (a different geometry behaves like setMap()).
+  Status updateMap(const OccupancyGrid& grid);
+
+  /// Plans from @p start into @p goal from scratch, by the deadline now + params.time_limit.
+  Plan solve(const State& start, const GoalRegion& goal);
+  Plan solve(const State& start, const GoalRegion& goal, Clock::time_point deadline);
+  /// Repairs the last search after updateMap() (same start and goal): same cost as solve() on the
+  /// new map, usually far fewer expansions. Without a previous solve() it returns kNoPath.
+  Plan replan();
+  Plan replan(Clock::time_point deadline);
+  /// Forgets the search (the map stays).
+  void clear();
+  bool hasSearch() const;
+
+  /// True when the stride from @p from with control @p u stays clear of obstacles at every pose.
+  bool strideCollisionFree(const State& from, const Control& u) const;
+
+  /// Checks LPA*'s invariants on the whole graph (rhs = min over live incoming strides of g + c,
+  /// back-pointers, queue membership and keys, strides start at their node's state). For tests;
+  /// O(graph). Returns the first violation.
+  Status checkInvariants() const;
+
+  const SearchStats& stats() const { return stats_; }
+  /// Every stride generated by the current search (live ones).
+  std::vector<TreeEdge> searchTree() const;
+  const CollisionChecker& collisionChecker() const;
+  const PlannerParams& params() const { return params_; }
+  const Model& model() const { return *model_; }
+  const CostFunction& costFunction() const { return *cost_; }
+  const Sampler& sampler() const { return *sampler_; }
+
+ private:
+  struct Impl;
+  /// Runs LPA* to its end or a limit and builds the plan; @p t0 is when the call began.
+  Plan runSearch(Clock::time_point deadline, Clock::time_point t0);
+  /// Fills @p plan and returns true when the map, @p start or @p goal must be refused.
+  bool refuse(const State& start, const GoalRegion& goal, Clock::time_point t0, Plan* plan) const;
+
+  std::shared_ptr<const Model> model_;
+  std::unique_ptr<Sampler> sampler_;
+  std::unique_ptr<CostFunction> cost_;
+  PlannerParams params_;
+  SearchStats stats_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace sbmpo_planner

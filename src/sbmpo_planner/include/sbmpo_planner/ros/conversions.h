@@ -1,0 +1,37 @@
+#pragma once
+
+#include <geometry_msgs/Pose2D.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <llama_msgs/StridePlan.h>
+#include <nav_msgs/OccupancyGrid.h>
+#include <nav_msgs/Path.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include <string>
+#include <vector>
+
+#include "sbmpo_planner/costmap.h"
+#include "sbmpo_planner/planner.h"
+
+namespace sbmpo_planner {
+
+/// nav_msgs/OccupancyGrid -> our grid; the map's origin must not be rotated.
+Status fromMsg(const nav_msgs::OccupancyGrid& msg, OccupancyGrid* grid);
+/// Our grid -> nav_msgs/OccupancyGrid (header left to the caller).
+nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& grid);
+
+State stateFromPose(const geometry_msgs::Pose& pose);
+geometry_msgs::PoseStamped poseStamped(const State& s, const std::string& frame, const ros::Time& stamp);
+
+/// The start pose and every stride's end pose.
+std::vector<geometry_msgs::PoseStamped> planPoses(const Plan& plan, const std::string& frame, const ros::Time& stamp);
+nav_msgs::Path toPath(const Plan& plan, const std::string& frame, const ros::Time& stamp);
+llama_msgs::StridePlan toStridePlan(const Plan& plan, const std::string& cost, const std::string& frame,
+                                    const ros::Time& stamp);
+
+/// The search tree as in Fig. 1: free strides (thin lines), colliding ones (red), the plan
+/// (thick line) and its stride ends (dots), at most @p max_edges strides.
+visualization_msgs::MarkerArray treeMarkers(const std::vector<TreeEdge>& tree, const Plan& plan, const std::string& frame,
+                                            const ros::Time& stamp, int max_edges);
+
+}  // namespace sbmpo_planner

@@ -1,0 +1,955 @@
+#include "sbmpo_planner/planner.h"
+
+#include "sbmpo_planner/heuristic.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace sbmpo_planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::uint64_t kEmptyKey = ~std::uint64_t{0};
+constexpr std::uint64_t kGoalKey = ~std::uint64_t{0} - 1;
+constexpr std::int32_t kGoalNode = 0;
+constexpr std::int32_t kStartNode = 1;
+constexpr int kDeadlineCheckPeriod = 32;
+
+/// Open-addressing hash map from cell key to node index (linear probing, power-of-two capacity).
+class CellIndex {
+ public:
+  void clear() {
+    if (keys_.empty()) resize(1024);
+    std::fill(keys_.begin(), keys_.end(), kEmptyKey);
+    size_ = 0;
+  }
+  std::int32_t find(std::uint64_t key) const {
+    for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == key) return values_[i];
+      if (keys_[i] == kEmptyKey) return -1;
+    }
+  }
+  /// The value stored for @p key, inserting @p value first if the key is new.
+  std::int32_t findOrInsert(std::uint64_t key, std::int32_t value, bool* inserted) {
+    if (2 * (size_ + 1) > keys_.size()) resize(2 * keys_.size());
+    for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
+      if (keys_[i] == key) {
+        *inserted = false;
+        return values_[i];
+      }
+      if (keys_[i] == kEmptyKey) {
+        keys_[i] = key;
+        values_[i] = value;
+        ++size_;
+        *inserted = true;
+        return value;
+      }
+    }
+  }
+
+ private:
+  std::size_t slot(std::uint64_t key) const { return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_); }
+  void resize(std::size_t capacity) {
+    std::vector<std::uint64_t> old_keys = std::move(keys_);
+    std::vector<std::int32_t> old_values = std::move(values_);
+    keys_.assign(capacity, kEmptyKey);
+    values_.assign(capacity, -1);
+    mask_ = capacity - 1;
+    shift_ = 64;
+    for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
+    size_ = 0;
+    for (std::size_t i = 0; i < old_keys.size(); ++i) {
+      if (old_keys[i] == kEmptyKey) continue;
+      bool inserted;
+      findOrInsert(old_keys[i], old_values[i], &inserted);
+    }
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<std::int32_t> values_;
+  std::size_t mask_ = 0, size_ = 0;
+  int shift_ = 64;
+};
+
+struct Key {
+  double k1, k2;
+  bool operator<(const Key& o) const { return k1 < o.k1 || (k1 == o.k1 && k2 < o.k2); }
+};
+
+/// A control with everything an expansion needs, in the frame of the stride's start pose.
+struct Primitive {
+  Control u;
+  Prediction prediction;
+  double duration, energy, length, cost;
+  double ex, ey, dtheta;  //!< end offset (dtheta not wrapped)
+  double reach;           //!< largest distance of a checked position from the start [m]
+  std::int32_t samples_begin, samples_count;
+  bool valid;
+};
+
+struct PoseSample {
+  double x, y, theta;
+};
+
+struct Node {
+  std::uint64_t key;
+  State state;      //!< the state its strides start from (valid once expanded)
+  State rhs_state;  //!< end state of best_edge
+  double g, rhs;
+  double h_state, h_rhs;  //!< heuristic of state and of rhs_state
+  std::int32_t best_edge, heap_pos, out_begin, out_count, in_head, prim_begin;
+  bool expanded;
+};
+
+struct Edge {
+  State end;
+  double h_end;  //!< heuristic of end
+  double cost;   //!< reduced cost (see Planner::Impl), kInf while blocked
+  std::uint64_t end_key;
+  std::int32_t from, to, prim, next_in;
+  bool alive;
+};
+
+struct HeapEntry {
+  Key key;
+  std::int32_t node;
+};
+
+bool sameState(const State& a, const State& b) { return a.x == b.x && a.y == b.y && a.theta == b.theta; }
+
+enum class SearchEnd { kConverged, kExhausted, kExpansionLimit, kDeadline };
+
+}  // namespace
+
+const char* toString(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kExact: return "exact";
+    case PlanStatus::kApproximate: return "approximate";
+    case PlanStatus::kTimeout: return "timeout";
+    case PlanStatus::kNoPath: return "no_path";
+    case PlanStatus::kInvalidStart: return "invalid_start";
+    case PlanStatus::kInvalidGoal: return "invalid_goal";
+  }
+  return "unknown";
+}
+
+struct Planner::Impl {
+  Impl(Planner& owner) : self(owner), checker(owner.params_.footprint) {
+    parsePropagation(owner.params_.propagation, &mode);
+  }
+
+  Planner& self;
+  Propagation mode = Propagation::kPaper;
+  CollisionChecker checker;
+  bool has_map = false;
+
+  // Primitive cache: fixed sets are built once per map resolution; random sets grow per node.
+  std::vector<Primitive> prims;
+  std::vector<PoseSample> samples;
+  std::size_t fixed_count = 0;
+  double prims_resolution = 0.0;
+  std::vector<Control> controls;
+  double model_bound = -1.0;  // lazily computed Model/CostFunction bound
+
+  std::vector<Node> nodes;
+  std::vector<Edge> edges;
+  std::vector<HeapEntry> heap;
+  CellIndex index;
+
+  bool has_search = false;
+  State start;
+  GoalRegion goal;
+  // The heuristic h serves as a potential that reduces stride costs: c' = c + h(end) - h(start of
+  // the stride) >= 0 (h is consistent). Node values g and rhs are reduced costs-to-come (true cost
+  // plus h(state) minus h(start)): LPA* runs with a zero heuristic on reduced costs, which orders
+  // the search exactly like A* and makes merging keep the state with the least cost-to-come plus
+  // cost-to-go bound, the order it is expanded in. Ties go to the state nearer the goal.
+  std::unique_ptr<Heuristic> heuristic;
+  std::vector<Box2> walls;         // for the geodesic heuristic, of the current map
+  std::vector<Box2> search_walls;  // the walls the current search's heuristic uses
+  std::int32_t best_partial = -1;
+  double best_partial_distance = kInf;
+  Box2 pending;
+  double inv_xy = 1.0, inv_heading = 1.0;
+
+  const PlannerParams& params() const { return self.params_; }
+
+  // ---- grid keys ----
+  std::uint64_t cellKey(const State& s) const {
+    const OccupancyGrid& g = checker.grid();
+    const std::int64_t ix = static_cast<std::int64_t>(std::floor((s.x - g.origin_x) * inv_xy)) + (1 << 20);
+    const std::int64_t iy = static_cast<std::int64_t>(std::floor((s.y - g.origin_y) * inv_xy)) + (1 << 20);
+    // Heading 0 lies at a cell centre, so straight runs do not straddle two cells.
+    std::int64_t it = static_cast<std::int64_t>((s.theta + M_PI) * inv_heading + 0.5);
+    if (it >= params().heading_cells) it -= params().heading_cells;
+    return (static_cast<std::uint64_t>(ix) << 33) | (static_cast<std::uint64_t>(iy) << 12) | static_cast<std::uint64_t>(it);
+  }
+
+  // ---- primitives ----
+  bool buildPrimitive(const Control& u, Primitive* p) {
+    p->u = u;
+    p->valid = false;
+    p->samples_begin = static_cast<std::int32_t>(samples.size());
+    p->samples_count = 0;
+    if (!self.model_->domain().contains(u)) return false;
+    p->prediction = self.model_->predict(u);
+    const Stride st = self.model_->propagate(State{}, u, p->prediction);
+    p->duration = st.duration;
+    p->energy = st.energy;
+    p->length = st.length;
+    p->cost = self.cost_->stepCost(st);
+    if (!(std::isfinite(p->cost) && p->cost > 0.0 && std::isfinite(st.length) && st.length > 0.0)) return false;
+    const Eigen::Vector3d end = strideOffset(p->prediction, st.duration, 1.0, mode);
+    p->ex = end.x();
+    p->ey = end.y();
+    p->dtheta = end.z();
+    // Spacing of at most positionStep() along the path (length >= chord) and headingStep() in yaw.
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max(st.length / checker.positionStep(),
+                                                                     std::abs(p->dtheta) / checker.headingStep()))));
+    p->reach = 0.0;
+    // The end pose first: most colliding strides are caught there.
+    for (int k = n; k >= 1; --k) {
+      const Eigen::Vector3d o = k == n ? end : strideOffset(p->prediction, st.duration, static_cast<double>(k) / n, mode);
+      samples.push_back({o.x(), o.y(), o.z()});
+      p->reach = std::max(p->reach, std::hypot(o.x(), o.y()));
+    }
+    p->samples_count = n;
+    p->valid = true;
+    return true;
+  }
+
+  void buildFixedPrimitives() {
+    const double res = checker.grid().resolution;
+    if (fixed_count > 0 && prims_resolution == res) {
+      prims.resize(fixed_count);
+      return;
+    }
+    prims.clear();
+    samples.clear();
+    self.sampler_->sample(0, &controls);
+    for (const Control& u : controls) {
+      Primitive p;
+      buildPrimitive(u, &p);
+      prims.push_back(p);
+    }
+    fixed_count = prims.size();
+    prims_resolution = res;
+  }
+
+  std::size_t fixedSampleCount() const {
+    return fixed_count == 0 ? 0 : static_cast<std::size_t>(prims[fixed_count - 1].samples_begin + prims[fixed_count - 1].samples_count);
+  }
+
+  bool strideFree(const State& from, double c, double s, const Primitive& p) const {
+    const PoseSample* smp = samples.data() + p.samples_begin;
+    for (std::int32_t k = 0; k < p.samples_count; ++k) {
+      const double x = from.x + c * smp[k].x - s * smp[k].y;
+      const double y = from.y + s * smp[k].x + c * smp[k].y;
+      if (checker.blocked(x, y, from.theta + smp[k].theta)) return false;
+    }
+    return true;
+  }
+
+  double costPerMetre() {
+    if (self.sampler_->fixedSet()) {
+      // Exact for the search graph: every stride it contains is one of these.
+      double w = kInf;
+      for (std::size_t i = 0; i < fixed_count; ++i) {
+        const Primitive& p = prims[i];
+        const double chord = std::hypot(p.ex, p.ey);
+        if (p.valid && chord > 0.0) w = std::min(w, p.cost / chord);
+      }
+      return std::isfinite(w) ? w : 0.0;
+    }
+    if (model_bound < 0.0) model_bound = self.cost_->costPerMetreLowerBound(*self.model_);
+    return model_bound;
+  }
+
+  // ---- heap (indexed binary heap over nodes) ----
+  Key calcKey(std::int32_t n) const {
+    const Node& nd = nodes[n];
+    const double m = std::min(nd.g, nd.rhs);
+    if (n == kGoalNode) return {m, 0.0};
+    return {m, nd.rhs <= nd.g ? nd.h_rhs : nd.h_state};
+  }
+  void heapSet(std::size_t pos, const HeapEntry& e) {
+    heap[pos] = e;
+    nodes[e.node].heap_pos = static_cast<std::int32_t>(pos);
+  }
+  void siftUp(std::size_t pos) {
+    const HeapEntry e = heap[pos];
+    while (pos > 0) {
+      const std::size_t parent = (pos - 1) / 2;
+      if (!(e.key < heap[parent].key)) break;
+      heapSet(pos, heap[parent]);
+      pos = parent;
+    }
+    heapSet(pos, e);
+  }
+  void siftDown(std::size_t pos) {
+    const HeapEntry e = heap[pos];
+    const std::size_t n = heap.size();
+    for (;;) {
+      std::size_t child = 2 * pos + 1;
+      if (child >= n) break;
+      if (child + 1 < n && heap[child + 1].key < heap[child].key) ++child;
+      if (!(heap[child].key < e.key)) break;
+      heapSet(pos, heap[child]);
+      pos = child;
+    }
+    heapSet(pos, e);
+  }
+  void heapRemove(std::int32_t n) {
+    const std::size_t pos = static_cast<std::size_t>(nodes[n].heap_pos);
+    nodes[n].heap_pos = -1;
+    const HeapEntry last = heap.back();
+    heap.pop_back();
+    if (pos == heap.size()) return;
+    heapSet(pos, last);
+    siftDown(pos);
+    siftUp(static_cast<std::size_t>(nodes[last.node].heap_pos));
+  }
+  /// Locally inconsistent: g != rhs, or the node's strides start from another state than the one
+  /// its cheapest incoming stride delivers (possible when two paths tie exactly).
+  bool inconsistent(const Node& nd) const {
+    return nd.g != nd.rhs || (nd.expanded && std::isfinite(nd.rhs) && !sameState(nd.state, nd.rhs_state));
+  }
+
+  void updateVertex(std::int32_t n) {
+    Node& nd = nodes[n];
+    if (inconsistent(nd)) {
+      const Key k = calcKey(n);
+      if (nd.heap_pos < 0) {
+        heap.push_back({k, n});
+        nd.heap_pos = static_cast<std::int32_t>(heap.size() - 1);
+        siftUp(heap.size() - 1);
+      } else {
+        const std::size_t pos = static_cast<std::size_t>(nd.heap_pos);
+        const Key old = heap[pos].key;
+        heap[pos].key = k;
+        if (k < old) siftUp(pos); else siftDown(pos);
+      }
+    } else if (nd.heap_pos >= 0) {
+      heapRemove(n);
+    }
+  }
+
+  // ---- graph ----
+  std::int32_t findOrCreate(std::uint64_t key) {
+    bool inserted;
+    const std::int32_t id = index.findOrInsert(key, static_cast<std::int32_t>(nodes.size()), &inserted);
+    if (inserted) {
+      Node nd;
+      nd.key = key;
+      nd.g = nd.rhs = kInf;
+      nd.h_state = nd.h_rhs = 0.0;
+      nd.best_edge = nd.heap_pos = nd.out_begin = nd.in_head = nd.prim_begin = -1;
+      nd.out_count = 0;
+      nd.expanded = false;
+      nodes.push_back(nd);
+    }
+    return id;
+  }
+
+  void linkIn(std::int32_t e) {
+    Edge& ed = edges[static_cast<size_t>(e)];
+    ed.next_in = nodes[ed.to].in_head;
+    nodes[ed.to].in_head = e;
+  }
+
+  void relax(std::int32_t e) {
+    const Edge& ed = edges[static_cast<size_t>(e)];
+    const double cand = nodes[ed.from].g + ed.cost;
+    Node& v = nodes[ed.to];
+    if (cand < v.rhs) {
+      v.rhs = cand;
+      v.best_edge = e;
+      v.rhs_state = ed.end;
+      v.h_rhs = ed.h_end;
+      updateVertex(ed.to);
+    }
+  }
+
+  void recomputeRhs(std::int32_t v) {
+    if (v == kStartNode) return;
+    double best = kInf;
+    std::int32_t best_edge = -1;
+    std::int32_t prev = -1;
+    for (std::int32_t e = nodes[v].in_head; e >= 0;) {
+      const Edge& ed = edges[static_cast<size_t>(e)];
+      const std::int32_t next = ed.next_in;
+      if (!ed.alive) {  // unlink strides removed since the last scan
+        if (prev < 0) nodes[v].in_head = next; else edges[static_cast<size_t>(prev)].next_in = next;
+        e = next;
+        continue;
+      }
+      const double cand = nodes[ed.from].g + ed.cost;
+      // On an exact tie keep the state the node already expands from (no needless re-expansion).
+      if (cand < best || (cand == best && sameState(ed.end, nodes[v].state))) {
+        best = cand;
+        best_edge = e;
+      }
+      prev = e;
+      e = next;
+    }
+    Node& nd = nodes[v];
+    nd.rhs = best;
+    nd.best_edge = best_edge;
+    if (best_edge >= 0) {
+      nd.rhs_state = edges[static_cast<size_t>(best_edge)].end;
+      nd.h_rhs = edges[static_cast<size_t>(best_edge)].h_end;
+    }
+  }
+
+  void killOutEdges(std::int32_t u) {
+    const std::int32_t begin = nodes[u].out_begin, count = nodes[u].out_count;
+    for (std::int32_t e = begin; e < begin + count; ++e) {
+      Edge& ed = edges[static_cast<size_t>(e)];
+      if (!ed.alive) continue;
+      ed.alive = false;
+      if (ed.to >= 0 && nodes[ed.to].best_edge == e) {
+        recomputeRhs(ed.to);
+        updateVertex(ed.to);
+      }
+    }
+  }
+
+  void generateOutEdges(std::int32_t u) {
+    const State from = nodes[u].state;
+    const double h_from = nodes[u].h_state;
+    std::int32_t pbegin = 0, pcount = static_cast<std::int32_t>(fixed_count);
+    if (!self.sampler_->fixedSet()) {
+      if (nodes[u].prim_begin < 0) {
+        // The controls depend on the cell only, so a re-expansion reuses them.
+        nodes[u].prim_begin = static_cast<std::int32_t>(prims.size());
+        self.sampler_->sample(nodes[u].key, &controls);
+        for (const Control& c : controls) {
+          Primitive p;
+          if (!buildPrimitive(c, &p)) ++self.stats_.dropped_controls;
+          prims.push_back(p);
+        }
+      }
+      pbegin = nodes[u].prim_begin;
+      pcount = self.sampler_->samplesPerExpansion();
+    }
+    const double c = std::cos(from.theta), s = std::sin(from.theta);
+    // In open space one clearance lookup clears every stride of the expansion.
+    const double clearance = checker.clearance(from.x, from.y) - checker.cellDiagonal();
+    nodes[u].out_begin = static_cast<std::int32_t>(edges.size());
+    for (std::int32_t i = pbegin; i < pbegin + pcount; ++i) {
+      const Primitive& p = prims[static_cast<size_t>(i)];
+      if (!p.valid) continue;
+      Edge ed;
+      ed.end.x = from.x + c * p.ex - s * p.ey;
+      ed.end.y = from.y + s * p.ex + c * p.ey;
+      double th = from.theta + p.dtheta;
+      if (th > M_PI) th -= 2.0 * M_PI; else if (th <= -M_PI) th += 2.0 * M_PI;
+      ed.end.theta = th;
+      ed.end_key = cellKey(ed.end);
+      ed.from = u;
+      ed.to = -1;
+      ed.prim = i;
+      ed.next_in = -1;
+      ed.alive = true;
+      const bool free = p.reach < clearance || strideFree(from, c, s, p);
+      ed.h_end = free ? pot(ed.end) : std::numeric_limits<double>::quiet_NaN();  // filled if freed
+      ed.cost = free ? reducedCost(p.cost, h_from, ed.h_end) : kInf;
+      if (free) ed.to = findOrCreate(ed.end_key);
+      edges.push_back(ed);
+      if (free) {
+        const std::int32_t e = static_cast<std::int32_t>(edges.size() - 1);
+        linkIn(e);
+        relax(e);
+      }
+    }
+    if (goal.contains(from.x, from.y)) {
+      Edge ed;
+      ed.end = from;
+      ed.h_end = 0.0;
+      ed.cost = reducedCost(0.0, h_from, 0.0);  // 0: the heuristic vanishes in the goal region
+      ed.end_key = kGoalKey;
+      ed.from = u;
+      ed.to = kGoalNode;
+      ed.prim = -1;
+      ed.next_in = -1;
+      ed.alive = true;
+      edges.push_back(ed);
+      const std::int32_t e = static_cast<std::int32_t>(edges.size() - 1);
+      linkIn(e);
+      relax(e);
+    }
+    nodes[u].out_count = static_cast<std::int32_t>(edges.size()) - nodes[u].out_begin;
+    nodes[u].expanded = true;
+  }
+
+  void expandOverconsistent(std::int32_t u) {
+    if (u == kGoalNode) return;
+    Node& nd = nodes[u];
+    if (!nd.expanded || !sameState(nd.state, nd.rhs_state)) {
+      // A cheaper stride moved the node's state: its strides change with it.
+      if (nd.expanded) {
+        ++self.stats_.state_changes;
+        killOutEdges(u);
+      }
+      nodes[u].state = nodes[u].rhs_state;
+      nodes[u].h_state = nodes[u].h_rhs;
+      generateOutEdges(u);
+    } else {
+      const std::int32_t begin = nd.out_begin, count = nd.out_count;
+      for (std::int32_t e = begin; e < begin + count; ++e) {
+        const Edge& ed = edges[static_cast<size_t>(e)];
+        if (ed.alive && ed.to >= 0 && std::isfinite(ed.cost)) relax(e);
+      }
+    }
+    const State& st = nodes[u].state;
+    const double d = std::sqrt((st.x - goal.x) * (st.x - goal.x) + (st.y - goal.y) * (st.y - goal.y));
+    if (d < best_partial_distance) {
+      best_partial_distance = d;
+      best_partial = u;
+    }
+  }
+
+  void expandUnderconsistent(std::int32_t u) {
+    const std::int32_t begin = nodes[u].out_begin, count = nodes[u].out_count;
+    for (std::int32_t e = begin; e < begin + count; ++e) {
+      const Edge& ed = edges[static_cast<size_t>(e)];
+      if (ed.alive && ed.to >= 0 && nodes[ed.to].best_edge == e) {
+        recomputeRhs(ed.to);
+        updateVertex(ed.to);
+      }
+    }
+  }
+
+  /// The first locally inconsistent node on the goal's back-pointer path, or -1.
+  std::int32_t inconsistentOnGoalPath() const {
+    std::size_t steps = 0;
+    for (std::int32_t n = kGoalNode; n != kStartNode && steps <= nodes.size(); ++steps) {
+      const std::int32_t e = nodes[n].best_edge;
+      if (e < 0) return -1;
+      n = edges[static_cast<size_t>(e)].from;
+      if (inconsistent(nodes[n])) return n;
+    }
+    return -1;
+  }
+
+  SearchEnd computeShortestPath(Clock::time_point deadline, std::size_t* expansions) {
+    *expansions = 0;
+    const std::size_t limit = static_cast<std::size_t>(self.params_.max_expansions);
+    while (!heap.empty()) {
+      const Key goal_key = calcKey(kGoalNode);
+      const Node& gn = nodes[kGoalNode];
+      std::int32_t u = heap[0].node;
+      if (!(heap[0].key < goal_key) && gn.rhs == gn.g) {
+        // LPA*'s condition holds, but a node of the goal's path may still expand from a state that a
+        // cheaper stride has replaced (its key can exceed the goal's when the new state lies
+        // farther from the goal). Its old strides are not part of the graph any more: settle it
+        // first, out of key order, then test again.
+        u = inconsistentOnGoalPath();
+        if (u < 0) return SearchEnd::kConverged;
+      }
+      if (*expansions >= limit) return SearchEnd::kExpansionLimit;
+      if (*expansions % kDeadlineCheckPeriod == 0 && Clock::now() >= deadline) return SearchEnd::kDeadline;
+      heapRemove(u);
+      ++*expansions;
+      if (nodes[u].g >= nodes[u].rhs) {  // over-consistent, or consistent with a moved state
+        nodes[u].g = nodes[u].rhs;
+        expandOverconsistent(u);
+      } else {
+        nodes[u].g = kInf;
+        ++self.stats_.underconsistent;
+        expandUnderconsistent(u);
+        updateVertex(u);
+      }
+    }
+    return std::isfinite(nodes[kGoalNode].g) ? SearchEnd::kConverged : SearchEnd::kExhausted;
+  }
+
+  double pot(const State& s) const { return heuristic->costToGo(s); }
+  static double reducedCost(double cost, double h_from, double h_to) {
+    return std::max(0.0, cost + h_to - h_from);  // >= 0 up to rounding: h is consistent
+  }
+
+  void makeHeuristic(double cost_per_metre) {
+    search_walls = walls;
+    if (params().heuristic == "none") {
+      heuristic = std::make_unique<ZeroHeuristic>();
+    } else if (params().heuristic == "geodesic") {
+      heuristic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, search_walls);
+    } else {
+      heuristic = std::make_unique<GoalRegionHeuristic>(goal, cost_per_metre);
+    }
+  }
+
+  /// The map's walls are the ones the search's heuristic was built from.
+  bool searchWallsCurrent() const {
+    if (walls.size() != search_walls.size()) return false;
+    for (std::size_t i = 0; i < walls.size(); ++i) {
+      const Box2& a = walls[i];
+      const Box2& b = search_walls[i];
+      if (a.x_min != b.x_min || a.y_min != b.y_min || a.x_max != b.x_max || a.y_max != b.y_max) return false;
+    }
+    return true;
+  }
+
+  void updateWalls() {
+    walls.clear();
+    if (params().heuristic == "geodesic") walls = extractWalls(checker, params().wall_min_length, params().max_walls);
+  }
+
+  void resetSearch() {
+    nodes.clear();
+    edges.clear();
+    heap.clear();
+    index.clear();
+    if (!self.sampler_->fixedSet()) {
+      prims.clear();
+      samples.clear();
+    }
+    best_partial = -1;
+    best_partial_distance = kInf;
+    pending = Box2();
+    has_search = false;
+  }
+
+  // ---- validity of the request ----
+  bool validStart(const State& s, std::string* why) const {
+    const OccupancyGrid& g = checker.grid();
+    if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.theta)) return *why = "start pose is not finite", false;
+    int ix, iy;
+    g.worldToCell(s.x, s.y, &ix, &iy);
+    if (!g.cellInMap(ix, iy)) return *why = "start lies outside the map", false;
+    if (g.at(ix, iy) != 0) return *why = "start lies inside an obstacle", false;
+    if (checker.blocked(s.x, s.y, s.theta)) return *why = "the footprint at the start touches an obstacle or leaves the map", false;
+    return true;
+  }
+  bool validGoal(const GoalRegion& goal_region, std::string* why) const {
+    const OccupancyGrid& g = checker.grid();
+    if (!std::isfinite(goal_region.x) || !std::isfinite(goal_region.y)) return *why = "goal is not finite", false;
+    if (!(std::isfinite(goal_region.tolerance) && goal_region.tolerance > 0.0)) return *why = "goal tolerance must be positive", false;
+    int ix, iy;
+    g.worldToCell(goal_region.x, goal_region.y, &ix, &iy);
+    if (!g.cellInMap(ix, iy)) return *why = "goal lies outside the map", false;
+    if (g.at(ix, iy) != 0) return *why = "goal lies inside an obstacle", false;
+    // Some pose with its centre in the disc must be free for at least one heading.
+    const int r = static_cast<int>(std::ceil(goal_region.tolerance / g.resolution));
+    for (int jy = iy - r; jy <= iy + r; ++jy) {
+      for (int jx = ix - r; jx <= ix + r; ++jx) {
+        const double cx = g.origin_x + (jx + 0.5) * g.resolution, cy = g.origin_y + (jy + 0.5) * g.resolution;
+        if (goal_region.contains(cx, cy) && checker.cellMask(jx, jy) != ~std::uint64_t{0}) return true;
+      }
+    }
+    *why = "no pose in the goal region is collision-free for the footprint";
+    return false;
+  }
+
+  Plan extract(std::int32_t last, PlanStatus status, std::string message) const {
+    Plan plan;
+    plan.status = status;
+    plan.message = std::move(message);
+    plan.start = start;
+    plan.goal = goal;
+    std::vector<std::int32_t> chain;
+    std::int32_t n = last;
+    while (n != kStartNode && n >= 0 && chain.size() <= nodes.size()) {
+      const std::int32_t e = nodes[n].best_edge;
+      if (e < 0) break;
+      if (edges[static_cast<size_t>(e)].prim >= 0) chain.push_back(e);
+      n = edges[static_cast<size_t>(e)].from;
+    }
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+      const Edge& ed = edges[static_cast<size_t>(*it)];
+      const Primitive& p = prims[static_cast<size_t>(ed.prim)];
+      PlannedStride s;
+      s.control = p.u;
+      s.prediction = p.prediction;
+      s.duration = p.duration;
+      s.energy = p.energy;
+      s.length = p.length;
+      s.cost = p.cost;
+      s.end = ed.end;
+      plan.cost += s.cost;
+      plan.energy += s.energy;
+      plan.distance += s.length;
+      plan.duration += s.duration;
+      plan.strides.push_back(s);
+    }
+    return plan;
+  }
+
+  Plan finish(SearchEnd end, std::size_t expansions) const {
+    const Node& gn = nodes[kGoalNode];
+    const std::string n = std::to_string(expansions) + " expansions";
+    Plan plan;
+    if (end == SearchEnd::kConverged && std::isfinite(gn.g)) {
+      plan = extract(kGoalNode, PlanStatus::kExact, "goal reached, optimal over the search graph (" + n + ")");
+    } else if (end == SearchEnd::kExhausted) {
+      plan = extract(-1, PlanStatus::kNoPath, "goal unreachable: search space exhausted after " + n);
+    } else {
+      const bool deadline = end == SearchEnd::kDeadline;
+      const std::string why = deadline ? "deadline passed" : "max_expansions reached";
+      if (std::isfinite(gn.rhs)) {
+        plan = extract(kGoalNode, PlanStatus::kApproximate, why + ": goal reached without proof of optimality (" + n + ")");
+      } else if (self.params_.allow_approximate && best_partial >= 0) {
+        plan = extract(best_partial, PlanStatus::kApproximate,
+                       why + ": path to the node nearest the goal (" + n + ")");
+      } else {
+        plan = extract(-1, deadline ? PlanStatus::kTimeout : PlanStatus::kNoPath, why + " before reaching the goal (" + n + ")");
+      }
+    }
+    plan.expansions = expansions;
+    return plan;
+  }
+};
+
+Planner::Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sampler,
+                 std::unique_ptr<CostFunction> cost, const PlannerParams& params)
+    : model_(std::move(model)), sampler_(std::move(sampler)), cost_(std::move(cost)), params_(params),
+      impl_(std::make_unique<Impl>(*this)) {
+  impl_->inv_xy = 1.0 / params_.xy_resolution;
+  impl_->inv_heading = params_.heading_cells / (2.0 * M_PI);
+  impl_->nodes.reserve(4096);
+  impl_->edges.reserve(4096 * 8);
+  impl_->heap.reserve(4096);
+}
+
+Planner::~Planner() = default;
+
+Status Planner::create(const PlannerParams& params, std::shared_ptr<const Model> model, std::unique_ptr<Planner>* out) {
+  const Status valid = params.validate();
+  if (!valid.ok()) return valid;
+  if (!model) return Status::failure("planner needs a model");
+  Propagation mode;
+  parsePropagation(params.propagation, &mode);
+  if (mode != model->propagation()) {
+    return Status::failure(std::string("params.propagation is '") + params.propagation + "' but the model propagates '" +
+                           toString(model->propagation()) + "'");
+  }
+  std::unique_ptr<Sampler> sampler;
+  Status s = makeSampler(params.sampler, model->domain(), params.samples_per_expansion, params.seed, &sampler);
+  if (!s.ok()) return s;
+  std::unique_ptr<CostFunction> cost;
+  s = makeCostFunction(params.cost, &cost);
+  if (!s.ok()) return s;
+  *out = std::make_unique<Planner>(std::move(model), std::move(sampler), std::move(cost), params);
+  return Status::success();
+}
+
+Status Planner::setMap(const OccupancyGrid& grid) {
+  const Status s = impl_->checker.setMap(grid);
+  impl_->has_map = s.ok();
+  impl_->resetSearch();
+  if (s.ok()) impl_->updateWalls();
+  return s;
+}
+
+Status Planner::updateMap(const OccupancyGrid& grid) {
+  if (!impl_->has_map || !sameGeometry(impl_->checker.grid(), grid)) return setMap(grid);
+  const Box2 changed = changedRegion(impl_->checker.grid(), grid);
+  const Status s = impl_->checker.setMap(grid);
+  if (!s.ok()) {
+    impl_->has_map = false;
+    impl_->resetSearch();
+    return s;
+  }
+  impl_->pending.extend(changed);
+  impl_->updateWalls();
+  return Status::success();
+}
+
+void Planner::clear() { impl_->resetSearch(); }
+bool Planner::hasSearch() const { return impl_->has_search; }
+const CollisionChecker& Planner::collisionChecker() const { return impl_->checker; }
+
+Plan Planner::solve(const State& start, const GoalRegion& goal) {
+  return solve(start, goal, Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit)));
+}
+
+Plan Planner::solve(const State& start_in, const GoalRegion& goal, Clock::time_point deadline) {
+  const Clock::time_point t0 = Clock::now();
+  Impl& m = *impl_;
+  m.resetSearch();
+  stats_ = SearchStats();
+  State start = start_in;
+  start.theta = wrapAngle(start.theta);
+  Plan plan;
+  if (refuse(start, goal, t0, &plan)) return plan;
+  if (sampler_->fixedSet()) {
+    m.buildFixedPrimitives();
+    for (std::size_t i = 0; i < m.fixed_count; ++i) stats_.dropped_controls += m.prims[i].valid ? 0 : 1;
+  }
+  m.start = start;
+  m.goal = goal;
+  stats_.heuristic_cost_per_metre = params_.heuristic == "none" ? 0.0 : m.costPerMetre();
+  m.makeHeuristic(stats_.heuristic_cost_per_metre);
+  m.findOrCreate(kGoalKey);            // node kGoalNode
+  m.findOrCreate(m.cellKey(start));    // node kStartNode
+  m.nodes[kStartNode].rhs = 0.0;
+  m.nodes[kStartNode].rhs_state = start;
+  m.nodes[kStartNode].state = start;
+  m.nodes[kStartNode].h_state = m.nodes[kStartNode].h_rhs = m.pot(start);
+  m.updateVertex(kStartNode);
+  m.has_search = true;
+  return runSearch(deadline, t0);
+}
+
+Plan Planner::replan() {
+  return replan(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit)));
+}
+
+Plan Planner::replan(Clock::time_point deadline) {
+  const Clock::time_point t0 = Clock::now();
+  Impl& m = *impl_;
+  Plan plan;
+  if (!m.has_search) {
+    plan.status = PlanStatus::kNoPath;
+    plan.message = "replan() needs a previous solve() on this map";
+    return plan;
+  }
+  if (refuse(m.start, m.goal, t0, &plan)) return plan;
+  stats_.edges_rechecked = 0;
+  if (!m.searchWallsCurrent()) {
+    // The geodesic heuristic's walls changed with the map: every reduced cost and with them the
+    // merging change, so the graph is a new one. Plan from scratch (what a fresh planner does).
+    Plan fresh = solve(m.start, m.goal, deadline);
+    fresh.message += " (replan: the heuristic's walls changed, planned from scratch)";
+    fresh.planning_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    return fresh;
+  }
+  if (!m.pending.empty()) {
+    // A stride can only change status if its swept footprint reaches a changed cell.
+    const Box2 region = m.pending.grown(m.checker.reach());
+    const std::size_t n_edges = m.edges.size();
+    for (std::size_t i = 0; i < n_edges; ++i) {
+      Edge& ed = m.edges[i];
+      if (!ed.alive || ed.prim < 0) continue;
+      const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
+      const State from = m.nodes[ed.from].state;
+      const Box2 swept{from.x - p.reach, from.y - p.reach, from.x + p.reach, from.y + p.reach};
+      if (!swept.intersects(region)) continue;
+      ++stats_.edges_rechecked;
+      const bool free = m.strideFree(from, std::cos(from.theta), std::sin(from.theta), p);
+      const std::int32_t e = static_cast<std::int32_t>(i);
+      if (free && !std::isfinite(ed.cost)) {
+        if (std::isnan(ed.h_end)) ed.h_end = m.pot(ed.end);
+        m.edges[i].cost = Impl::reducedCost(p.cost, m.nodes[ed.from].h_state, ed.h_end);
+        if (m.edges[i].to < 0) {
+          const std::int32_t v = m.findOrCreate(m.edges[i].end_key);
+          m.edges[i].to = v;
+          m.linkIn(e);
+        }
+        if (std::isfinite(m.nodes[m.edges[i].from].g)) m.relax(e);
+      } else if (!free && std::isfinite(ed.cost)) {
+        ed.cost = kInf;
+        if (m.nodes[ed.to].best_edge == e) {
+          m.recomputeRhs(ed.to);
+          m.updateVertex(ed.to);
+        }
+      }
+    }
+    m.pending = Box2();
+  }
+  return runSearch(deadline, t0);
+}
+
+Plan Planner::runSearch(Clock::time_point deadline, Clock::time_point t0) {
+  Impl& m = *impl_;
+  std::size_t expansions = 0;
+  const SearchEnd end = m.computeShortestPath(deadline, &expansions);
+  stats_.total_expansions += expansions;
+  Plan plan = m.finish(end, expansions);
+  stats_.nodes = m.nodes.size();
+  stats_.edges = m.edges.size();
+  plan.planning_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return plan;
+}
+
+bool Planner::refuse(const State& start, const GoalRegion& goal, Clock::time_point t0, Plan* plan) const {
+  plan->start = start;
+  plan->goal = goal;
+  std::string why;
+  if (!impl_->has_map) {
+    plan->status = PlanStatus::kInvalidStart;
+    plan->message = "no map set";
+  } else if (!impl_->validStart(start, &why)) {
+    plan->status = PlanStatus::kInvalidStart;
+    plan->message = why;
+  } else if (!impl_->validGoal(goal, &why)) {
+    plan->status = PlanStatus::kInvalidGoal;
+    plan->message = why;
+  }
+  if (plan->message.empty()) return false;
+  plan->planning_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  return true;
+}
+
+bool Planner::strideCollisionFree(const State& from, const Control& u) const {
+  if (!impl_->has_map || !model_->domain().contains(u)) return false;
+  // Build the primitive in a scratch copy so the planner's caches stay untouched.
+  Impl& m = *impl_;
+  const std::size_t samples_before = m.samples.size();
+  Primitive p;
+  const bool ok = m.buildPrimitive(u, &p) && m.strideFree(from, std::cos(from.theta), std::sin(from.theta), p);
+  m.samples.resize(samples_before);
+  return ok;
+}
+
+Status Planner::checkInvariants() const {
+  const Impl& m = *impl_;
+  if (!m.has_search) return Status::success();
+  auto fail = [](std::size_t n, const std::string& what) {
+    return Status::failure("node " + std::to_string(n) + ": " + what);
+  };
+  std::vector<double> min_in(m.nodes.size(), kInf);
+  for (std::size_t i = 0; i < m.edges.size(); ++i) {
+    const Edge& ed = m.edges[i];
+    if (!ed.alive || ed.to < 0) continue;
+    min_in[static_cast<size_t>(ed.to)] = std::min(min_in[static_cast<size_t>(ed.to)], m.nodes[ed.from].g + ed.cost);
+    const Node& from = m.nodes[ed.from];
+    if (!from.expanded) return fail(static_cast<size_t>(ed.from), "live stride from an unexpanded node");
+    if (ed.prim >= 0) {
+      const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
+      const double c = std::cos(from.state.theta), sn = std::sin(from.state.theta);
+      if (std::abs(from.state.x + c * p.ex - sn * p.ey - ed.end.x) > 1e-9 ||
+          std::abs(from.state.y + sn * p.ex + c * p.ey - ed.end.y) > 1e-9) {
+        return fail(static_cast<size_t>(ed.from), "live stride does not start at the node's state");
+      }
+      if (m.cellKey(ed.end) != m.nodes[ed.to].key) return fail(static_cast<size_t>(ed.to), "stride ends in another cell");
+    }
+  }
+  for (std::size_t n = 0; n < m.nodes.size(); ++n) {
+    const Node& nd = m.nodes[n];
+    if (static_cast<std::int32_t>(n) == kStartNode) {
+      if (nd.rhs != 0.0) return fail(n, "start rhs is not 0");
+    } else {
+      if (nd.rhs != min_in[n]) return fail(n, "rhs " + std::to_string(nd.rhs) + " != min over predecessors " + std::to_string(min_in[n]));
+      if (std::isfinite(nd.rhs)) {
+        if (nd.best_edge < 0) return fail(n, "finite rhs without back-pointer");
+        const Edge& be = m.edges[static_cast<size_t>(nd.best_edge)];
+        if (!be.alive || be.to != static_cast<std::int32_t>(n)) return fail(n, "back-pointer to a dead or foreign stride");
+        if (m.nodes[be.from].g + be.cost != nd.rhs) return fail(n, "back-pointer is not the argmin");
+        if (!sameState(be.end, nd.rhs_state)) return fail(n, "rhs_state is not the back-pointer's end");
+      }
+    }
+    if (m.inconsistent(nd) != (nd.heap_pos >= 0)) return fail(n, "queue membership does not match consistency");
+    if (nd.heap_pos >= 0) {
+      const HeapEntry& he = m.heap[static_cast<size_t>(nd.heap_pos)];
+      const Key k = m.calcKey(static_cast<std::int32_t>(n));
+      if (he.node != static_cast<std::int32_t>(n) || he.key.k1 != k.k1 || he.key.k2 != k.k2) return fail(n, "stale queue key");
+    }
+  }
+  for (std::size_t i = 1; i < m.heap.size(); ++i) {
+    if (m.heap[i].key < m.heap[(i - 1) / 2].key) return Status::failure("heap order violated");
+  }
+  return Status::success();
+}
+
+std::vector<TreeEdge> Planner::searchTree() const {
+  std::vector<TreeEdge> tree;
+  for (const Edge& ed : impl_->edges) {
+    if (!ed.alive || ed.prim < 0) continue;
+    tree.push_back({impl_->nodes[ed.from].state, ed.end, !std::isfinite(ed.cost)});
+  }
+  return tree;
+}
+
+}  // namespace sbmpo_planner

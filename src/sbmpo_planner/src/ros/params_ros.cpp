@@ -1,0 +1,48 @@
+#include "sbmpo_planner/ros/params_ros.h"
+
+namespace sbmpo_planner {
+
+Status PlannerRosParams::validate() const {
+  const Status s = planner.validate();
+  if (!s.ok()) return s;
+  if (global_frame.empty()) return Status::failure("global_frame must not be empty");
+  if (base_frame.empty()) return Status::failure("base_frame must not be empty");
+  if (tree_max_edges < 0) return Status::failure("tree_max_edges must be >= 0");
+  return Status::success();
+}
+
+Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
+  PlannerRosParams p = *params;
+  PlannerParams& q = p.planner;
+  nh.param("cost", q.cost, q.cost);
+  nh.param("sampler", q.sampler, q.sampler);
+  nh.param("samples_per_expansion", q.samples_per_expansion, q.samples_per_expansion);
+  int seed = static_cast<int>(q.seed);
+  nh.param("seed", seed, seed);
+  if (seed < 0) return Status::failure(nh.resolveName("seed") + " must be >= 0");
+  q.seed = static_cast<std::uint64_t>(seed);
+  nh.param("xy_resolution", q.xy_resolution, q.xy_resolution);
+  nh.param("heading_cells", q.heading_cells, q.heading_cells);
+  nh.param("propagation", q.propagation, q.propagation);
+  nh.param("heuristic", q.heuristic, q.heuristic);
+  nh.param("wall_min_length", q.wall_min_length, q.wall_min_length);
+  nh.param("max_walls", q.max_walls, q.max_walls);
+  nh.param("footprint/length", q.footprint.length, q.footprint.length);
+  nh.param("footprint/width", q.footprint.width, q.footprint.width);
+  nh.param("footprint/inflation", q.footprint.inflation, q.footprint.inflation);
+  nh.param("max_expansions", q.max_expansions, q.max_expansions);
+  nh.param("time_limit", q.time_limit, q.time_limit);
+  nh.param("allow_approximate", q.allow_approximate, q.allow_approximate);
+  nh.param("goal_tolerance", q.goal_tolerance, q.goal_tolerance);
+  nh.param("model_file", p.model_file, p.model_file);
+  nh.param("global_frame", p.global_frame, p.global_frame);
+  nh.param("base_frame", p.base_frame, p.base_frame);
+  nh.param("publish_tree", p.publish_tree, p.publish_tree);
+  nh.param("tree_max_edges", p.tree_max_edges, p.tree_max_edges);
+  const Status s = p.validate();
+  if (!s.ok()) return Status::failure(nh.getNamespace() + ": " + s.error);
+  *params = p;
+  return Status::success();
+}
+
+}  // namespace sbmpo_planner

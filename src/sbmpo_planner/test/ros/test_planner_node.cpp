@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+#include <llama_msgs/MakeStridePlan.h>
+#include <nav_msgs/GetPlan.h>
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <visualization_msgs/MarkerArray.h>
+
+#include "sbmpo_planner/plan_io.h"
+#include "sbmpo_planner/ros/conversions.h"
+
+namespace sbmpo_planner {
+namespace {
+
+class PlannerNodeTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    llama_bullet_sim::Scenario sc;
+    ASSERT_TRUE(llama_bullet_sim::loadScenario(scenariosDir() + "/gap.yaml", &sc).ok());
+    problem_ = problemFromScenario(sc);
+    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("/map", 1, true);
+    nav_msgs::OccupancyGrid map = toMsg(problem_.grid);
+    map.header.frame_id = "map";
+    map.header.stamp = ros::Time::now();
+    map_pub_.publish(map);
+    path_sub_ = nh_.subscribe("/sbmpo_planner/plan", 1, &PlannerNodeTest::onPath, this);
+    tree_sub_ = nh_.subscribe("/sbmpo_planner/search_tree", 1, &PlannerNodeTest::onTree, this);
+    stride_sub_ = nh_.subscribe("/sbmpo_planner/stride_plan", 1, &PlannerNodeTest::onStridePlan, this);
+    ASSERT_TRUE(ros::service::waitForService("/sbmpo_planner/make_plan", ros::Duration(30.0)));
+    ASSERT_TRUE(ros::service::waitForService("/sbmpo_planner/make_stride_plan", ros::Duration(30.0)));
+  }
+
+  template <typename Predicate>
+  bool waitFor(Predicate done, double seconds) {
+    const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+    while (!done() && ros::WallTime::now() < end) {
+      ros::spinOnce();
+      ros::WallDuration(0.01).sleep();
+    }
+    return done();
+  }
+
+  nav_msgs::GetPlan request(const State& start, const State& goal) const {
+    nav_msgs::GetPlan srv;
+    srv.request.start = poseStamped(start, "map", ros::Time::now());
+    srv.request.goal = poseStamped(goal, "map", ros::Time::now());
+    srv.request.tolerance = static_cast<float>(problem_.goal.tolerance);
+    return srv;
+  }
+
+  /// Calls ~make_plan until the node has received the map (the first call may come before it).
+  bool planWhenMapArrived(nav_msgs::GetPlan* srv) {
+    return waitFor([&] { return ros::service::call("/sbmpo_planner/make_plan", *srv) && !srv->response.plan.poses.empty(); }, 20.0);
+  }
+
+  void onPath(const nav_msgs::Path::ConstPtr& m) { path_ = m; }
+  void onTree(const visualization_msgs::MarkerArray::ConstPtr& m) { tree_ = m; }
+  void onStridePlan(const llama_msgs::StridePlan::ConstPtr& m) { stride_plan_ = m; }
+
+  ros::NodeHandle nh_;
+  PlanningProblem problem_;
+  ros::Publisher map_pub_;
+  ros::Subscriber path_sub_, tree_sub_, stride_sub_;
+  nav_msgs::Path::ConstPtr path_;
+  visualization_msgs::MarkerArray::ConstPtr tree_;
+  llama_msgs::StridePlan::ConstPtr stride_plan_;
+};
+
+TEST_F(PlannerNodeTest, PlansOnThePublishedMapAndPublishesPathAndTree) {
+  nav_msgs::GetPlan srv = request(problem_.start, {problem_.goal.x, problem_.goal.y, 0.0});
+  ASSERT_TRUE(planWhenMapArrived(&srv));
+  const auto& poses = srv.response.plan.poses;
+  EXPECT_EQ(srv.response.plan.header.frame_id, "map");
+  EXPECT_NEAR(poses.front().pose.position.x, problem_.start.x, 1e-9);
+  EXPECT_LT(std::hypot(poses.back().pose.position.x - problem_.goal.x, poses.back().pose.position.y - problem_.goal.y),
+            problem_.goal.tolerance + 1e-9);
+  // Through the gap of the wall at x = 8 m (between y = 2.4 and 3.6).
+  for (size_t i = 1; i < poses.size(); ++i) {
+    const auto& a = poses[i - 1].pose.position;
+    const auto& b = poses[i].pose.position;
+    if (a.x < 8.0 && b.x >= 8.0) {
+      EXPECT_GT(a.y, 2.4);
+      EXPECT_LT(a.y, 3.6);
+    }
+  }
+  ASSERT_TRUE(waitFor([&] { return path_ && tree_ && stride_plan_; }, 10.0));
+  EXPECT_EQ(path_->poses.size(), poses.size());
+  ASSERT_GE(tree_->markers.size(), 2u);
+  EXPECT_GT(tree_->markers[0].points.size(), 2 * poses.size());  // the tree holds more than the plan
+  EXPECT_EQ(stride_plan_->status, "exact");
+  EXPECT_EQ(stride_plan_->strides.size() + 1, poses.size());
+  EXPECT_GT(stride_plan_->predicted_energy, 0.0);
+}
+
+TEST_F(PlannerNodeTest, MakeStridePlanHonoursTheCostAndRefusesBadStarts) {
+  nav_msgs::GetPlan warmup = request(problem_.start, {problem_.goal.x, problem_.goal.y, 0.0});
+  ASSERT_TRUE(planWhenMapArrived(&warmup));
+  llama_msgs::MakeStridePlan srv;
+  srv.request.start = poseStamped(problem_.start, "map", ros::Time::now());
+  srv.request.goal = poseStamped({problem_.goal.x, problem_.goal.y, 0.0}, "map", ros::Time::now());
+  srv.request.cost = "distance";
+  ASSERT_TRUE(ros::service::call("/sbmpo_planner/make_stride_plan", srv));
+  EXPECT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_EQ(srv.response.plan.cost, "distance");
+  ASSERT_FALSE(srv.response.plan.strides.empty());
+  for (const auto& s : srv.response.plan.strides) {
+    EXPECT_GE(s.f, 2.5);
+    EXPECT_LE(s.f, 4.74);
+    EXPECT_NEAR(s.duration, 1.0 / s.f, 1e-12);
+  }
+  srv.request.start = poseStamped({8.0, 0.0, 0.0}, "map", ros::Time::now());  // inside the wall
+  ASSERT_TRUE(ros::service::call("/sbmpo_planner/make_stride_plan", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("invalid_start"), std::string::npos) << srv.response.message;
+  nav_msgs::GetPlan bad = request({8.0, 0.0, 0.0}, {problem_.goal.x, problem_.goal.y, 0.0});
+  ASSERT_TRUE(ros::service::call("/sbmpo_planner/make_plan", bad));
+  EXPECT_TRUE(bad.response.plan.poses.empty());
+}
+
+}  // namespace
+}  // namespace sbmpo_planner
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "test_planner_node");
+  ros::NodeHandle nh;
+  return RUN_ALL_TESTS();
+}

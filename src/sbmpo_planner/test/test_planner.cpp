@@ -1,0 +1,399 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <random>
+
+#include "sbmpo_planner/planner.h"
+#include "test_helpers.h"
+
+namespace sbmpo_planner {
+namespace {
+
+using test::box;
+using test::cylinder;
+using test::makeGrid;
+using test::makePlanner;
+
+OccupancyGrid fieldGrid(const std::vector<llama_bullet_sim::Obstacle>& extra = {}) {
+  // The analytic model turns with a radius of 1.6 m at best: obstacles leave room to steer.
+  std::vector<llama_bullet_sim::Obstacle> obs = {cylinder(4.0, 3.5, 0.35), cylinder(5.5, 2.3, 0.4), box(7.0, 4.3, 0.3, 1.6),
+                                                 cylinder(8.5, 1.6, 0.3)};
+  obs.insert(obs.end(), extra.begin(), extra.end());
+  return makeGrid(0.0, 12.0, 0.0, 6.0, 0.05, obs);
+}
+
+const State kStart{1.0, 3.0, 0.0};
+const GoalRegion kGoal{11.0, 3.0, 0.4};
+
+void expectSamePlan(const Plan& a, const Plan& b) {
+  ASSERT_EQ(a.status, b.status);
+  ASSERT_EQ(a.strides.size(), b.strides.size());
+  EXPECT_EQ(a.cost, b.cost);
+  for (size_t i = 0; i < a.strides.size(); ++i) {
+    EXPECT_EQ(a.strides[i].control.f, b.strides[i].control.f);
+    EXPECT_EQ(a.strides[i].control.dy, b.strides[i].control.dy);
+    EXPECT_EQ(a.strides[i].end.x, b.strides[i].end.x);
+    EXPECT_EQ(a.strides[i].end.y, b.strides[i].end.y);
+  }
+}
+
+// ---- the planner contract, on every sampler ----
+
+class PlannerContract : public ::testing::TestWithParam<std::string> {
+ protected:
+  PlannerParams params() const {
+    PlannerParams p;
+    p.sampler = GetParam();
+    p.seed = 5;
+    return p;
+  }
+};
+
+TEST_P(PlannerContract, SolvesClearsAndSolvesAgainIdentically) {
+  for (const std::string cost : {"energy", "distance"}) {
+    PlannerParams p = params();
+    p.cost = cost;
+    auto planner = makePlanner(p);
+    ASSERT_NE(planner, nullptr);
+    const OccupancyGrid grid = fieldGrid();
+    ASSERT_TRUE(planner->setMap(grid).ok());
+    const Plan first = planner->solve(kStart, kGoal);
+    ASSERT_EQ(first.status, PlanStatus::kExact) << first.message;
+    ASSERT_FALSE(first.strides.empty());
+    EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
+    EXPECT_TRUE(kGoal.contains(first.strides.back().end.x, first.strides.back().end.y));
+    EXPECT_LT(test::repropagationError(first, planner->model()), 1e-9);
+    EXPECT_FALSE(test::planCollides(first, planner->model(), grid, p.footprint));
+    EXPECT_GT(first.expansions, 0u);
+    double sum = 0.0;
+    for (const PlannedStride& s : first.strides) {
+      EXPECT_TRUE(planner->model().domain().contains(s.control));
+      sum += s.cost;
+    }
+    EXPECT_NEAR(sum, first.cost, 1e-9 * first.cost);
+    EXPECT_NEAR(cost == "energy" ? first.energy : first.distance, first.cost, 1e-9 * first.cost);
+
+    planner->clear();
+    EXPECT_FALSE(planner->hasSearch());
+    expectSamePlan(first, planner->solve(kStart, kGoal));
+
+    auto twin = makePlanner(p);  // same seed, separate planner
+    twin->setMap(grid);
+    expectSamePlan(first, twin->solve(kStart, kGoal));
+  }
+}
+
+TEST_P(PlannerContract, DifferentSeedsChangeRandomisedSets) {
+  if (GetParam() == "grid") GTEST_SKIP() << "the grid sampler has no seed";
+  PlannerParams a = params(), b = params();
+  b.seed = 99;
+  auto pa = makePlanner(a), pb = makePlanner(b);
+  pa->setMap(fieldGrid());
+  pb->setMap(fieldGrid());
+  const Plan x = pa->solve(kStart, kGoal), y = pb->solve(kStart, kGoal);
+  ASSERT_TRUE(x.found() && y.found());
+  EXPECT_NE(x.cost, y.cost);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllSamplers, PlannerContract, ::testing::Values("halton", "grid", "random"));
+
+// ---- optimality against brute force ----
+
+double bruteForce(const Planner& planner, const State& start, const GoalRegion& goal, const std::vector<Control>& controls,
+                  int max_depth, int* deepest) {
+  double best = std::numeric_limits<double>::infinity();
+  double min_step = std::numeric_limits<double>::infinity();
+  for (const Control& u : controls) {
+    min_step = std::min(min_step, planner.costFunction().stepCost(planner.model().propagate(State{}, u)));
+  }
+  std::function<void(const State&, double, int)> dfs = [&](const State& s, double cost, int depth) {
+    if (goal.contains(s.x, s.y)) {
+      best = std::min(best, cost);
+      *deepest = std::max(*deepest, depth);
+      return;
+    }
+    if (depth == max_depth || cost + min_step >= best) return;
+    for (const Control& u : controls) {
+      if (!planner.strideCollisionFree(s, u)) continue;
+      const Stride st = planner.model().propagate(s, u);
+      dfs(st.end, cost + planner.costFunction().stepCost(st), depth + 1);
+    }
+  };
+  dfs(start, 0.0, 0);
+  // Completeness of the depth limit: no sequence longer than max_depth can be cheaper.
+  EXPECT_LT(best, (max_depth + 1) * min_step);
+  return best;
+}
+
+TEST(PlannerOptimality, EqualsBruteForceOnASmallProblem) {
+  const std::vector<Control> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}};
+  // The box blocks the straight line: the optimum must steer around it.
+  const OccupancyGrid free_grid = makeGrid(0.0, 4.0, 0.0, 3.0, 0.05);
+  const OccupancyGrid grid = makeGrid(0.0, 4.0, 0.0, 3.0, 0.05, {box(1.9, 1.1, 0.2, 0.3)});
+  const State start{0.7, 1.5, 0.0};
+  const GoalRegion goal{3.2, 1.5, 0.3};
+  for (const std::string cost : {"energy", "distance"}) {
+    PlannerParams p;
+    p.cost = cost;
+    p.xy_resolution = 0.001;  // fine enough that no two sequences merge
+    p.heading_cells = 4096;
+    std::unique_ptr<CostFunction> c;
+    ASSERT_TRUE(makeCostFunction(cost, &c).ok());
+    Planner planner(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
+    ASSERT_TRUE(planner.setMap(grid).ok());
+    const Plan plan = planner.solve(start, goal);
+    ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
+    int deepest = 0;
+    const double best = bruteForce(planner, start, goal, controls, 11, &deepest);
+    ASSERT_TRUE(std::isfinite(best));
+    EXPECT_NEAR(plan.cost, best, 1e-9 * best) << cost;
+    EXPECT_GE(deepest, 6);
+    ASSERT_TRUE(planner.setMap(free_grid).ok());
+    const double unobstructed = bruteForce(planner, start, goal, controls, 11, &deepest);
+    EXPECT_LT(unobstructed, best);  // the obstacle matters
+    EXPECT_NEAR(planner.solve(start, goal).cost, unobstructed, 1e-9 * unobstructed);
+  }
+}
+
+// ---- admissibility ----
+
+TEST(PlannerHeuristic, NeverExceedsTheCostToGo) {
+  const OccupancyGrid grid = fieldGrid();
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> ux(6.5, 10.5), uy(1.0, 5.0), uth(-M_PI, M_PI);
+  for (const std::string sampler : {"halton", "random"}) {
+    for (const std::string cost : {"energy", "distance"}) {
+      PlannerParams p;
+      p.cost = cost;
+      p.sampler = sampler;
+      auto informed = makePlanner(p);
+      informed->setMap(grid);
+      PlannerParams q = p;  // uninformed reference on a finer grid
+      q.heuristic = "none";
+      q.xy_resolution = 0.1;
+      q.heading_cells = 64;
+      auto reference = makePlanner(q);
+      reference->setMap(grid);
+      int tested = 0;
+      for (int i = 0; i < 40 && tested < 6; ++i) {
+        const State s{ux(rng), uy(rng), uth(rng)};
+        const Plan truth = reference->solve(s, kGoal);
+        if (truth.status != PlanStatus::kExact) continue;
+        const Plan plan = informed->solve(s, kGoal);  // sets the heuristic's cost per metre
+        const GoalRegionHeuristic h(kGoal, informed->stats().heuristic_cost_per_metre);
+        EXPECT_LE(h.costToGo(s), truth.cost) << sampler << " " << cost;
+        if (!plan.found()) continue;  // the coarser grid may merge away the only way out
+        EXPECT_LE(h.costToGo(s), plan.cost);
+        // And stride by stride: h(start) - h(end) never exceeds the stride's cost (consistency).
+        State from = s;
+        for (const PlannedStride& st : plan.strides) {
+          EXPECT_LE(h.costToGo(from) - h.costToGo(st.end), st.cost * (1.0 + 1e-12));
+          from = st.end;
+        }
+        ++tested;
+      }
+      EXPECT_GE(tested, 3);
+    }
+  }
+}
+
+// ---- LPA*: incremental replanning ----
+
+/// Crossing of the plan with the line x = @p x (the y of the first stride end beyond it).
+double crossing(const Plan& plan, double x) {
+  for (const PlannedStride& s : plan.strides)
+    if (s.end.x > x) return s.end.y;
+  return plan.goal.y;
+}
+
+TEST(PlannerReplan, AddingAnObstacleAcrossThePlanMatchesAFreshPlan) {
+  // The Euclidean heuristic does not depend on the map, so any barrier keeps the graph's merging;
+  // the geodesic one stays the same for barriers shorter than its walls (wall_min_length).
+  struct Case {
+    std::string heuristic;
+    double x, length;  // barrier across the plan at x, 0.3 m thick
+  };
+  for (const Case& c : {Case{"euclidean", 8.0, 2.0}, Case{"geodesic", 10.0, 0.8}}) {
+    const std::string& heuristic = c.heuristic;
+    for (const std::string cost : {"energy", "distance"}) {
+      PlannerParams p;
+      p.cost = cost;
+      p.heuristic = heuristic;
+      auto planner = makePlanner(p);
+      const OccupancyGrid before = fieldGrid();
+      planner->setMap(before);
+      const Plan original = planner->solve(kStart, kGoal);
+      ASSERT_EQ(original.status, PlanStatus::kExact);
+      const OccupancyGrid after = fieldGrid({box(c.x, crossing(original, c.x), 0.3, c.length)});
+      ASSERT_TRUE(planner->updateMap(after).ok());
+      const Plan repaired = planner->replan();
+      ASSERT_EQ(repaired.status, PlanStatus::kExact) << repaired.message;
+      EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
+      EXPECT_FALSE(test::planCollides(repaired, planner->model(), after, p.footprint));
+      EXPECT_GT(repaired.cost, original.cost);
+      EXPECT_LT(test::repropagationError(repaired, planner->model()), 1e-9);
+
+      auto fresh = makePlanner(p);
+      fresh->setMap(after);
+      const Plan scratch = fresh->solve(kStart, kGoal);
+      ASSERT_EQ(scratch.status, PlanStatus::kExact);
+      EXPECT_NEAR(repaired.cost, scratch.cost, 1e-9 * scratch.cost) << heuristic << " " << cost;
+      EXPECT_LT(repaired.expansions, scratch.expansions) << heuristic << " " << cost;
+      EXPECT_GT(planner->stats().edges_rechecked, 0u);
+
+      // Removing it again returns to the original optimum.
+      ASSERT_TRUE(planner->updateMap(before).ok());
+      const Plan back = planner->replan();
+      ASSERT_EQ(back.status, PlanStatus::kExact);
+      EXPECT_NEAR(back.cost, original.cost, 1e-9 * original.cost);
+      EXPECT_LT(back.expansions, original.expansions);
+      EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
+    }
+  }
+}
+
+TEST(PlannerReplan, ANewHeuristicWallMeansAFreshSearch) {
+  PlannerParams p;
+  p.cost = "distance";
+  auto planner = makePlanner(p);
+  planner->setMap(fieldGrid());
+  const Plan original = planner->solve(kStart, kGoal);
+  ASSERT_EQ(original.status, PlanStatus::kExact);
+  const OccupancyGrid after = fieldGrid({box(8.0, crossing(original, 8.0), 0.3, 2.4)});
+  planner->updateMap(after);
+  const Plan repaired = planner->replan();
+  auto fresh = makePlanner(p);
+  fresh->setMap(after);
+  const Plan scratch = fresh->solve(kStart, kGoal);
+  ASSERT_EQ(repaired.status, PlanStatus::kExact);
+  expectSamePlan(repaired, scratch);
+  EXPECT_EQ(repaired.expansions, scratch.expansions);
+}
+
+TEST(PlannerReplan, NothingChangedMeansNothingToDo) {
+  auto planner = makePlanner(PlannerParams());
+  planner->setMap(fieldGrid());
+  const Plan a = planner->solve(kStart, kGoal);
+  const Plan b = planner->replan();
+  expectSamePlan(a, b);
+  EXPECT_EQ(b.expansions, 0u);
+  auto fresh = makePlanner(PlannerParams());
+  EXPECT_EQ(fresh->replan().status, PlanStatus::kNoPath);  // no search to repair
+}
+
+// ---- refused requests and limits ----
+
+TEST(PlannerStatus, RefusesBadStartsAndGoals) {
+  auto planner = makePlanner(PlannerParams());
+  EXPECT_EQ(planner->solve(kStart, kGoal).status, PlanStatus::kInvalidStart);  // no map yet
+  planner->setMap(fieldGrid());
+  EXPECT_EQ(planner->solve({-1.0, 3.0, 0.0}, kGoal).status, PlanStatus::kInvalidStart);
+  EXPECT_EQ(planner->solve({4.0, 3.5, 0.0}, kGoal).status, PlanStatus::kInvalidStart);  // inside a cylinder
+  EXPECT_EQ(planner->solve({4.0, 2.9, 0.0}, kGoal).status, PlanStatus::kInvalidStart);  // footprint overlaps it
+  EXPECT_EQ(planner->solve({0.2, 3.0, 0.0}, kGoal).status, PlanStatus::kInvalidStart);  // sticks out of the map
+  EXPECT_EQ(planner->solve(kStart, {13.0, 3.0, 0.4}).status, PlanStatus::kInvalidGoal);
+  EXPECT_EQ(planner->solve(kStart, {5.0, 2.2, 0.3}).status, PlanStatus::kInvalidGoal);  // inside a cylinder
+  EXPECT_EQ(planner->solve(kStart, {11.0, 3.0, 0.0}).status, PlanStatus::kInvalidGoal);
+  const Plan p = planner->solve({4.0, 2.9, 0.0}, kGoal);
+  EXPECT_FALSE(p.message.empty());
+  EXPECT_TRUE(p.strides.empty());
+}
+
+TEST(PlannerStatus, UnreachableGoalEndsWithNoPath) {
+  // A closed ring of walls around the goal: the reachable space is finite.
+  const OccupancyGrid grid = fieldGrid({box(10.0, 3.0, 0.2, 2.4), box(11.0, 4.1, 2.2, 0.2), box(11.0, 1.9, 2.2, 0.2),
+                                        box(12.0, 3.0, 0.2, 2.4)});
+  PlannerParams p;
+  auto planner = makePlanner(p);
+  planner->setMap(grid);
+  const Plan plan = planner->solve(kStart, {11.0, 3.0, 0.3});
+  EXPECT_EQ(plan.status, PlanStatus::kNoPath) << plan.message;
+  EXPECT_LT(plan.expansions, static_cast<size_t>(p.max_expansions));
+  EXPECT_TRUE(plan.strides.empty());
+}
+
+TEST(PlannerStatus, LimitsStopTheSearch) {
+  PlannerParams p;
+  p.max_expansions = 50;
+  auto planner = makePlanner(p);
+  planner->setMap(fieldGrid());
+  Plan plan = planner->solve(kStart, kGoal);
+  EXPECT_EQ(plan.status, PlanStatus::kNoPath);
+  EXPECT_EQ(plan.expansions, 50u);
+
+  p.allow_approximate = true;
+  planner = makePlanner(p);
+  planner->setMap(fieldGrid());
+  plan = planner->solve(kStart, kGoal);
+  ASSERT_EQ(plan.status, PlanStatus::kApproximate);
+  ASSERT_FALSE(plan.strides.empty());
+  const State& end = plan.strides.back().end;
+  EXPECT_LT(std::hypot(end.x - kGoal.x, end.y - kGoal.y), std::hypot(kStart.x - kGoal.x, kStart.y - kGoal.y) - 1.0);
+
+  planner = makePlanner(PlannerParams());
+  planner->setMap(fieldGrid());
+  plan = planner->solve(kStart, kGoal, Planner::Clock::now() - std::chrono::seconds(1));
+  EXPECT_EQ(plan.status, PlanStatus::kTimeout);
+  EXPECT_EQ(plan.expansions, 0u);
+}
+
+TEST(PlannerStatus, StartInsideTheGoalIsAnEmptyExactPlan) {
+  auto planner = makePlanner(PlannerParams());
+  planner->setMap(fieldGrid());
+  const Plan plan = planner->solve({10.9, 3.0, 0.0}, kGoal);
+  EXPECT_EQ(plan.status, PlanStatus::kExact);
+  EXPECT_TRUE(plan.strides.empty());
+  EXPECT_EQ(plan.cost, 0.0);
+}
+
+// ---- parameters ----
+
+TEST(PlannerParams, ValidateNamesTheBadField) {
+  EXPECT_TRUE(PlannerParams().validate().ok());
+  PlannerParams p;
+  p.cost = "time";
+  EXPECT_NE(p.validate().error.find("cost"), std::string::npos);
+  p = PlannerParams();
+  p.xy_resolution = 0.0;
+  EXPECT_NE(p.validate().error.find("xy_resolution"), std::string::npos);
+  p = PlannerParams();
+  p.footprint.inflation = -0.1;
+  EXPECT_NE(p.validate().error.find("inflation"), std::string::npos);
+  p = PlannerParams();
+  p.propagation = "euler";
+  EXPECT_FALSE(p.validate().ok());
+  std::unique_ptr<Planner> planner;
+  p = PlannerParams();
+  p.propagation = "arc";  // the analytic model propagates "paper"
+  EXPECT_FALSE(Planner::create(p, test::analyticModel(), &planner).ok());
+}
+
+TEST(PlannerParams, InstalledConfigHoldsTheDefaults) {
+  PlannerParams p;
+  p.samples_per_expansion = 1;  // overwritten by the file
+  ASSERT_TRUE(loadPlannerParams(defaultParamsFile(), &p).ok()) << loadPlannerParams(defaultParamsFile(), &p).error;
+  const PlannerParams d;
+  EXPECT_EQ(p.cost, d.cost);
+  EXPECT_EQ(p.sampler, d.sampler);
+  EXPECT_EQ(p.samples_per_expansion, d.samples_per_expansion);
+  EXPECT_EQ(p.xy_resolution, d.xy_resolution);
+  EXPECT_EQ(p.heading_cells, d.heading_cells);
+  EXPECT_EQ(p.footprint.length, d.footprint.length);
+  EXPECT_EQ(p.footprint.inflation, d.footprint.inflation);
+  EXPECT_EQ(p.max_expansions, d.max_expansions);
+  EXPECT_EQ(p.time_limit, d.time_limit);
+  PlannerParams q;
+  EXPECT_FALSE(loadPlannerParams("/nonexistent/sbmpo.yaml", &q).ok());
+  const std::string file = ::testing::TempDir() + "/sbmpo_bad.yaml";
+  std::ofstream(file) << "cost: energy\nsamples: 3\n";
+  const Status unknown = loadPlannerParams(file, &q);
+  EXPECT_NE(unknown.error.find("unknown key 'samples'"), std::string::npos) << unknown.error;
+  std::ofstream(file) << "footprint: {length: -1}\n";
+  EXPECT_NE(loadPlannerParams(file, &q).error.find("length"), std::string::npos);
+  EXPECT_EQ(q.footprint.length, 0.7);  // unchanged on failure
+}
+
+}  // namespace
+}  // namespace sbmpo_planner

@@ -1,0 +1,166 @@
+// Both bundled scenarios with the installed stride model.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "sbmpo_planner/plan_io.h"
+#include "sbmpo_planner/stride_model_adapter.h"
+#include "test_helpers.h"
+
+namespace sbmpo_planner {
+namespace {
+
+std::shared_ptr<const StrideModelAdapter> defaultModel() {
+  static std::shared_ptr<const StrideModelAdapter> model = [] {
+    std::shared_ptr<const StrideModelAdapter> m;
+    const Status s = StrideModelAdapter::load(defaultStrideModelFile(), Propagation::kPaper, &m);
+    EXPECT_TRUE(s.ok()) << s.error;
+    return m;
+  }();
+  return model;
+}
+
+PlanningProblem loadProblem(const std::string& name) {
+  llama_bullet_sim::Scenario sc;
+  const Status s = llama_bullet_sim::loadScenario(scenariosDir() + "/" + name + ".yaml", &sc);
+  EXPECT_TRUE(s.ok()) << s.error;
+  return problemFromScenario(sc);
+}
+
+Plan planWith(const PlanningProblem& problem, const std::string& cost, PlannerParams params = PlannerParams()) {
+  params.cost = cost;
+  auto planner = test::makePlanner(params, defaultModel());
+  EXPECT_NE(planner, nullptr);
+  EXPECT_TRUE(planner->setMap(problem.grid).ok());
+  return planner->solve(problem.start, problem.goal);
+}
+
+class ScenarioPlans : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ScenarioPlans, BothCostsGiveExactCollisionFreePlansWithTheExpectedTradeOff) {
+  const PlanningProblem problem = loadProblem(GetParam());
+  const Plan energy = planWith(problem, "energy");
+  const Plan distance = planWith(problem, "distance");
+  for (const Plan* p : {&energy, &distance}) {
+    ASSERT_EQ(p->status, PlanStatus::kExact) << p->message;
+    EXPECT_TRUE(problem.goal.contains(p->strides.back().end.x, p->strides.back().end.y));
+    EXPECT_FALSE(test::planCollides(*p, *defaultModel(), problem.grid, PlannerParams().footprint));
+    EXPECT_LT(test::repropagationError(*p, *defaultModel()), 1e-9);
+  }
+  // Each plan is best at what it optimises.
+  EXPECT_LT(energy.energy, distance.energy) << GetParam();
+  EXPECT_LE(distance.distance, energy.distance) << GetParam();
+  // The start-goal distances of the bundled scenarios (Fig. 8: about 16-17 m, Fig. 9: 22 m).
+  const double span = std::hypot(problem.goal.x - problem.start.x, problem.goal.y - problem.start.y);
+  EXPECT_GT(distance.distance, span - problem.goal.tolerance);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioPlans, ::testing::Values("gap", "scattered"));
+
+TEST(StrideModelAdapter, PredictsLikeTheLibraryAndBoundsEnergyPerMetre) {
+  const auto model = defaultModel();
+  ASSERT_NE(model, nullptr);
+  const stride_model::Prediction raw = model->strideModel().predict(3.3, 0.05);
+  const Prediction p = model->predict({3.3, 0.05});
+  EXPECT_EQ(p.omega, raw.omega);
+  EXPECT_EQ(p.vx, raw.vx);
+  EXPECT_EQ(p.power, raw.power);
+  EXPECT_EQ(model->domain().f_max, model->strideModel().domain().f_max);
+  const double bound = model->energyPerMetreLowerBound();
+  std::mt19937_64 rng(23);
+  const ControlDomain& d = model->domain();
+  std::uniform_real_distribution<double> uf(d.f_min, d.f_max), ud(d.dy_min, d.dy_max);
+  double sampled_min = 1e300;
+  for (int i = 0; i < 100000; ++i) {
+    const Prediction q = model->predict({uf(rng), ud(rng)});
+    const double e = q.power / q.speed();
+    ASSERT_GE(e, bound);
+    sampled_min = std::min(sampled_min, e);
+  }
+  EXPECT_GT(bound, 0.99 * sampled_min);  // certified and tight
+  std::shared_ptr<const StrideModelAdapter> missing;
+  EXPECT_FALSE(StrideModelAdapter::load("/nonexistent/model.json", Propagation::kPaper, &missing).ok());
+}
+
+TEST(PlanIo, JsonHasTheDesignFieldsAndRoundTrips) {
+  const PlanningProblem problem = loadProblem("gap");
+  const Plan plan = planWith(problem, "energy");
+  const nlohmann::json j = planToJson(plan, "gap", "energy", "m");
+  for (const char* key : {"scenario", "cost", "status", "planning_time_ms", "expansions", "predicted", "strides"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  for (const char* key : {"distance_m", "energy_J", "duration_s"}) EXPECT_TRUE(j["predicted"].contains(key)) << key;
+  for (const char* key : {"f", "dy", "duration_s", "x", "y", "yaw"}) EXPECT_TRUE(j["strides"][0].contains(key)) << key;
+  const std::string file = ::testing::TempDir() + "/sbmpo_plan_roundtrip.json";
+  ASSERT_TRUE(writeJsonFile(file, j).ok());
+  Plan back;
+  ASSERT_TRUE(loadPlanFile(file, &back).ok());
+  EXPECT_EQ(back.status, plan.status);
+  ASSERT_EQ(back.strides.size(), plan.strides.size());
+  EXPECT_DOUBLE_EQ(back.strides.back().end.x, plan.strides.back().end.x);
+  EXPECT_DOUBLE_EQ(back.energy, plan.energy);
+  EXPECT_FALSE(planFromJson(nlohmann::json::object(), &back).ok());
+}
+
+// ---- the command-line tool ----
+
+struct ToolRun {
+  int code;
+  std::string out, err;
+};
+
+ToolRun runTool(const std::string& args) {
+  const std::string dir = ::testing::TempDir();
+  const std::string out = dir + "/sbmpo_plan_stdout.txt", err = dir + "/sbmpo_plan_stderr.txt";
+  const int status = std::system((std::string(SBMPO_PLAN_EXE) + " " + args + " > " + out + " 2> " + err).c_str());
+  auto slurp = [](const std::string& f) {
+    std::ifstream in(f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+}
+
+int lines(const std::string& s) { return static_cast<int>(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(SbmpoPlanTool, PrintsThePlanJsonAndWritesTheFile) {
+  const std::string out = ::testing::TempDir() + "/sbmpo_plan_gap.json";
+  const ToolRun r = runTool("--scenario " + scenariosDir() + "/gap.yaml --cost distance --json --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["status"], "exact");
+  EXPECT_EQ(j["cost"], "distance");
+  Plan plan;
+  EXPECT_TRUE(loadPlanFile(out, &plan).ok());
+  EXPECT_EQ(plan.strides.size(), j["strides"].size());
+}
+
+TEST(SbmpoPlanTool, RefusesBadInputWithOneLine) {
+  const std::string data = SBMPO_TEST_DATA;
+  for (const std::string& args : std::vector<std::string>{"--scenario /nonexistent.yaml --cost energy",
+                                 "--scenario " + data + "/start_in_obstacle.yaml --cost energy",
+                                 "--scenario " + data + "/goal_in_obstacle.yaml --cost distance",
+                                 "--scenario " + scenariosDir() + "/gap.yaml --cost time",
+                                 "--scenario " + scenariosDir() + "/gap.yaml --cost energy --model /nonexistent.json"}) {
+    const ToolRun r = runTool(args);
+    EXPECT_EQ(r.code, 2) << args << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;
+  }
+  const ToolRun r = runTool("--scenario " + data + "/start_in_obstacle.yaml --cost energy");
+  EXPECT_NE(r.err.find("invalid_start"), std::string::npos) << r.err;
+}
+
+TEST(SbmpoPlanTool, ExitsNonZeroWhenNoPlanExists) {
+  const ToolRun r = runTool("--scenario " + std::string(SBMPO_TEST_DATA) + "/unreachable.yaml --cost energy --json");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_EQ(lines(r.err), 1) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "no_path");
+}
+
+}  // namespace
+}  // namespace sbmpo_planner
