@@ -9,6 +9,7 @@ add_message_files(FILES
   StridePlanElement.msg
   StridePlan.msg
   PowerState.msg
+  SimStatus.msg
 )
 add_service_files(FILES
   PredictStride.srv
