@@ -1,15 +1,15 @@
 # SBMPO planner parameters (PlannerParams, include/sbmpo_planner/params.h; same defaults).
 cost: energy                # energy (Eq. 1) or distance
 sampler: halton             # halton, grid or random
-samples_per_expansion: 8    # controls (f, DY) propagated per expansion
+samples_per_expansion: 16   # controls (f, DY) propagated per expansion
 seed: 0                     # Halton skip / random seed
-xy_resolution: 0.25         # implicit grid cell in x and y [m]
+xy_resolution: 0.3          # implicit grid cell in x and y [m]
 heading_cells: 48           # implicit grid cells over 2 pi of heading
 propagation: paper          # paper (Eq. 6-8) or arc (exact constant-twist integration)
 heuristic: geodesic         # geodesic (around large walls), euclidean (straight line) or none;
                             # both distances are to the goal region, times the cost-per-metre bound
 wall_min_length: 2.0        # [m] shortest wall the geodesic heuristic goes around
-max_walls: 8                # walls the geodesic heuristic uses at most
+max_walls: 4                # walls the geodesic heuristic uses at most
 footprint: {length: 0.7, width: 0.4, inflation: 0.1}   # [m]
 max_expansions: 200000
 time_limit: 1.0             # [s] per solve / replan

@@ -96,9 +96,9 @@ void CollisionChecker::buildOffsets(double resolution) {
   const double spacing = span / (kSub - 1);
   const double pad = radius * 0.5 * spacing;
   const double a = a0 + pad, b = b0 + pad;
-  // A robot cell grown by positionStep()/2 = res/4 against an obstacle cell: squares of half side
-  // res/2 + res/4 and res/2, i.e. centre offsets against one square of half side 1.25 res.
-  const double h = 1.25 * resolution;
+  // A robot cell grown by positionStep()/2 = res/2 against an obstacle cell: squares of half side
+  // res/2 + res/2 and res/2, i.e. centre offsets against one square of half side 1.5 res.
+  const double h = 1.5 * resolution;
   reach_ = std::hypot(a, b) + 0.5 * resolution;
   const int range = static_cast<int>(std::ceil((std::hypot(a, b) + h) / resolution)) + 1;
   for (int dy = -range; dy <= range; ++dy) {

@@ -1,6 +1,8 @@
 #include "sbmpo_planner/heuristic.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 
@@ -82,7 +84,7 @@ std::vector<Box2> extractWalls(const CollisionChecker& checker, double min_lengt
     for (const CellRect& k : kept) duplicate |= r.x0 >= k.x0 && r.x1 <= k.x1 && r.y0 >= k.y0 && r.y1 <= k.y1;
     if (duplicate || std::max(sx, sy) < min_cells || std::min(sx, sy) < min_thick) continue;
     kept.push_back(r);
-    const double shrink = 0.25 * g.resolution + 1e-9;
+    const double shrink = 0.5 * g.resolution + 1e-9;  // positionStep() / 2
     walls.push_back({g.origin_x + r.x0 * g.resolution + shrink, g.origin_y + r.y0 * g.resolution + shrink,
                      g.origin_x + (r.x1 + 1) * g.resolution - shrink, g.origin_y + (r.y1 + 1) * g.resolution - shrink});
   }
@@ -173,13 +175,25 @@ bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) cons
 }
 
 double GeodesicHeuristic::distanceToGoal(double x, double y) const {
-  const double direct = std::hypot(x - goal_.x, y - goal_.y);
+  const double direct = std::sqrt((x - goal_.x) * (x - goal_.x) + (y - goal_.y) * (y - goal_.y));
   if (walls_.empty() || visible(x, y, goal_.x, goal_.y)) return direct;
-  double best = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < corners_.size() && corner_distance_[i] + 1e-12 < best; ++i) {
+  // Corners in order of d(corner) + |p - corner|, a lower bound of the path through them: the first
+  // visible one is the answer (usually the first or second tested).
+  constexpr size_t kMaxCorners = 256;
+  std::array<std::pair<double, std::uint16_t>, kMaxCorners> order;
+  const size_t n = std::min(corners_.size(), kMaxCorners);
+  for (size_t i = 0; i < n; ++i) {
     const double dx = x - corners_[i].x(), dy = y - corners_[i].y();
-    const double d = corner_distance_[i] + std::sqrt(dx * dx + dy * dy);
-    if (d < best && visible(x, y, corners_[i].x(), corners_[i].y())) best = d;
+    order[i] = {corner_distance_[i] + std::sqrt(dx * dx + dy * dy), static_cast<std::uint16_t>(i)};
+  }
+  std::sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n));
+  double best = std::numeric_limits<double>::infinity();
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = order[k].second;
+    if (visible(x, y, corners_[i].x(), corners_[i].y())) {
+      best = order[k].first;
+      break;
+    }
   }
   // Unreachable around the walls (or a point inside one): the Euclidean bound still holds.
   return std::isfinite(best) ? best : direct;

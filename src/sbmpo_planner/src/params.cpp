@@ -55,7 +55,7 @@ Status PlannerParams::validate() const {
     return Status::failure("heuristic must be 'geodesic', 'euclidean' or 'none', got '" + heuristic + "'");
   }
   if (!(std::isfinite(wall_min_length) && wall_min_length > 0.0)) return Status::failure("wall_min_length must be positive");
-  if (max_walls < 0 || max_walls > 64) return Status::failure("max_walls must be in [0, 64]");
+  if (max_walls < 0 || max_walls > 64) return Status::failure("max_walls must be in [0, 64]");  // 256 corners at most
   SBMPO_RETURN_IF_ERROR(footprint.validate());
   if (max_expansions < 1) return Status::failure("max_expansions must be at least 1");
   if (!(std::isfinite(time_limit) && time_limit > 0.0)) return Status::failure("time_limit must be positive");

@@ -103,8 +103,9 @@ struct Node {
 
 struct Edge {
   State end;
-  double h_end;  //!< heuristic of end
-  double cost;   //!< reduced cost (see Planner::Impl), kInf while blocked
+  double h_end;  //!< heuristic of end, NaN until needed
+  double cost;   //!< reduced cost (see Planner::Impl), NaN until needed
+  bool blocked;  //!< the stride collides
   std::uint64_t end_key;
   std::int32_t from, to, prim, next_in;
   bool alive;
@@ -165,6 +166,10 @@ struct Planner::Impl {
   // the search exactly like A* and makes merging keep the state with the least cost-to-come plus
   // cost-to-go bound, the order it is expanded in. Ties go to the state nearer the goal.
   std::unique_ptr<Heuristic> heuristic;
+  // The Euclidean goal-region bound with the same weight: never above heuristic, and cheap, it
+  // bounds reduced costs from below so that most strides into cells that already hold a better
+  // state are discarded without the (costlier) geodesic query.
+  std::unique_ptr<GoalRegionHeuristic> euclid;
   std::vector<Box2> walls;         // for the geodesic heuristic, of the current map
   std::vector<Box2> search_walls;  // the walls the current search's heuristic uses
   std::int32_t best_partial = -1;
@@ -357,9 +362,33 @@ struct Planner::Impl {
     nodes[ed.to].in_head = e;
   }
 
+  /// The reduced cost of a free stride, computed on first use.
+  double edgeCost(std::int32_t e) {
+    Edge& ed = edges[static_cast<size_t>(e)];
+    if (std::isnan(ed.cost)) {
+      if (std::isnan(ed.h_end)) ed.h_end = pot(ed.end);
+      ed.cost = reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state, ed.h_end);
+    }
+    return ed.cost;
+  }
+  /// The same without caching (for const checks).
+  double edgeCostNow(const Edge& ed) const {
+    if (!std::isnan(ed.cost)) return ed.cost;
+    return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state,
+                       std::isnan(ed.h_end) ? pot(ed.end) : ed.h_end);
+  }
+  /// A lower bound of edgeCost() that needs no geodesic query.
+  double edgeCostLowerBound(const Edge& ed) const {
+    if (!std::isnan(ed.cost)) return ed.cost;
+    return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state, euclid->costToGo(ed.end));
+  }
+
   void relax(std::int32_t e) {
+    const double g = nodes[edges[static_cast<size_t>(e)].from].g;
+    const std::int32_t to = edges[static_cast<size_t>(e)].to;
+    if (!(g + edgeCostLowerBound(edges[static_cast<size_t>(e)]) < nodes[to].rhs)) return;  // cannot improve
+    const double cand = g + edgeCost(e);
     const Edge& ed = edges[static_cast<size_t>(e)];
-    const double cand = nodes[ed.from].g + ed.cost;
     Node& v = nodes[ed.to];
     if (cand < v.rhs) {
       v.rhs = cand;
@@ -383,9 +412,15 @@ struct Planner::Impl {
         e = next;
         continue;
       }
-      const double cand = nodes[ed.from].g + ed.cost;
+      if (ed.blocked) {  // stays linked: replan() may free it again
+        prev = e;
+        e = next;
+        continue;
+      }
+      const double g = nodes[ed.from].g;
       // On an exact tie keep the state the node already expands from (no needless re-expansion).
-      if (cand < best || (cand == best && sameState(ed.end, nodes[v].state))) {
+      const double cand = g + edgeCostLowerBound(ed) <= best ? g + edgeCost(e) : kInf;
+      if (cand < best || (cand == best && sameState(edges[static_cast<size_t>(e)].end, nodes[v].state))) {
         best = cand;
         best_edge = e;
       }
@@ -452,8 +487,9 @@ struct Planner::Impl {
       ed.next_in = -1;
       ed.alive = true;
       const bool free = p.reach < clearance || strideFree(from, c, s, p);
-      ed.h_end = free ? pot(ed.end) : std::numeric_limits<double>::quiet_NaN();  // filled if freed
-      ed.cost = free ? reducedCost(p.cost, h_from, ed.h_end) : kInf;
+      ed.h_end = std::numeric_limits<double>::quiet_NaN();  // computed on first use
+      ed.cost = std::numeric_limits<double>::quiet_NaN();
+      ed.blocked = !free;
       if (free) ed.to = findOrCreate(ed.end_key);
       edges.push_back(ed);
       if (free) {
@@ -467,6 +503,7 @@ struct Planner::Impl {
       ed.end = from;
       ed.h_end = 0.0;
       ed.cost = reducedCost(0.0, h_from, 0.0);  // 0: the heuristic vanishes in the goal region
+      ed.blocked = false;
       ed.end_key = kGoalKey;
       ed.from = u;
       ed.to = kGoalNode;
@@ -498,7 +535,7 @@ struct Planner::Impl {
       const std::int32_t begin = nd.out_begin, count = nd.out_count;
       for (std::int32_t e = begin; e < begin + count; ++e) {
         const Edge& ed = edges[static_cast<size_t>(e)];
-        if (ed.alive && ed.to >= 0 && std::isfinite(ed.cost)) relax(e);
+        if (ed.alive && ed.to >= 0 && !ed.blocked) relax(e);
       }
     }
     const State& st = nodes[u].state;
@@ -571,6 +608,7 @@ struct Planner::Impl {
 
   void makeHeuristic(double cost_per_metre) {
     search_walls = walls;
+    euclid = std::make_unique<GoalRegionHeuristic>(goal, params().heuristic == "none" ? 0.0 : cost_per_metre);
     if (params().heuristic == "none") {
       heuristic = std::make_unique<ZeroHeuristic>();
     } else if (params().heuristic == "geodesic") {
@@ -829,17 +867,16 @@ Plan Planner::replan(Clock::time_point deadline) {
       ++stats_.edges_rechecked;
       const bool free = m.strideFree(from, std::cos(from.theta), std::sin(from.theta), p);
       const std::int32_t e = static_cast<std::int32_t>(i);
-      if (free && !std::isfinite(ed.cost)) {
-        if (std::isnan(ed.h_end)) ed.h_end = m.pot(ed.end);
-        m.edges[i].cost = Impl::reducedCost(p.cost, m.nodes[ed.from].h_state, ed.h_end);
+      if (free && ed.blocked) {
+        ed.blocked = false;
         if (m.edges[i].to < 0) {
           const std::int32_t v = m.findOrCreate(m.edges[i].end_key);
           m.edges[i].to = v;
           m.linkIn(e);
         }
         if (std::isfinite(m.nodes[m.edges[i].from].g)) m.relax(e);
-      } else if (!free && std::isfinite(ed.cost)) {
-        ed.cost = kInf;
+      } else if (!free && !ed.blocked) {
+        ed.blocked = true;
         if (m.nodes[ed.to].best_edge == e) {
           m.recomputeRhs(ed.to);
           m.updateVertex(ed.to);
@@ -902,8 +939,8 @@ Status Planner::checkInvariants() const {
   std::vector<double> min_in(m.nodes.size(), kInf);
   for (std::size_t i = 0; i < m.edges.size(); ++i) {
     const Edge& ed = m.edges[i];
-    if (!ed.alive || ed.to < 0) continue;
-    min_in[static_cast<size_t>(ed.to)] = std::min(min_in[static_cast<size_t>(ed.to)], m.nodes[ed.from].g + ed.cost);
+    if (!ed.alive || ed.to < 0 || ed.blocked) continue;
+    min_in[static_cast<size_t>(ed.to)] = std::min(min_in[static_cast<size_t>(ed.to)], m.nodes[ed.from].g + m.edgeCostNow(ed));
     const Node& from = m.nodes[ed.from];
     if (!from.expanded) return fail(static_cast<size_t>(ed.from), "live stride from an unexpanded node");
     if (ed.prim >= 0) {
@@ -925,8 +962,8 @@ Status Planner::checkInvariants() const {
       if (std::isfinite(nd.rhs)) {
         if (nd.best_edge < 0) return fail(n, "finite rhs without back-pointer");
         const Edge& be = m.edges[static_cast<size_t>(nd.best_edge)];
-        if (!be.alive || be.to != static_cast<std::int32_t>(n)) return fail(n, "back-pointer to a dead or foreign stride");
-        if (m.nodes[be.from].g + be.cost != nd.rhs) return fail(n, "back-pointer is not the argmin");
+        if (!be.alive || be.blocked || be.to != static_cast<std::int32_t>(n)) return fail(n, "back-pointer to a dead, blocked or foreign stride");
+        if (m.nodes[be.from].g + m.edgeCostNow(be) != nd.rhs) return fail(n, "back-pointer is not the argmin");
         if (!sameState(be.end, nd.rhs_state)) return fail(n, "rhs_state is not the back-pointer's end");
       }
     }
@@ -947,7 +984,7 @@ std::vector<TreeEdge> Planner::searchTree() const {
   std::vector<TreeEdge> tree;
   for (const Edge& ed : impl_->edges) {
     if (!ed.alive || ed.prim < 0) continue;
-    tree.push_back({impl_->nodes[ed.from].state, ed.end, !std::isfinite(ed.cost)});
+    tree.push_back({impl_->nodes[ed.from].state, ed.end, ed.blocked});
   }
   return tree;
 }

@@ -84,8 +84,8 @@ class CollisionChecker {
   /// The margin discFree() adds: a cell diagonal [m].
   double cellDiagonal() const { return diagonal_; }
 
-  /// Largest spacing between checked positions along a motion [m] (half a grid cell).
-  double positionStep() const { return 0.5 * grid_.resolution; }
+  /// Largest spacing between checked positions along a motion [m] (one grid cell).
+  double positionStep() const { return grid_.resolution; }
   /// Largest heading change between checked poses [rad] (half a heading bin).
   double headingStep() const { return 0.5 * kBinWidth; }
   /// Distance from the trunk centre beyond which the footprint (with its margins) reaches no cell.

@@ -8,7 +8,7 @@
 namespace sbmpo_planner {
 
 /// Large axis-aligned rectangles that lie inside the region where the footprint's centre can never
-/// be: cells blocked for every heading, shrunk by a quarter cell (the farthest a centre path can
+/// be: cells blocked for every heading, shrunk by half a cell (the farthest a centre path can
 /// stray from its checked poses, CollisionChecker::positionStep() / 2). Found greedily, largest area
 /// first (each one grown back over the whole region so that neighbours overlap without seams);
 /// only rectangles with a side of at least @p min_length [m] and a thickness of at least a quarter

@@ -12,14 +12,14 @@ namespace sbmpo_planner {
 struct PlannerParams {
   std::string cost = "energy";          //!< "energy" (Eq. 1) or "distance"
   std::string sampler = "halton";       //!< "halton", "grid" or "random"
-  int samples_per_expansion = 8;        //!< controls propagated per expansion
+  int samples_per_expansion = 16;       //!< controls propagated per expansion
   std::uint64_t seed = 0;               //!< Halton skip / random seed
-  double xy_resolution = 0.25;          //!< implicit grid cell size in x and y [m]
+  double xy_resolution = 0.3;           //!< implicit grid cell size in x and y [m]
   int heading_cells = 48;               //!< implicit grid cells over 2 pi of heading
   std::string propagation = "paper";    //!< "paper" (Eq. 6-8) or "arc"
   std::string heuristic = "geodesic";   //!< "geodesic" (around large walls), "euclidean" or "none"
   double wall_min_length = 2.0;         //!< [m] shortest wall the geodesic heuristic goes around
-  int max_walls = 8;                    //!< walls the geodesic heuristic uses at most
+  int max_walls = 4;                    //!< walls the geodesic heuristic uses at most
   FootprintParams footprint;            //!< robot footprint for collision checking
   int max_expansions = 200000;          //!< per solve() / replan() call
   double time_limit = 1.0;              //!< [s] deadline of solve() / replan() when none is given
