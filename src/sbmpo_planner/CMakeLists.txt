@@ -49,7 +49,17 @@ target_link_libraries(sbmpo_planner_plugin sbmpo_planner_ros)
 add_executable(sbmpo_planner_node src/ros/sbmpo_planner_node.cpp)
 target_link_libraries(sbmpo_planner_node sbmpo_planner_ros)
 
+# Benchmarks (not part of the test run): Google Benchmark timings and the OMPL peer comparison.
+find_package(benchmark REQUIRED)
+add_executable(bench_planner bench/bench_planner.cpp)
+target_link_libraries(bench_planner sbmpo_planner_core benchmark::benchmark)
+find_package(ompl REQUIRED)
+add_executable(ompl_compare bench/ompl_compare.cpp)
+target_include_directories(ompl_compare SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(ompl_compare sbmpo_planner_core ${OMPL_LIBRARIES} CLI11::CLI11)
+
 install(TARGETS sbmpo_planner_core sbmpo_plan sbmpo_planner_ros sbmpo_planner_plugin sbmpo_planner_node
+  bench_planner ompl_compare
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

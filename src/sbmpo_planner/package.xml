@@ -16,6 +16,12 @@
   <depend>visualization_msgs</depend>
   <depend>pluginlib</depend>
   <depend>tf2_ros</depend>
+  <depend>eigen</depend>
+  <depend>yaml-cpp</depend>
+  <depend>nlohmann-json-dev</depend>
+  <build_depend>cli11</build_depend>
+  <build_depend>benchmark</build_depend>
+  <build_depend>ompl</build_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <export>

@@ -5,6 +5,7 @@
 #include <limits>
 #include <random>
 
+#include "sbmpo_planner/heuristic.h"
 #include "sbmpo_planner/planner.h"
 #include "test_helpers.h"
 
@@ -196,6 +197,51 @@ TEST(PlannerHeuristic, NeverExceedsTheCostToGo) {
       }
       EXPECT_GE(tested, 3);
     }
+  }
+}
+
+TEST(PlannerHeuristic, GeodesicBoundGoesAroundWallsAndStaysBelowTheCostToGo) {
+  // A 4 m wall with a gap at its upper end; the goal behind it.
+  const OccupancyGrid grid = makeGrid(0.0, 12.0, 0.0, 6.0, 0.05, {box(6.0, 2.0, 0.3, 4.0)});
+  const GoalRegion goal{10.5, 2.0, 0.4};
+  CollisionChecker checker;
+  ASSERT_TRUE(checker.setMap(grid).ok());
+  const std::vector<Box2> walls = extractWalls(checker, 2.0, 4);
+  ASSERT_FALSE(walls.empty());
+  for (const Box2& w : walls) {  // inside the region no trunk centre can reach
+    for (double x = w.x_min; x <= w.x_max; x += 0.05)
+      for (double y = w.y_min; y <= w.y_max; y += 0.05) EXPECT_TRUE(checker.blockedForAllHeadings(x, y));
+  }
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> ux(1.0, 5.0), uy(0.8, 5.2), uth(-M_PI, M_PI);
+  for (const std::string cost : {"energy", "distance"}) {
+    PlannerParams p;
+    p.cost = cost;
+    auto informed = makePlanner(p);
+    informed->setMap(grid);
+    PlannerParams q = p;
+    q.heuristic = "none";
+    q.xy_resolution = 0.1;
+    q.heading_cells = 64;
+    auto reference = makePlanner(q);
+    reference->setMap(grid);
+    int tested = 0;
+    for (int i = 0; i < 30 && tested < 5; ++i) {
+      const State s{ux(rng), uy(rng), uth(rng)};
+      const Plan truth = reference->solve(s, goal);
+      if (truth.status != PlanStatus::kExact) continue;
+      informed->solve(s, goal);
+      const double w = informed->stats().heuristic_cost_per_metre;
+      const GeodesicHeuristic geo(goal, w, walls);
+      const GoalRegionHeuristic euclid(goal, w);
+      EXPECT_LE(geo.costToGo(s), truth.cost) << cost;
+      EXPECT_GE(geo.costToGo(s), euclid.costToGo(s));
+      if (s.y < 3.5) {
+        EXPECT_GT(geo.costToGo(s), euclid.costToGo(s));  // the wall is in the way
+      }
+      ++tested;
+    }
+    EXPECT_GE(tested, 3);
   }
 }
 

@@ -1,0 +1,183 @@
+// Planning time and expansions of SBMPO on the bundled scenarios (Google Benchmark), map
+// preparation, incremental replanning, and the comparison with a reference run with 10x the
+// samples and a 4x finer grid.
+// Run: rosrun sbmpo_planner bench_planner [--params=FILE] [--benchmark_filter=...]
+// --params takes planner parameters other than the installed config/sbmpo.yaml.
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+
+#include "sbmpo_planner/plan_io.h"
+#include "sbmpo_planner/planner.h"
+#include "sbmpo_planner/stride_model_adapter.h"
+
+namespace sbmpo_planner {
+namespace {
+
+std::shared_ptr<const StrideModelAdapter> model() {
+  static const std::shared_ptr<const StrideModelAdapter> m = [] {
+    std::shared_ptr<const StrideModelAdapter> a;
+    const Status s = StrideModelAdapter::load(defaultStrideModelFile(), Propagation::kPaper, &a);
+    if (!s.ok()) throw std::runtime_error(s.error);
+    return a;
+  }();
+  return m;
+}
+
+const PlanningProblem& problem(const std::string& name) {
+  static std::map<std::string, PlanningProblem> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    llama_bullet_sim::Scenario sc;
+    const Status s = llama_bullet_sim::loadScenario(scenariosDir() + "/" + name + ".yaml", &sc);
+    if (!s.ok()) throw std::runtime_error(s.error);
+    it = cache.emplace(name, problemFromScenario(sc)).first;
+  }
+  return it->second;
+}
+
+std::string& paramsFile() {
+  static std::string file = defaultParamsFile();
+  return file;
+}
+
+PlannerParams defaults(const std::string& cost) {
+  PlannerParams p;
+  const Status s = loadPlannerParams(paramsFile(), &p);
+  if (!s.ok()) throw std::runtime_error(s.error);
+  p.cost = cost;
+  return p;
+}
+
+std::unique_ptr<Planner> makePlanner(const PlannerParams& p, const PlanningProblem& pr) {
+  std::unique_ptr<Planner> planner;
+  Status s = Planner::create(p, model(), &planner);
+  if (s.ok()) s = planner->setMap(pr.grid);
+  if (!s.ok()) throw std::runtime_error(s.error);
+  return planner;
+}
+
+void report(benchmark::State& state, const Plan& plan) {
+  state.counters["expansions"] = static_cast<double>(plan.expansions);
+  state.counters["strides"] = static_cast<double>(plan.strides.size());
+  state.counters["energy_J"] = plan.energy;
+  state.counters["distance_m"] = plan.distance;
+  state.counters["exact"] = plan.status == PlanStatus::kExact ? 1.0 : 0.0;
+}
+
+void BM_Plan(benchmark::State& state, const std::string& scenario, const std::string& cost) {
+  const PlanningProblem& pr = problem(scenario);
+  auto planner = makePlanner(defaults(cost), pr);
+  Plan plan = planner->solve(pr.start, pr.goal);  // builds the cached primitives once
+  for (auto _ : state) {
+    plan = planner->solve(pr.start, pr.goal);
+    benchmark::DoNotOptimize(plan.cost);
+  }
+  report(state, plan);
+}
+
+void BM_SetMap(benchmark::State& state, const std::string& scenario) {
+  const PlanningProblem& pr = problem(scenario);
+  auto planner = makePlanner(defaults("energy"), pr);
+  for (auto _ : state) benchmark::DoNotOptimize(planner->setMap(pr.grid).ok());
+}
+
+/// A 1.0 m x 0.3 m box across the plan 2/3 of the way, then replan() vs a fresh solve().
+void BM_Replan(benchmark::State& state, const std::string& scenario, const std::string& cost, bool incremental) {
+  const PlanningProblem& pr = problem(scenario);
+  auto planner = makePlanner(defaults(cost), pr);
+  const Plan original = planner->solve(pr.start, pr.goal);
+  const PlannedStride& at = original.strides[2 * original.strides.size() / 3];
+  llama_bullet_sim::Scenario sc;
+  llama_bullet_sim::loadScenario(scenariosDir() + "/" + scenario + ".yaml", &sc);
+  llama_bullet_sim::Obstacle box;
+  box.x = at.end.x;
+  box.y = at.end.y;
+  box.yaw = at.end.theta;
+  box.size_x = 0.3;
+  box.size_y = 1.0;
+  sc.obstacles.push_back(box);
+  const OccupancyGrid changed = problemFromScenario(sc).grid;
+  Plan plan;
+  for (auto _ : state) {
+    state.PauseTiming();
+    planner->setMap(pr.grid);
+    planner->solve(pr.start, pr.goal);
+    planner->updateMap(changed);
+    state.ResumeTiming();
+    plan = incremental ? planner->replan() : planner->solve(pr.start, pr.goal);
+  }
+  report(state, plan);
+}
+
+/// The default plan against the best plan found with 10x the samples and a 4x finer grid (x, y
+/// and heading); one iteration, it takes seconds.
+void BM_Reference(benchmark::State& state, const std::string& scenario, const std::string& cost) {
+  const PlanningProblem& pr = problem(scenario);
+  const PlannerParams base = defaults(cost);
+  PlannerParams fine = base;
+  fine.samples_per_expansion *= 10;
+  fine.xy_resolution /= 4.0;
+  fine.heading_cells *= 4;
+  fine.time_limit = 600.0;
+  fine.max_expansions = 50000000;
+  const Plan plan = makePlanner(base, pr)->solve(pr.start, pr.goal);
+  Plan ref;
+  for (auto _ : state) ref = makePlanner(fine, pr)->solve(pr.start, pr.goal);
+  report(state, ref);
+  state.counters["default_cost"] = plan.cost;
+  state.counters["reference_cost"] = ref.cost;
+  state.counters["excess_pct"] = 100.0 * (plan.cost / ref.cost - 1.0);
+  state.counters["reference_ms"] = ref.planning_time_ms;
+}
+
+void registerAll() {
+  for (const std::string scenario : {"gap", "scattered"}) {
+    for (const std::string cost : {"energy", "distance"}) {
+      benchmark::RegisterBenchmark(("BM_Plan/" + scenario + "/" + cost).c_str(), BM_Plan, scenario, cost)
+          ->Unit(benchmark::kMillisecond)
+          ->Repetitions(10)
+          ->ReportAggregatesOnly(true);
+    }
+    benchmark::RegisterBenchmark(("BM_SetMap/" + scenario).c_str(), BM_SetMap, scenario)->Unit(benchmark::kMillisecond);
+    for (const std::string cost : {"energy", "distance"}) {
+      benchmark::RegisterBenchmark(("BM_Replan/" + scenario + "/" + cost + "/incremental").c_str(), BM_Replan, scenario, cost, true)
+          ->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark(("BM_Replan/" + scenario + "/" + cost + "/fresh").c_str(), BM_Replan, scenario, cost, false)
+          ->Unit(benchmark::kMillisecond);
+    }
+  }
+  for (const std::string scenario : {"gap", "scattered"}) {
+    for (const std::string cost : {"energy", "distance"}) {
+      benchmark::RegisterBenchmark(("BM_Reference/" + scenario + "/" + cost).c_str(), BM_Reference, scenario, cost)
+          ->Unit(benchmark::kMillisecond)
+          ->Iterations(1);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sbmpo_planner
+
+int main(int argc, char** argv) {
+  // Our own flag first; Google Benchmark refuses flags it does not know.
+  int kept = 1;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg.rfind("--params=", 0) == 0) {
+      sbmpo_planner::paramsFile() = arg.substr(9);
+    } else {
+      argv[kept++] = argv[i];
+    }
+  }
+  argc = kept;
+  std::fprintf(stderr, "bench_planner: parameters from %s\n", sbmpo_planner::paramsFile().c_str());
+  sbmpo_planner::registerAll();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

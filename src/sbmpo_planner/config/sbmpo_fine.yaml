@@ -1,0 +1,18 @@
+# SBMPO planner parameters, finer grid: plans closer to the optimum, about twice the planning time
+# (docs/planner.md "Speed and quality"). Same keys as sbmpo.yaml.
+cost: energy                # energy (Eq. 1) or distance
+sampler: halton             # halton, grid or random
+samples_per_expansion: 16   # controls (f, DY) propagated per expansion
+seed: 0                     # Halton skip / random seed
+xy_resolution: 0.25         # implicit grid cell in x and y [m]
+heading_cells: 64           # implicit grid cells over 2 pi of heading
+propagation: paper          # paper (Eq. 6-8) or arc (exact constant-twist integration)
+heuristic: geodesic         # geodesic (around large walls), euclidean (straight line) or none;
+                            # both distances are to the goal region, times the cost-per-metre bound
+wall_min_length: 2.0        # [m] shortest wall the geodesic heuristic goes around
+max_walls: 4                # walls the geodesic heuristic uses at most
+footprint: {length: 0.7, width: 0.4, inflation: 0.1}   # [m]
+max_expansions: 200000
+time_limit: 1.0             # [s] per solve / replan
+allow_approximate: false    # on a limit, return the path to the node nearest the goal
+goal_tolerance: 0.5         # [m] goal radius when a request gives none
