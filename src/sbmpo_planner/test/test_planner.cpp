@@ -160,6 +160,16 @@ TEST(PlannerOptimality, EqualsBruteForceOnASmallProblem) {
 
 // ---- admissibility ----
 
+/// The true cost-to-go's stand-in: Dijkstra (no heuristic) on a finer grid, same sampler and cost.
+std::unique_ptr<Planner> uninformedReference(PlannerParams p, const OccupancyGrid& grid) {
+  p.heuristic = "none";
+  p.xy_resolution = 0.1;
+  p.heading_cells = 64;
+  auto reference = makePlanner(p);
+  reference->setMap(grid);
+  return reference;
+}
+
 TEST(PlannerHeuristic, NeverExceedsTheCostToGo) {
   const OccupancyGrid grid = fieldGrid();
   std::mt19937_64 rng(17);
@@ -171,12 +181,7 @@ TEST(PlannerHeuristic, NeverExceedsTheCostToGo) {
       p.sampler = sampler;
       auto informed = makePlanner(p);
       informed->setMap(grid);
-      PlannerParams q = p;  // uninformed reference on a finer grid
-      q.heuristic = "none";
-      q.xy_resolution = 0.1;
-      q.heading_cells = 64;
-      auto reference = makePlanner(q);
-      reference->setMap(grid);
+      auto reference = uninformedReference(p, grid);
       int tested = 0;
       for (int i = 0; i < 40 && tested < 6; ++i) {
         const State s{ux(rng), uy(rng), uth(rng)};
@@ -219,12 +224,7 @@ TEST(PlannerHeuristic, GeodesicBoundGoesAroundWallsAndStaysBelowTheCostToGo) {
     p.cost = cost;
     auto informed = makePlanner(p);
     informed->setMap(grid);
-    PlannerParams q = p;
-    q.heuristic = "none";
-    q.xy_resolution = 0.1;
-    q.heading_cells = 64;
-    auto reference = makePlanner(q);
-    reference->setMap(grid);
+    auto reference = uninformedReference(p, grid);
     int tested = 0;
     for (int i = 0; i < 30 && tested < 5; ++i) {
       const State s{ux(rng), uy(rng), uth(rng)};
