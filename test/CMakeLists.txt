@@ -3,7 +3,15 @@ project(llama_system_tests)
 
 find_package(catkin REQUIRED COMPONENTS roscpp tf2_ros llama_description)
 llama_default_build_settings()
+catkin_python_setup()
 catkin_package()
+
+# The main job's tools (scripts/main_job.sh): one navigation run through navigate.launch, the
+# Tables III/IV + Figs. 8/9 report, the rviz figure bag; their code is the python package
+# llama_system_tests (python/, setup.py).
+catkin_install_python(PROGRAMS scripts/navigation_run.py scripts/results_report.py scripts/figure_bag.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -11,4 +19,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_view_robot launch/view_robot.test src/test_view_robot.cpp)
   target_include_directories(test_view_robot SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_view_robot ${catkin_LIBRARIES})
+  # The results tools on hand-made result files and bags: tables, figures, figure bag, rviz export.
+  add_rostest(launch/results_scripts.test)
 endif()

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""The whole stack on each bundled scenario, through navigate.launch (as the main job runs it):
+
+- every run (gap and scattered, energy and distance cost) reaches the goal with no collision and
+  no fall;
+- in each scenario the energy plan's simulated energy is lower than the distance plan's;
+- the bag a run records (record:=true) holds /llama/stride reports that `train` reads, together
+  with a collected data set (the retraining loop of docs/navigation.md).
+
+The four runs are made once (navigation_run.py, each on its own ROS master) and shared by the tests.
+"""
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import rosbag
+import rospkg
+import rostest
+
+PKG = "llama_system_tests"
+SCENARIOS = ("gap", "scattered")
+COSTS = ("energy", "distance")
+# Arguments of every run: as fast as the CPU allows (see docs/navigation.md).
+LAUNCH_ARGS = os.environ.get("LLAMA_TEST_NAV_ARGS", "real_time_factor:=0").split()
+RUN_TIMEOUT_S = 120
+
+
+class Navigation(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="llama_navigation_test_")
+        cls.results, cls.errors = {}, {}
+        for scenario in SCENARIOS:
+            for cost in COSTS:
+                p = subprocess.run(["rosrun", PKG, "navigation_run.py", "--scenario", scenario, "--cost", cost,
+                                    "--out-dir", cls.tmp, "--timeout", str(RUN_TIMEOUT_S)] + LAUNCH_ARGS,
+                                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, universal_newlines=True,
+                                   timeout=RUN_TIMEOUT_S + 60)
+                sys.stderr.write(p.stdout)
+                path = os.path.join(cls.tmp, "%s_%s.json" % (scenario, cost))
+                if os.path.exists(path):
+                    with open(path) as fh:
+                        cls.results[(scenario, cost)] = json.load(fh)
+                else:
+                    cls.errors[(scenario, cost)] = p.stdout.strip().splitlines()[-1:] or ["no output"]
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp, ignore_errors=True)
+
+    def result(self, scenario, cost):
+        r = self.results.get((scenario, cost))
+        self.assertIsNotNone(r, "run %s/%s wrote no result: %s" % (scenario, cost, self.errors.get((scenario, cost))))
+        return r
+
+    def test_every_run_reaches_the_goal_without_collision_or_fall(self):
+        for scenario in SCENARIOS:
+            for cost in COSTS:
+                with self.subTest(scenario=scenario, cost=cost):
+                    r = self.result(scenario, cost)
+                    self.assertEqual(r["outcome"], "succeeded", r.get("reason"))
+                    self.assertTrue(r["reached_goal"])
+                    self.assertEqual(r["collisions"], 0)
+                    self.assertFalse(r["fell"])
+                    self.assertGreater(r["strides"], 10)
+                    self.assertGreater(len(r["executed"]), 10)
+
+    def test_energy_plan_spends_less_simulated_energy_than_distance_plan(self):
+        for scenario in SCENARIOS:
+            with self.subTest(scenario=scenario):
+                e, d = self.result(scenario, "energy"), self.result(scenario, "distance")
+                self.assertLess(e["energy_J"], d["energy_J"])
+                self.assertLess(e["predicted"]["energy_J"], d["predicted"]["energy_J"])
+
+    def test_recorded_strides_feed_train_with_a_collected_set(self):
+        self.result("gap", "energy")
+        nav_bag = os.path.join(self.tmp, "gap_energy.bag")
+        with rosbag.Bag(nav_bag) as bag:
+            strides = [m for _, m, _ in bag.read_messages(topics=["/llama/stride"])]
+        self.assertGreater(len(strides), 10)
+        self.assertEqual(strides[0]._type, "llama_msgs/StrideReport")
+        # A small collected set (6 simulated runs of 23 strides) and a short training: this checks
+        # that the strides are read and used, not the model's quality.
+        config = os.path.join(rospkg.RosPack().get_path(PKG), "config")
+        collected = os.path.join(self.tmp, "collected.bag")
+        p = subprocess.run(["rosrun", "stride_model", "collect", "--config", os.path.join(config, "collect_small.yaml"),
+                            "--jobs", "1", "--out", collected, "--json"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=120)
+        self.assertEqual(p.returncode, 0, p.stderr[-2000:])
+        model = os.path.join(self.tmp, "retrained.json")
+        p = subprocess.run(["rosrun", "stride_model", "train", "--bag", collected, "--bag", nav_bag, "--out", model,
+                            "--config", os.path.join(config, "train_short.yaml"), "--json"],
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=180)
+        self.assertEqual(p.returncode, 0, p.stderr[-2000:])
+        m = re.search(r"train: %s: (\d+) strides" % re.escape(nav_bag), p.stderr)
+        self.assertIsNotNone(m, p.stderr[-2000:])
+        self.assertEqual(int(m.group(1)), len(strides))
+        report = json.loads(p.stdout)
+        self.assertIn("unlabelled-recording", report["source"])  # the navigation bag's strides were used
+        self.assertTrue(os.path.isfile(model))
+
+
+if __name__ == "__main__":
+    rostest.rosrun(PKG, "navigation", Navigation, sys.argv)
