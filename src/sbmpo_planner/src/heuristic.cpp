@@ -153,7 +153,9 @@ bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) cons
   // Liang-Barsky clip against each open rectangle: blocked when a piece of positive length of the
   // segment lies strictly inside one.
   const double dx = bx - ax, dy = by - ay;
+  const double sx0 = std::min(ax, bx), sx1 = std::max(ax, bx), sy0 = std::min(ay, by), sy1 = std::max(ay, by);
   for (const Box2& b : walls_) {
+    if (sx1 <= b.x_min || sx0 >= b.x_max || sy1 <= b.y_min || sy0 >= b.y_max) continue;  // boxes apart
     double t0 = 0.0, t1 = 1.0;
     bool outside = false;
     const double p[4] = {-dx, dx, -dy, dy};
@@ -178,7 +180,7 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
   const double direct = std::sqrt((x - goal_.x) * (x - goal_.x) + (y - goal_.y) * (y - goal_.y));
   if (walls_.empty() || visible(x, y, goal_.x, goal_.y)) return direct;
   // Corners in order of d(corner) + |p - corner|, a lower bound of the path through them: the first
-  // visible one is the answer (usually the first or second tested).
+  // visible one is the answer.
   constexpr size_t kMaxCorners = 256;
   std::array<std::pair<double, std::uint16_t>, kMaxCorners> order;
   const size_t n = std::min(corners_.size(), kMaxCorners);
