@@ -180,22 +180,31 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
   const double direct = std::sqrt((x - goal_.x) * (x - goal_.x) + (y - goal_.y) * (y - goal_.y));
   if (walls_.empty() || visible(x, y, goal_.x, goal_.y)) return direct;
   // Corners in order of d(corner) + |p - corner|, a lower bound of the path through them: the first
-  // visible one is the answer.
+  // visible one is the answer. The order is produced lazily (selection of the next smallest, ties
+  // by index): the first or second corner is usually visible, so a full sort is wasted work.
   constexpr size_t kMaxCorners = 256;
-  std::array<std::pair<double, std::uint16_t>, kMaxCorners> order;
+  std::array<double, kMaxCorners> bound;
   const size_t n = std::min(corners_.size(), kMaxCorners);
   for (size_t i = 0; i < n; ++i) {
     const double dx = x - corners_[i].x(), dy = y - corners_[i].y();
-    order[i] = {corner_distance_[i] + std::sqrt(dx * dx + dy * dy), static_cast<std::uint16_t>(i)};
+    bound[i] = corner_distance_[i] + std::sqrt(dx * dx + dy * dy);
   }
-  std::sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n));
-  double best = std::numeric_limits<double>::infinity();
+  const double inf = std::numeric_limits<double>::infinity();
+  double best = inf;
   for (size_t k = 0; k < n; ++k) {
-    const size_t i = order[k].second;
+    size_t i = 0;
+    double bi = bound[0];
+    for (size_t j = 1; j < n; ++j) {
+      const bool less = bound[j] < bi;  // strict: ties keep the lower index
+      i = less ? j : i;
+      bi = less ? bound[j] : bi;
+    }
+    if (bi == inf) break;  // every corner tested
     if (visible(x, y, corners_[i].x(), corners_[i].y())) {
-      best = order[k].first;
+      best = bound[i];
       break;
     }
+    bound[i] = inf;
   }
   // Unreachable around the walls (or a point inside one): the Euclidean bound still holds.
   return std::isfinite(best) ? best : direct;

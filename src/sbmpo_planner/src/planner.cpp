@@ -105,16 +105,22 @@ struct Edge {
   State end;
   double h_end;  //!< heuristic of end, NaN until needed
   double cost;   //!< reduced cost (see Planner::Impl), NaN until needed
-  bool blocked;  //!< the stride collides
   std::uint64_t end_key;
   std::int32_t from, to, prim, next_in;
-  bool alive;
+  bool blocked;  //!< the stride collides
+  bool alive;    //!< (the two flags side by side keep the stride at 72 bytes)
 };
 
 struct HeapEntry {
   Key key;
   std::int32_t node;
 };
+
+/// floor() as an integer; truncation for the usual non-negative argument (cells of the map), which
+/// is the same and much cheaper in the expansion loop.
+inline std::int64_t floorToInt(double v) {
+  return v >= 0.0 ? static_cast<std::int64_t>(v) : static_cast<std::int64_t>(std::floor(v));
+}
 
 bool sameState(const State& a, const State& b) { return a.x == b.x && a.y == b.y && a.theta == b.theta; }
 
@@ -182,8 +188,8 @@ struct Planner::Impl {
   // ---- grid keys ----
   std::uint64_t cellKey(const State& s) const {
     const OccupancyGrid& g = checker.grid();
-    const std::int64_t ix = static_cast<std::int64_t>(std::floor((s.x - g.origin_x) * inv_xy)) + (1 << 20);
-    const std::int64_t iy = static_cast<std::int64_t>(std::floor((s.y - g.origin_y) * inv_xy)) + (1 << 20);
+    const std::int64_t ix = floorToInt((s.x - g.origin_x) * inv_xy) + (1 << 20);
+    const std::int64_t iy = floorToInt((s.y - g.origin_y) * inv_xy) + (1 << 20);
     // Heading 0 lies at a cell centre, so straight runs do not straddle two cells.
     std::int64_t it = static_cast<std::int64_t>((s.theta + M_PI) * inv_heading + 0.5);
     if (it >= params().heading_cells) it -= params().heading_cells;
@@ -380,7 +386,7 @@ struct Planner::Impl {
   /// A lower bound of edgeCost() that needs no geodesic query.
   double edgeCostLowerBound(const Edge& ed) const {
     if (!std::isnan(ed.cost)) return ed.cost;
-    return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state, euclid->costToGo(ed.end));
+    return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state, euclid->GoalRegionHeuristic::costToGo(ed.end));
   }
 
   void relax(std::int32_t e) {

@@ -60,9 +60,12 @@ class CollisionChecker {
 
   /// Conservative pose test (see the class comment); outside the map is blocked.
   bool blocked(double x, double y, double theta) const {
-    const int ix = static_cast<int>(std::floor((x - origin_x_) * inv_res_));
-    const int iy = static_cast<int>(std::floor((y - origin_y_) * inv_res_));
-    if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return true;
+    // The bounds test on the scaled coordinates equals the one on floor()ed cells (the bounds are
+    // integers), and truncation equals floor() once they are known non-negative: the same cell as
+    // floor(), without its cost in the innermost loop of the planner (NaN counts as outside).
+    const double fx = (x - origin_x_) * inv_res_, fy = (y - origin_y_) * inv_res_;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < width_ && fy < height_)) return true;
+    const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
     return (mask_[static_cast<size_t>(iy) * width_ + ix] >> headingBin(theta)) & 1u;
   }
   /// True when the pose (x, y) is blocked whatever the heading.
