@@ -14,6 +14,7 @@ is 1. Outputs of an earlier run of the same name are removed first.
 """
 import argparse
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -22,8 +23,9 @@ import time
 
 from llama_system_tests import nav_results as nr
 
-# Lines of the launch log worth showing as progress (the tracker and the planner).
-PROGRESS_SOURCES = ("sbmpc_tracker", "sbmpo_planner")
+# ROS log lines of the launch output worth showing as progress: "[ INFO] [wall, sim]: node: text".
+PROGRESS_LINE = re.compile(r"\]: ((?:sbmpc_tracker|sbmpo_planner|llama_sim)\w*: .*)$")
+ANSI = re.compile(r"\x1b\[[0-9;]*[A-Za-z]|\x1b\][^\x07]*\x07")
 
 
 def free_port():
@@ -33,7 +35,7 @@ def free_port():
 
 
 def last_progress_line(log_file):
-    """The last line of the launch log that a tracker or planner node printed, or ''."""
+    """The last line of the launch log that the tracker, the planner or the sim logged, or ''."""
     try:
         with open(log_file, "rb") as fh:
             fh.seek(0, os.SEEK_END)
@@ -42,15 +44,16 @@ def last_progress_line(log_file):
     except OSError:
         return ""
     for line in reversed(lines):
-        if any(s in line for s in PROGRESS_SOURCES) and "]: " in line:
-            return line.split("]: ", 1)[1].strip()[:110]
+        m = PROGRESS_LINE.search(ANSI.sub("", line))
+        if m:
+            return m.group(1).strip()[:120]
     return ""
 
 
 def tail(log_file, n=6):
     try:
         with open(log_file, "rb") as fh:
-            lines = fh.read().decode("utf-8", "replace").splitlines()
+            lines = ANSI.sub("", fh.read().decode("utf-8", "replace")).splitlines()
     except OSError:
         return ""
     return " | ".join(l.strip() for l in lines[-n:] if l.strip())

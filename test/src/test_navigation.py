@@ -58,24 +58,48 @@ class Navigation(unittest.TestCase):
         self.assertIsNotNone(r, "run %s/%s wrote no result: %s" % (scenario, cost, self.errors.get((scenario, cost))))
         return r
 
-    def test_every_run_reaches_the_goal_without_collision_or_fall(self):
+    def problems(self, check):
+        """check(scenario, cost, result) -> list of problems, over every run (one failure names all).
+        A run without a result is a problem of its own."""
+        found = []
         for scenario in SCENARIOS:
             for cost in COSTS:
-                with self.subTest(scenario=scenario, cost=cost):
-                    r = self.result(scenario, cost)
-                    self.assertEqual(r["outcome"], "succeeded", r.get("reason"))
-                    self.assertTrue(r["reached_goal"])
-                    self.assertEqual(r["collisions"], 0)
-                    self.assertFalse(r["fell"])
-                    self.assertGreater(r["strides"], 10)
-                    self.assertGreater(len(r["executed"]), 10)
+                r = self.results.get((scenario, cost))
+                if r is None:
+                    found.append("%s/%s: no result: %s" % (scenario, cost, self.errors.get((scenario, cost))))
+                else:
+                    found += ["%s/%s: %s" % (scenario, cost, p) for p in check(scenario, cost, r)]
+        return found
+
+    def test_every_run_reaches_the_goal_without_collision_or_fall(self):
+        def check(scenario, cost, r):
+            p = []
+            if r["outcome"] != "succeeded":
+                p.append("%s: %s" % (r["outcome"], r.get("reason")))
+            if not r["reached_goal"]:
+                p.append("goal not reached")
+            if r["collisions"] != 0:
+                p.append("%d collisions" % r["collisions"])
+            if r["fell"]:
+                p.append("fell")
+            if r["strides"] <= 10 or len(r["executed"]) <= 10:
+                p.append("only %d strides, %d executed points" % (r["strides"], len(r["executed"])))
+            return p
+        self.assertEqual(self.problems(check), [])
 
     def test_energy_plan_spends_less_simulated_energy_than_distance_plan(self):
-        for scenario in SCENARIOS:
-            with self.subTest(scenario=scenario):
-                e, d = self.result(scenario, "energy"), self.result(scenario, "distance")
-                self.assertLess(e["energy_J"], d["energy_J"])
-                self.assertLess(e["predicted"]["energy_J"], d["predicted"]["energy_J"])
+        def check(scenario, cost, r):
+            d = self.results.get((scenario, "distance"))
+            if cost != "energy" or d is None:
+                return []
+            p = []
+            if not r["energy_J"] < d["energy_J"]:
+                p.append("simulated %.0f J, not below the distance plan's %.0f J" % (r["energy_J"], d["energy_J"]))
+            if not r["predicted"]["energy_J"] < d["predicted"]["energy_J"]:
+                p.append("predicted %.0f J, not below the distance plan's %.0f J"
+                         % (r["predicted"]["energy_J"], d["predicted"]["energy_J"]))
+            return p
+        self.assertEqual(self.problems(check), [])
 
     def test_recorded_strides_feed_train_with_a_collected_set(self):
         self.result("gap", "energy")

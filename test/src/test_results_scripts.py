@@ -141,6 +141,28 @@ class ResultsScripts(unittest.TestCase):
         self.assertTrue(os.path.isfile(os.path.join(out, "fig_gap.png")))
         self.assertFalse(os.path.exists(os.path.join(out, "fig_scattered.png")))
 
+    def test_no_saving_from_a_failed_run_and_a_negative_one_is_said(self):
+        runs = os.path.join(self.tmp, "runs_fell")
+        os.makedirs(runs)
+        fell = result("distance", 21000.0, 30000.0, detour(2.6), detour(2.6))
+        fell.update(outcome="aborted", reason="robot fell: trunk tilt", reached_goal=False, fell=True)
+        write_json(os.path.join(runs, "gap_distance.json"), fell)
+        write_json(os.path.join(runs, "gap_energy.json"), result("energy", 19000.0, 20000.0, detour(3.0), detour(3.0)))
+        out = os.path.join(self.tmp, "report_fell")
+        rc, _, err = run("results_report.py", "--runs", runs, "--out", out, "--scenario", self.scenario)
+        self.assertEqual(rc, 1)
+        self.assertIn("FAILED: gap/distance: aborted: robot fell: trunk tilt; goal not reached; fell", err)
+        with open(os.path.join(out, "results.csv")) as fh:
+            rows = {r["cost"]: r for r in csv.DictReader(fh)}
+        self.assertEqual(rows["energy"]["energy_saving_kJ"], "")  # not against a run that fell
+        self.assertEqual(rows["distance"]["status"], "failed")
+        # Both succeeded, the energy plan spent more: said so, not as a saving.
+        write_json(os.path.join(runs, "gap_distance.json"), result("distance", 21000.0, 18000.0, detour(2.6), detour(2.6)))
+        rc, _, err = run("results_report.py", "--runs", runs, "--out", out, "--scenario", self.scenario)
+        self.assertEqual(rc, 0, err)
+        with open(os.path.join(out, "results.md")) as fh:
+            self.assertIn("spent **2.00 kJ (11.1 %) more** simulated energy than the distance plan", fh.read())
+
     def test_a_broken_result_file_is_reported_with_its_problem(self):
         runs = os.path.join(self.tmp, "runs_broken")
         os.makedirs(runs)
@@ -187,7 +209,8 @@ class ResultsScripts(unittest.TestCase):
         for topic, conn in conns.items():
             self.assertEqual(conn.header.get("latching"), b"1", topic)  # what rosbag play latches on
         self.assertEqual(list(msgs["/figure/map"].data), list(grid.data))  # the recorded map
-        self.assertEqual([m.id for m in msgs["/figure/obstacles"].markers], [7])  # the recorded markers
+        self.assertEqual([(m.ns, m.id) for m in msgs["/figure/obstacles"].markers],
+                         [("obstacles", 7), ("start", 0), ("goal", 0)])  # the recorded markers, start, goal
         planned = {m.ns: m for m in msgs["/figure/planned"].markers}
         self.assertEqual(sorted(planned), ["planned/distance", "planned/energy"])
         self.assertEqual(len(planned["planned/energy"].points), 33)
@@ -203,7 +226,8 @@ class ResultsScripts(unittest.TestCase):
         self.assertIn("no recorded /map", err)
         msgs, _ = read_bag(out)
         self.assertNotIn("/figure/map", msgs)
-        self.assertEqual([m.type for m in msgs["/figure/obstacles"].markers], [Marker.CUBE, Marker.CUBE])
+        self.assertEqual([m.type for m in msgs["/figure/obstacles"].markers],
+                         [Marker.CUBE, Marker.CUBE, Marker.SPHERE, Marker.LINE_STRIP])
 
     def test_rviz_export_shows_the_planned_strides_in_the_energy_colour(self):
         # Only planned strides (no executed paths): any cyan in the picture comes from them.

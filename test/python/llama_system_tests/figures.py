@@ -1,7 +1,8 @@
 """The "figure bag" of a scenario for llama_description/rviz/figure_topdown.rviz, built from the
 scenario's runs: one latched message per topic
   /figure/map                  nav_msgs/OccupancyGrid   the recorded /map
-  /figure/obstacles            MarkerArray              the recorded /llama/obstacles, else the scenario's
+  /figure/obstacles            MarkerArray              the recorded /llama/obstacles, else the scenario's,
+                                                        and the start and the goal region
   /figure/planned              MarkerArray              planned strides as spheres, one colour per cost
   /figure/energy/executed      nav_msgs/Path            executed path of the energy plan
   /figure/distance/executed    nav_msgs/Path            executed path of the distance plan
@@ -55,6 +56,27 @@ def obstacle_markers(scenario, frame_id="map"):
         m.color.a = 1.0
         out.markers.append(m)
     return out
+
+
+def start_goal_markers(scenario, frame_id="map"):
+    """The start (a black sphere) and the goal region (a black circle of the goal tolerance)."""
+    from geometry_msgs.msg import Point
+    from visualization_msgs.msg import Marker
+    start, goal = scenario["start"], scenario["goal"]
+    s = Marker(ns="start", id=0, type=Marker.SPHERE, action=Marker.ADD)
+    s.pose.position = Point(x=start["x"], y=start["y"], z=PLANNED_Z + 0.05)
+    s.scale.x = s.scale.y = s.scale.z = 0.35
+    g = Marker(ns="goal", id=0, type=Marker.LINE_STRIP, action=Marker.ADD)
+    g.pose.position.z = PLANNED_Z
+    g.scale.x = 0.05
+    r = float(goal.get("tolerance", 0.5))
+    g.points = [Point(x=goal["x"] + r * math.cos(2 * math.pi * i / 48), y=goal["y"] + r * math.sin(2 * math.pi * i / 48))
+                for i in range(49)]
+    for m in (s, g):
+        m.header.frame_id = frame_id
+        m.pose.orientation.w = 1.0
+        m.color.a = 1.0  # black
+    return [s, g]
 
 
 def planned_markers(planned_by_cost, frame_id="map", diameter=0.16):
@@ -123,6 +145,7 @@ def build(scenario, runs, run_bags, out):
             obstacles = read_first(bag_file, "/llama/obstacles")
     if obstacles is None or not obstacles.markers:
         obstacles = obstacle_markers(scenario)
+    obstacles.markers += start_goal_markers(scenario)
     stamp = genpy.Time.from_sec(FIGURE_STAMP_S)
     written = []
     with rosbag.Bag(out, "w") as bag:

@@ -183,10 +183,11 @@ def percent_error(simulated, predicted):
 
 
 def energy_saving(runs, scenario):
-    """Simulated energy the energy plan saves over the distance plan: (kJ, percent) or None."""
+    """Simulated energy the energy plan saves over the distance plan: (kJ, percent), negative when
+    it spends more; None unless both runs succeeded."""
     e = runs.get((scenario, "energy"), {}).get("result")
     d = runs.get((scenario, "distance"), {}).get("result")
-    if not e or not d or d["energy_J"] <= 0.0:
+    if not e or not d or not succeeded(e) or not succeeded(d) or d["energy_J"] <= 0.0:
         return None
     saved = d["energy_J"] - e["energy_J"]
     return saved / 1000.0, 100.0 * saved / d["energy_J"]
@@ -197,6 +198,10 @@ CSV_COLUMNS = ("scenario", "cost", "status", "outcome", "reason", "reached_goal"
                "predicted_distance_m", "simulated_distance_m", "distance_error_pct",
                "predicted_energy_kJ", "simulated_energy_kJ", "energy_error_pct",
                "predicted_duration_s", "simulated_duration_s", "energy_saving_kJ", "energy_saving_pct")
+
+
+def _num(value, scale=1.0):
+    return None if value is None else float(value) * scale
 
 
 def table_rows(runs, scenarios):
@@ -213,17 +218,19 @@ def table_rows(runs, scenarios):
                 row.update(status="failed", reason=entry["error"])
                 rows.append(row)
                 continue
-            p = r["predicted"]
+            p = dict(r["predicted"]) if r["planned"] else dict.fromkeys(PREDICTED_KEYS)
+            if int(r["strides"]) == 0:
+                r = dict(r, distance_m=None, energy_J=None, duration_s=None)
             row.update(
                 status="ok" if succeeded(r) else "failed", outcome=r["outcome"], reason=r.get("reason", ""),
                 reached_goal=bool(r["reached_goal"]), collisions=int(r["collisions"]), fell=bool(r["fell"]),
                 strides=int(r["strides"]), replans=r.get("replans"), corrections=r.get("corrections"),
-                planning_time_ms=float(r["planning_time_ms"]),
-                predicted_distance_m=float(p["distance_m"]), simulated_distance_m=float(r["distance_m"]),
+                planning_time_ms=float(r["planning_time_ms"]) if r["planned"] else None,
+                predicted_distance_m=_num(p["distance_m"]), simulated_distance_m=_num(r["distance_m"]),
                 distance_error_pct=percent_error(r["distance_m"], p["distance_m"]),
-                predicted_energy_kJ=p["energy_J"] / 1000.0, simulated_energy_kJ=r["energy_J"] / 1000.0,
+                predicted_energy_kJ=_num(p["energy_J"], 1e-3), simulated_energy_kJ=_num(r["energy_J"], 1e-3),
                 energy_error_pct=percent_error(r["energy_J"], p["energy_J"]),
-                predicted_duration_s=float(p["duration_s"]), simulated_duration_s=float(r["duration_s"]))
+                predicted_duration_s=_num(p["duration_s"]), simulated_duration_s=_num(r["duration_s"]))
             if cost == "energy" and saving is not None:
                 row.update(energy_saving_kJ=saving[0], energy_saving_pct=saving[1])
             rows.append(row)
@@ -287,11 +294,14 @@ def markdown(rows, runs, scenarios, figures=None):
             lines.append("| %s | %s |" % (label, " | ".join(cells)))
         lines.append("")
         saving = energy_saving(runs, scenario)
-        if saving is not None:
+        if saving is None:
+            lines.append("Simulated energy saving of the energy plan: not available (a run failed).")
+        elif saving[0] >= 0.0:
             lines.append("Simulated energy saved by the energy plan over the distance plan: **%.2f kJ (%.1f %%)**."
                          % saving)
         else:
-            lines.append("Simulated energy saving: not available (a run failed).")
+            lines.append("The energy plan spent **%.2f kJ (%.1f %%) more** simulated energy than the distance plan."
+                         % (-saving[0], -saving[1]))
         for row in (e, d):
             if row["status"] != "ok":
                 run = runs[(scenario, row["cost"])]
