@@ -26,4 +26,9 @@ macro(llama_default_build_settings)
   set(CMAKE_CXX_STANDARD 17)
   set(CMAKE_CXX_STANDARD_REQUIRED ON)
   add_compile_options(-Wall -Wextra)
+  # Installed executables find the stack's libraries (their own package's and their
+  # dependencies' install lib dirs) without relying on LD_LIBRARY_PATH, e.g. when a
+  # test runs an installed tool from catkin's devel-space environment.
+  set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/lib")
+  set(CMAKE_INSTALL_RPATH_USE_LINK_PATH TRUE)
 endmacro()
