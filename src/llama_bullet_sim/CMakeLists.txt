@@ -59,6 +59,9 @@ if(benchmark_FOUND)
   list(APPEND SIM_EXECUTABLES bench_sim)
 endif()
 
+# gait_eval, gait_sweep, gait_optimize and their test (docs/gait_calibration.md).
+include(cmake/gait_tools.cmake)
+
 install(TARGETS llama_bullet_sim_core llama_bullet_sim_ros ${SIM_EXECUTABLES}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -25,6 +25,8 @@
   <build_depend>cli11</build_depend>
   <build_depend>nlohmann-json</build_depend>
   <build_depend>benchmark</build_depend>
+  <depend>libnlopt-cxx-dev</depend>              <!-- gait_optimize (Nelder-Mead) -->
+  <exec_depend>python3-matplotlib</exec_depend>  <!-- plot_gait_sweep.py -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>gtest</test_depend>

@@ -13,5 +13,5 @@ k_psi:              {value: 500,   min: 100,   max: 1000}     # K_psi [N m/rad]
 b_r:                {value: 500,   min: 500,   max: 1000}     # B_R [N s/m]
 b_phi:              {value: 13.25, min: 1,     max: 50}       # B_phi [N m s/rad]
 b_psi:              {value: 49.8,  min: 1,     max: 50}       # B_psi [N m s/rad]
-dy:                 {value: 0.0,   min: -0.12, max: 0.12}     # DY [m], first stride; + turns left
+dy:                 {value: 0.0,   min: -0.12, max: 0.12}     # DY [-] turn gain, first stride; + turns left
 startup_duration:   {value: 1.0,   min: 0.0,   max: 10.0}     # [s] standing before the first stride

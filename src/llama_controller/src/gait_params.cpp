@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <charconv>
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -169,6 +171,36 @@ Status loadGaitParams(const std::string& yaml_file, GaitParams* params, GaitBoun
   }
   *params = p;
   *bounds = b;
+  return Status::success();
+}
+
+GaitBounds defaultGaitBounds() {
+  GaitBounds b;
+  for (int i = 0; i < kNumGaitParams; ++i) b[i] = gaitParamTable()[i].bounds;
+  return b;
+}
+
+Status saveGaitParams(const std::string& yaml_file, const GaitParams& params, const GaitBounds& bounds,
+                      const std::string& header) {
+  // Shortest text that reads back as the same double (0.05, not 0.050000000000000003).
+  auto number = [](double v) {
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof(buffer), v).ptr;
+    return std::string(buffer, end);
+  };
+  std::ostringstream out;
+  std::istringstream lines(header);
+  for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
+  for (int i = 0; i < kNumGaitParams; ++i) {
+    const GaitParamInfo& info = gaitParamTable()[i];
+    const double value = params.*info.member;
+    Status s = checkValue(info.key, value, bounds[i]);
+    if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);
+    out << info.key << ": {value: " << number(value) << ", min: " << number(bounds[i].min)
+        << ", max: " << number(bounds[i].max) << "}\n";
+  }
+  std::ofstream file(yaml_file);
+  if (!(file << out.str())) return Status::failure(yaml_file + ": cannot write the file");
   return Status::success();
 }
 

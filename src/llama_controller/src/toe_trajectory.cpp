@@ -55,7 +55,9 @@ TrajectorySample ToeTrajectory::sample(double leg_phase) const {
 
 Eigen::Vector3d ToeTrajectory::point(double u, double h, double dy, double dy_sign,
                                      double lateral_offset) const {
-  return {shape_.stroke_length * u, lateral_offset + dy_sign * dy * u,
+  // DY is a dimensionless turn gain: the toe moves DY metres sideways per metre of
+  // fore-aft stroke (docs/gait_calibration.md, "Reading of DY").
+  return {shape_.stroke_length * u, lateral_offset + dy_sign * dy * shape_.stroke_length * u,
           -shape_.nominal_leg_length + shape_.flight_offset * h};
 }
 
@@ -68,7 +70,7 @@ ToeTarget ToeTrajectory::target(double leg_phase, double frequency, double dy, d
   const TrajectorySample s = sample(leg_phase);
   ToeTarget t;
   t.position = point(s.u, s.h, dy, dy_sign, lateral_offset);
-  t.velocity = frequency * Eigen::Vector3d(shape_.stroke_length * s.du, dy_sign * dy * s.du,
+  t.velocity = frequency * Eigen::Vector3d(shape_.stroke_length * s.du, dy_sign * dy * shape_.stroke_length * s.du,
                                            shape_.flight_offset * s.dh);
   t.stance = s.stance;
   return t;

@@ -135,6 +135,42 @@ TEST(GaitParamsTest, NarrowedBoundsAreKeptAndEnforced) {
   EXPECT_TRUE(mentions(s, "frequency")) << s.error;
 }
 
+TEST(GaitParamsTest, SavedFileLoadsBackBitIdentical) {
+  // Values with long expansions, narrowed bounds and a comment header.
+  GaitParams p;
+  p.stroke_length = 0.05 + 0.1 / 3.0;
+  p.k_phi = 2000.0 / 3.0;
+  p.b_phi = std::nextafter(13.25, 14.0);
+  p.dy = -0.07;
+  GaitBounds bounds = defaultGaitBounds();
+  bounds[3] = {2.0, 6.0};
+  const std::string path = ::testing::TempDir() + "/saved_gait.yaml";
+  Status s = saveGaitParams(path, p, bounds, "written by a test\nsecond line");
+  ASSERT_TRUE(s.ok()) << s.error;
+  GaitParams q;
+  GaitBounds read;
+  s = loadGaitParams(path, &q, &read);
+  ASSERT_TRUE(s.ok()) << s.error;
+  for (int i = 0; i < kNumGaitParams; ++i) {
+    const GaitParamInfo& info = gaitParamTable()[i];
+    EXPECT_EQ(q.*info.member, p.*info.member) << info.key;
+    EXPECT_EQ(read[i].min, bounds[i].min) << info.key;
+    EXPECT_EQ(read[i].max, bounds[i].max) << info.key;
+  }
+  std::ifstream in(path);
+  std::string first;
+  std::getline(in, first);
+  EXPECT_EQ(first, "# written by a test");
+}
+
+TEST(GaitParamsTest, SavingAValueOutsideItsBoundFailsNamingTheKey) {
+  GaitParams p;
+  p.duty_cycle = 0.9;
+  const Status s = saveGaitParams(::testing::TempDir() + "/bad_gait.yaml", p, defaultGaitBounds());
+  EXPECT_TRUE(mentions(s, "duty_cycle")) << s.error;
+  EXPECT_FALSE(saveGaitParams("/nonexistent/dir/gait.yaml", GaitParams(), defaultGaitBounds()).ok());
+}
+
 TEST(GaitParamsTest, ValidateNamesTheOffendingField) {
   for (const GaitParamInfo& info : gaitParamTable()) {
     GaitParams p;

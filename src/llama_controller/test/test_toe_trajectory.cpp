@@ -24,8 +24,10 @@ Eigen::Vector3d positionAt(const ToeTrajectory& t, double phase, double dy_sign 
 TEST(ToeTrajectoryTest, PassesThroughTheThreePoints) {
   const ToeTrajectory t(tableII());
   const TrajectoryShape& s = t.shape();
-  const Eigen::Vector3d touchdown(s.stroke_length / 2, kOffset + kDy / 2, -s.nominal_leg_length);
-  const Eigen::Vector3d liftoff(-s.stroke_length / 2, kOffset - kDy / 2, -s.nominal_leg_length);
+  // DY is the lateral displacement per unit of stroke: +-DY L_stroke / 2 at the stance ends.
+  const double lateral = kDy * s.stroke_length / 2;
+  const Eigen::Vector3d touchdown(s.stroke_length / 2, kOffset + lateral, -s.nominal_leg_length);
+  const Eigen::Vector3d liftoff(-s.stroke_length / 2, kOffset - lateral, -s.nominal_leg_length);
   const Eigen::Vector3d apex(0.0, kOffset, -s.nominal_leg_length + s.flight_offset);
   EXPECT_LT((positionAt(t, t.touchdownPhase()) - touchdown).norm(), 1e-12);
   EXPECT_LT((positionAt(t, t.liftoffPhase()) - liftoff).norm(), 1e-12);
@@ -115,6 +117,23 @@ TEST(ToeTrajectoryTest, PositiveDyYawsTheBodyLeft) {
   EXPECT_EQ(dySign(Leg::kFrontRight), 1.0);
   EXPECT_EQ(dySign(Leg::kRearLeft), -1.0);
   EXPECT_EQ(dySign(Leg::kRearRight), -1.0);
+}
+
+TEST(ToeTrajectoryTest, TurnGainIsLateralDisplacementPerUnitOfStroke) {
+  // DY is dimensionless: over the stance every toe moves DY metres sideways per
+  // metre of fore-aft travel, front legs to the right and rear legs to the left for DY > 0.
+  const ToeTrajectory t(tableII());
+  for (double dy : {0.12, 0.03, -0.07}) {
+    for (Leg leg : kAllLegs) {
+      const Eigen::Vector3d td = t.target(t.touchdownPhase(), kF, dy, dySign(leg), kOffset).position;
+      const Eigen::Vector3d lo = t.target(t.liftoffPhase() - 1e-12, kF, dy, dySign(leg), kOffset).position;
+      const Eigen::Vector3d d = lo - td;
+      EXPECT_NEAR(d.x(), -tableII().stroke_length, 1e-9);
+      EXPECT_NEAR(d.y(), dySign(leg) * dy * d.x(), 1e-9) << "dy " << dy;
+      // The path is the straight stance turned by atan(DY) about the vertical.
+      EXPECT_NEAR(std::atan2(std::abs(d.y()), std::abs(d.x())), std::atan(std::abs(dy)), 1e-9);
+    }
+  }
 }
 
 TEST(ToeTrajectoryTest, DiagonalLegsInPhasePairsHalfACycleApart) {

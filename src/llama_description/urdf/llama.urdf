@@ -23,7 +23,7 @@
   <joint name="fl_hip_abad" type="revolute">
     <parent link="base_link"/>
     <child link="fl_hip"/>
-    <origin xyz="0.25 0.1 0" rpy="0 0 0"/>
+    <origin xyz="0.3 0.1 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="-0.6" upper="0.6" effort="140.002" velocity="19.8968"/>
     <dynamics damping="0" friction="0"/>
@@ -112,7 +112,7 @@
   <joint name="fr_hip_abad" type="revolute">
     <parent link="base_link"/>
     <child link="fr_hip"/>
-    <origin xyz="0.25 -0.1 0" rpy="0 0 0"/>
+    <origin xyz="0.3 -0.1 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="-0.6" upper="0.6" effort="140.002" velocity="19.8968"/>
     <dynamics damping="0" friction="0"/>
@@ -201,7 +201,7 @@
   <joint name="rl_hip_abad" type="revolute">
     <parent link="base_link"/>
     <child link="rl_hip"/>
-    <origin xyz="-0.25 0.1 0" rpy="0 0 0"/>
+    <origin xyz="-0.3 0.1 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="-0.6" upper="0.6" effort="140.002" velocity="19.8968"/>
     <dynamics damping="0" friction="0"/>
@@ -290,7 +290,7 @@
   <joint name="rr_hip_abad" type="revolute">
     <parent link="base_link"/>
     <child link="rr_hip"/>
-    <origin xyz="-0.25 -0.1 0" rpy="0 0 0"/>
+    <origin xyz="-0.3 -0.1 0" rpy="0 0 0"/>
     <axis xyz="1 0 0"/>
     <limit lower="-0.6" upper="0.6" effort="140.002" velocity="19.8968"/>
     <dynamics damping="0" friction="0"/>

@@ -26,7 +26,7 @@ struct RobotState {
 /// High-level stride command (Section III-A control u = (f, DY)).
 struct StrideCommand {
   double f = 4.74;   //!< stride frequency [Hz]
-  double dy = 0.0;   //!< turn gain: lateral toe displacement [m], positive turns left
+  double dy = 0.0;   //!< turn gain DY [-]: lateral toe displacement per unit of stroke, positive turns left
 };
 
 /// A joint-level controller hosted in-process by the simulator, the way

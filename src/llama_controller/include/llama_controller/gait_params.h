@@ -31,7 +31,7 @@ struct GaitParams {
   double b_r = 500.0;                 //!< B_R [N s/m]
   double b_phi = 13.25;               //!< B_phi [N m s/rad]
   double b_psi = 49.8;                //!< B_psi [N m s/rad]
-  double dy = 0.0;                    //!< DY [m], command of the first stride
+  double dy = 0.0;                    //!< DY [-] (turn gain, toe_trajectory.h), command of the first stride
   double startup_duration = 1.0;      //!< [s] standing at L_nom before the first stride
 
   /// Every value finite and inside its bound of gaitParamTable().
@@ -60,7 +60,7 @@ using GaitBounds = std::array<Bounds, kNumGaitParams>;
 /// Control domain of the high-level command (Section III-A, DESIGN.md).
 struct ControlDomain {
   Bounds frequency{2.5, 4.74};  //!< f [Hz]
-  Bounds dy{-0.12, 0.12};       //!< DY [m]
+  Bounds dy{-0.12, 0.12};       //!< DY [-]
 };
 constexpr ControlDomain kControlDomain{};
 
@@ -79,6 +79,16 @@ StrideCommand clampToDomain(const StrideCommand& command, std::string* warning);
 /// the file's bounds are errors naming the key. Outputs are unchanged on failure.
 Status loadGaitParams(const std::string& yaml_file, GaitParams* params);
 Status loadGaitParams(const std::string& yaml_file, GaitParams* params, GaitBounds* bounds);
+/// Writes @p params with @p bounds in the format loadGaitParams() reads (every key
+/// as `key: {value: V, min: A, max: B}`, gaitParamTable() order), each number in the
+/// shortest form that reads back as the same double.
+/// @p header (may be empty) is written first, each line prefixed with "# ".
+/// Fails, naming the key, when a value lies outside its bound, or when the file
+/// cannot be written.
+Status saveGaitParams(const std::string& yaml_file, const GaitParams& params, const GaitBounds& bounds,
+                      const std::string& header = "");
+/// The bounds of gaitParamTable() (the widest a gait file may have).
+GaitBounds defaultGaitBounds();
 /// The installed config/gait.yaml (Table II).
 std::string defaultGaitFile();
 

@@ -45,9 +45,11 @@ struct TrajectoryShape {
 ///    h has zero slope at all three points.
 /// Position and velocity are continuous over the whole cycle.
 /// In the hip frame the toe is
-///   x = L_stroke u,  y = o + s DY u,  z = -L_nom + L_off h,
+///   x = L_stroke u,  y = o + s DY L_stroke u,  z = -L_nom + L_off h,
 /// with o the leg's abad_offset and s = +1 for front legs, -1 for rear legs
-/// (see dySign()).
+/// (see dySign()). DY is a dimensionless turn gain: the toe moves DY metres
+/// sideways per metre of stroke, i.e. the stance line is turned by atan(DY) in
+/// the horizontal plane (6.8 deg at the control domain's |DY| = 0.12).
 class ToeTrajectory {
  public:
   explicit ToeTrajectory(const TrajectoryShape& shape);

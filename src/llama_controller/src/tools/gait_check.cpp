@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
   app.add_option("--gait-file", gait_file, "gait YAML (default: installed config/gait.yaml)");
   app.add_option("--urdf", urdf_file, "robot URDF (default: installed llama.urdf)");
   app.add_option("--f", f, "stride frequency [Hz] (default: the file's frequency)");
-  app.add_option("--dy", dy, "turn gain [m]");
+  app.add_option("--dy", dy, "turn gain DY [-] (lateral toe displacement per unit of stroke)");
   app.add_flag("--json", json, "print JSON on stdout");
   CLI11_PARSE(app, argc, argv);
 
