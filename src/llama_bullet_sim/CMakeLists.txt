@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(llama_bullet_sim)
 
 set(ROS_COMPONENTS roscpp rosbag llama_description llama_controller llama_msgs std_msgs sensor_msgs
-  geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros)
+  geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros pluginlib)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -31,13 +31,15 @@ add_library(llama_bullet_sim_core
   src/stride_tracker.cpp
   src/simulator.cpp
   src/controller_factory.cpp
+  src/start_stop_controller.cpp
+  src/plan_follower.cpp
   src/run.cpp)
 target_include_directories(llama_bullet_sim_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
 target_include_directories(llama_bullet_sim_core SYSTEM PUBLIC
   ${llama_description_INCLUDE_DIRS} ${llama_controller_INCLUDE_DIRS})
 target_include_directories(llama_bullet_sim_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
-target_link_libraries(llama_bullet_sim_core PUBLIC ${CORE_DEPS} yaml-cpp
+target_link_libraries(llama_bullet_sim_core PUBLIC ${CORE_DEPS} yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::BULLET ${urdfdom_LIBRARIES})
 
 # ROS wrapper: message conversions and the sim node.
@@ -82,6 +84,9 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(test_llama_bullet_sim SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
   target_compile_definitions(test_llama_bullet_sim PRIVATE
     LLAMA_BULLET_SIM_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
+  # Start/stop trot, plan files, open-loop plan runs (docs/navigation.md).
+  catkin_add_gtest(test_plan_follower test/test_plan_follower.cpp)
+  target_link_libraries(test_plan_follower llama_bullet_sim_core gtest_main)
 
   # Node test: starts llama_sim_node, checks its topics, stops it with SIGINT.
   find_package(rostest REQUIRED)

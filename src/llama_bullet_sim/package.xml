@@ -18,12 +18,13 @@
   <depend>visualization_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>pluginlib</depend>
   <depend>eigen</depend>
   <depend>urdfdom</depend>
   <depend>yaml-cpp</depend>
   <depend>bullet</depend>
   <build_depend>cli11</build_depend>
-  <build_depend>nlohmann-json</build_depend>
+  <depend>nlohmann-json</depend>
   <build_depend>benchmark</build_depend>
   <depend>libnlopt-cxx-dev</depend>              <!-- gait_optimize (Nelder-Mead) -->
   <exec_depend>python3-matplotlib</exec_depend>  <!-- plot_gait_sweep.py -->

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "llama_bullet_sim/start_stop_controller.h"
 #include "llama_controller/trot_controller.h"
 
 namespace llama_bullet_sim {
@@ -32,6 +33,12 @@ Status makeController(const llama_description::RobotDescription& description, co
   s = llama_controller::TrotController::checkWorkspace(description, gait);
   if (!s.ok()) return Status::failure(choice.gait_file + ": " + s.error);
   try {
+    if (choice.start_stop) {
+      auto gate = std::make_unique<StartStopController>(description, gait, !choice.wait_for_command);
+      *initial_pose = gate->standingPose();
+      *controller = std::move(gate);
+      return Status::success();
+    }
     auto trot = std::make_unique<llama_controller::TrotController>(description, gait);
     *initial_pose = trot->standingJointAngles();
     *controller = std::move(trot);

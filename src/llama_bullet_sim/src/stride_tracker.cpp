@@ -37,7 +37,9 @@ std::optional<StrideRecord> StrideTracker::update(double time, const Pose2D& pos
       }
       finished = r;
     }
-    open_ = true;
+    // Index 0 means the controller stands (StartStopController): the stride closes, none opens.
+    open_ = stride_index != 0;
+    if (!open_) return finished;
     current_ = StrideRecord();
     current_.index = stride_index;
     current_.startup = startup;

@@ -17,6 +17,10 @@ enum class ControllerType {
 struct ControllerChoice {
   ControllerType type = ControllerType::kTrot;
   std::string gait_file = llama_controller::defaultGaitFile();  //!< for kTrot
+  /// kTrot: host the trot in a StartStopController (kStandCommand stands, start_stop_controller.h).
+  bool start_stop = false;
+  /// With start_stop: stand until the first command instead of trotting from the start.
+  bool wait_for_command = false;
 };
 
 /// "trot" or "stand"; anything else is an error naming the value.

@@ -25,7 +25,8 @@ struct StrideRecord {
   double energy = 0.0;      //!< [J]
 };
 
-/// Cuts the motion into strides at Controller::strideIndex() changes.
+/// Cuts the motion into strides at Controller::strideIndex() changes. A change to index 0 (a
+/// controller that stopped striding, see StartStopController) closes the open stride and opens none.
 ///
 /// Call update() once per physics step, after the controller ran on the
 /// step's start state: a change of the stride index closes the open stride at

@@ -1,6 +1,7 @@
 #include "llama_bullet_sim/ros/llama_sim_ros.h"
 
 #include <geometry_msgs/TransformStamped.h>
+#include <llama_msgs/SimStatus.h>
 #include <nav_msgs/Odometry.h>
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
@@ -8,6 +9,7 @@
 #include <cmath>
 
 #include "llama_bullet_sim/ros/conversions.h"
+#include "llama_bullet_sim/start_stop_controller.h"
 #include "llama_controller/ros/gait_ros.h"
 
 namespace llama_bullet_sim {
@@ -45,6 +47,10 @@ Status SimRosParams::validate() const {
   if (!(publish_rate > 0.0)) return Status::failure("~publish_rate must be positive");
   if (!(clock_rate > 0.0)) return Status::failure("~clock_rate must be positive");
   if (!(open_ground_size > 0.0)) return Status::failure("~open_ground_size must be positive");
+  if (!(std::isfinite(lockstep_timeout) && lockstep_timeout > 0.0)) {
+    return Status::failure("~lockstep_timeout must be a positive number of seconds");
+  }
+  if (wait_for_command && controller != "trot") return Status::failure("~wait_for_command needs ~controller trot");
   ControllerType type;
   return parseControllerType(controller, &type);
 }
@@ -54,7 +60,9 @@ Status loadParams(const ros::NodeHandle& pnh, SimRosParams* params) {
   for (Status s : {readParam(pnh, "scenario", &p.scenario), readParam(pnh, "real_time_factor", &p.real_time_factor),
                    readParam(pnh, "publish_rate", &p.publish_rate), readParam(pnh, "clock_rate", &p.clock_rate),
                    readParam(pnh, "controller", &p.controller), readParam(pnh, "gait_file", &p.gait_file),
-                   readParam(pnh, "open_ground_size", &p.open_ground_size)}) {
+                   readParam(pnh, "open_ground_size", &p.open_ground_size),
+                   readParam(pnh, "wait_for_command", &p.wait_for_command), readParam(pnh, "lockstep", &p.lockstep),
+                   readParam(pnh, "lockstep_timeout", &p.lockstep_timeout)}) {
     if (!s.ok()) return s;
   }
   Status s = p.validate();
@@ -80,6 +88,9 @@ Status LlamaSimRos::init() {
   ControllerChoice choice;
   parseControllerType(params_.controller, &choice.type);
   choice.gait_file = params_.gait_file;
+  // The trot is always startable and stoppable (f = 0 stands); it waits for a first command on request.
+  choice.start_stop = true;
+  choice.wait_for_command = params_.wait_for_command;
   s = createSimulation(config, choice, &sim_);
   if (!s.ok()) return s;
 
@@ -90,8 +101,13 @@ Status LlamaSimRos::init() {
   stride_pub_ = nh_.advertise<llama_msgs::StrideReport>("llama/stride", 100);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("llama/obstacles", 1, true);
+  status_pub_ = nh_.advertise<llama_msgs::SimStatus>("llama/sim_status", 10);
   command_sub_ = nh_.subscribe("llama/gait_command", 10, &LlamaSimRos::onGaitCommand, this);
-  sim_->setStrideCallback([this](const StrideRecord& r) { stride_pub_.publish(toStrideReport(r)); });
+  sim_->setStrideCallback([this](const StrideRecord& r) {
+    stride_pub_.publish(toStrideReport(r));
+    if (params_.lockstep) boundary_time_ = r.start_time + r.duration;
+  });
+  last_pose_ = sim_->pose();
 
   OccupancyGrid grid;
   std::string frame = "map";
@@ -113,20 +129,45 @@ Status LlamaSimRos::init() {
   ROS_INFO_STREAM("llama_sim: " << (config.scenario ? "scenario '" + config.scenario->name + "'" : "open ground")
                                 << ", " << sim_->obstacles().size() << " obstacles, controller "
                                 << sim_->controller()->name() << ", step " << sim_->timeStep() * 1e3
-                                << " ms, real_time_factor " << params_.real_time_factor);
+                                << " ms, real_time_factor " << params_.real_time_factor
+                                << (params_.wait_for_command ? ", standing until the first command" : "")
+                                << (params_.lockstep ? ", lockstep" : ""));
   return Status::success();
 }
 
 void LlamaSimRos::onGaitCommand(const llama_msgs::GaitCommand& msg) {
-  StrideCommand command;
+  last_command_stamp_ = msg.header.stamp.toSec();
+  StrideCommand command = kStandCommand;
   std::string warning;
-  const Status s = llama_controller::toStrideCommand(msg, &command, &warning);
-  if (!s.ok()) {
-    ROS_WARN_STREAM("llama_sim: gait command dropped: " << s.error);
-    return;
+  if (msg.f != 0.0) {
+    const Status s = llama_controller::toStrideCommand(msg, &command, &warning);
+    if (!s.ok()) {
+      ROS_WARN_STREAM("llama_sim: gait command dropped: " << s.error);
+      return;
+    }
+    if (!warning.empty()) ROS_WARN_STREAM("llama_sim: gait command clamped: " << warning);
   }
-  if (!warning.empty()) ROS_WARN_STREAM("llama_sim: gait command clamped: " << warning);
-  sim_->setCommand(command);
+  const Status s = applyNavigationCommand(sim_.get(), command);
+  if (!s.ok()) ROS_WARN_STREAM("llama_sim: gait command dropped: " << s.error);
+}
+
+void LlamaSimRos::waitForCommand(double time) {
+  // A robot that stands, or is stopping, needs no command.
+  const auto* gate = dynamic_cast<const StartStopController*>(sim_->controller());
+  if (gate && (gate->standing() || gate->standRequested())) return;
+  const ros::WallTime deadline = ros::WallTime::now() + ros::WallDuration(params_.lockstep_timeout);
+  while (ros::ok() && last_command_stamp_ < time - 1e-6) {
+    if (ros::WallTime::now() > deadline) {
+      if (!lockstep_warned_) {
+        ROS_WARN_STREAM("llama_sim: lockstep: no gait command for the stride at t = "
+                        << time << " s within " << params_.lockstep_timeout << " s, stepping on (warned once)");
+        lockstep_warned_ = true;
+      }
+      return;
+    }
+    ros::WallDuration(1e-4).sleep();
+    ros::spinOnce();
+  }
 }
 
 void LlamaSimRos::publishClock() {
@@ -171,6 +212,16 @@ void LlamaSimRos::publishState() {
   odom.twist.twist.angular.z = w.z();
   odom_pub_.publish(odom);
   power_pub_.publish(toPowerState(sim_->power(), sim_->energy(), t));
+  llama_msgs::SimStatus status;
+  status.header.stamp = ros::Time(t);
+  status.collisions = static_cast<uint32_t>(sim_->collisions().size());
+  status.fallen = sim_->fallen();
+  status.fall_reason = sim_->fall().reason;
+  status.fall_time = sim_->fallen() ? sim_->fall().time : 0.0;
+  status.energy = sim_->energy();
+  status.distance = distance_;
+  status.strides = static_cast<uint32_t>(sim_->strides().size());
+  status_pub_.publish(status);
   if (sim_->fallen() && !fall_reported_) {
     fall_reported_ = true;
     ROS_WARN_STREAM("llama_sim: the robot fell at t = " << sim_->fall().time << " s: " << sim_->fall().reason);
@@ -186,12 +237,21 @@ void LlamaSimRos::spin() {
   publishClock();
   publishState();
   while (ros::ok()) {
-    for (long i = 0; i < publish_every; ++i) {
-      sim_->step();
-      if (sim_->stepCount() % clock_every == 0) publishClock();
-    }
+    sim_->step();
+    const Pose2D pose = sim_->pose();
+    distance_ += std::hypot(pose.x - last_pose_.x, pose.y - last_pose_.y);
+    last_pose_ = pose;
+    if (sim_->stepCount() % clock_every == 0) publishClock();
+    // Lockstep: publish at the boundary too, so that the tracker sees the pose the stride ended at.
+    const bool boundary = boundary_time_ >= 0.0;
+    if (sim_->stepCount() % publish_every != 0 && !boundary) continue;
+    if (boundary) publishClock();
     publishState();
     ros::spinOnce();
+    if (boundary) {
+      waitForCommand(boundary_time_);
+      boundary_time_ = -1.0;
+    }
     if (params_.real_time_factor > 0.0) {
       const ros::WallTime due = wall_start + ros::WallDuration((sim_->time() - sim_start) / params_.real_time_factor);
       const ros::WallTime now = ros::WallTime::now();

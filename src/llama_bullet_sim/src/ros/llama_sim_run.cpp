@@ -1,5 +1,6 @@
 // llama_sim_run: headless batch runs over the simulator core (DESIGN.md
 // "Command-line tools"). Needs no roscore; --record writes a rosbag directly.
+#include <pluginlib/class_loader.hpp>
 #include <rosbag/bag.h>
 #include <rosbag/exceptions.h>
 
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "llama_bullet_sim/plan_follower.h"
 #include "llama_bullet_sim/ros/conversions.h"
 #include "llama_bullet_sim/run.h"
 
@@ -42,6 +44,60 @@ nlohmann::json toJson(const llama_bullet_sim::RunSummary& s) {
           {"min_contact_mass_kg", s.min_contact_mass_kg}};
 }
 
+nlohmann::json poseList(const std::vector<llama_bullet_sim::Pose2D>& poses) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& p : poses) list.push_back({p.x, p.y});
+  return list;
+}
+
+// The plan-run fields besides the RunSummary's.
+void addPlanRun(const llama_bullet_sim::PlanFile& plan, const std::string& tracker,
+                const llama_bullet_sim::PlanRunReport& report, nlohmann::json* out) {
+  nlohmann::json& j = *out;
+  j["tracker"] = tracker;
+  j["end_reason"] = report.end_reason;
+  j["scenario"] = plan.scenario;
+  j["cost"] = plan.cost;
+  j["planning_time_ms"] = plan.planning_time_ms;
+  j["predicted"] = {{"distance_m", plan.predicted_distance_m},
+                    {"energy_J", plan.predicted_energy_J},
+                    {"duration_s", plan.predicted_duration_s}};
+  j["decisions"] = report.follower.decisions;
+  j["corrections"] = report.follower.corrections;
+  j["replans"] = report.follower.replans;
+  j["late_commands"] = report.follower.late_commands;
+  j["follower_failed"] = report.follower.failed;
+  j["follower_reason"] = report.follower.reason;
+  std::vector<llama_bullet_sim::Pose2D> planned;
+  if (plan.start) planned.push_back(*plan.start);
+  for (const auto& st : plan.strides) planned.push_back(st.end);
+  j["planned"] = poseList(planned);
+  j["executed"] = poseList(report.executed);
+  nlohmann::json commands = nlohmann::json::array();
+  for (const auto& c : report.commands) commands.push_back({c.f, c.dy});
+  j["commands"] = commands;  // every command sent, in order ([0, 0] = stand)
+}
+
+// The follower named by --tracker: open_loop is built in; sbmpc is sbmpo_planner's plugin, loaded
+// through pluginlib so that this package need not link the planner (which depends on it).
+using FollowerLoader = pluginlib::ClassLoader<llama_bullet_sim::PlanFollower>;
+Status makeFollower(const std::string& tracker, std::unique_ptr<FollowerLoader>* loader,
+                    std::shared_ptr<llama_bullet_sim::PlanFollower>* follower) {
+  if (tracker == "open_loop") {
+    *follower = std::make_shared<llama_bullet_sim::OpenLoopFollower>();
+    return Status::success();
+  }
+  if (tracker != "sbmpc") return Status::failure("--tracker must be sbmpc or open_loop, got '" + tracker + "'");
+  try {
+    *loader = std::make_unique<FollowerLoader>("llama_bullet_sim", "llama_bullet_sim::PlanFollower");
+    *follower = (*loader)->createSharedInstance("sbmpo_planner/SbmpcFollower");
+  } catch (const pluginlib::PluginlibException& e) {
+    return Status::failure(std::string("cannot load the sbmpc tracker plugin (is the workspace sourced?): ") +
+                           e.what());
+  }
+  return Status::success();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,8 +113,12 @@ int main(int argc, char** argv) {
   app.add_flag("--json", json, "print a JSON object");
   app.add_option("--controller", controller, "trot (default) or stand");
   app.add_option("--gait-file", options.controller.gait_file, "gait parameters of the trot controller");
-  app.add_option("--plan", plan, "not supported yet");
-  app.add_option("--tracker", tracker, "not supported yet");
+  app.add_option("--plan", plan, "plan JSON (sbmpo_plan --out) to execute; needs --scenario");
+  app.add_option("--tracker", tracker, "with --plan: sbmpc (default) or open_loop");
+  llama_bullet_sim::FollowerOptions follower_options;
+  app.add_option("--model", follower_options.model_file, "with --tracker sbmpc: stride model file (default: installed)");
+  app.add_option("--params", follower_options.params_file, "with --tracker sbmpc: planner parameters YAML");
+  app.add_option("--tracker-params", follower_options.tracker_params_file, "with --tracker sbmpc: tracker parameters YAML");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -66,23 +126,38 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return fail(e.what());
   }
-  if (!plan.empty() || !tracker.empty()) {
-    return fail("--plan/--tracker are not supported yet (plan execution comes with the tracker); use --gait F,DY --duration S");
-  }
-  if (gait_text.empty()) return fail("--gait F,DY is required");
-  if (!(duration > 0.0)) return fail("--duration S (> 0) is required");
-  Status s = parseGait(gait_text, &options.gait);
+  const bool plan_run = !plan.empty();
+  if (!plan_run && !tracker.empty()) return fail("--tracker needs --plan");
+  if (plan_run && (!gait_text.empty() || duration > 0.0)) return fail("--plan excludes --gait and --duration");
+  if (plan_run && scenario_file.empty()) return fail("--plan needs --scenario");
+  if (!plan_run && gait_text.empty()) return fail("--gait F,DY (or --plan FILE) is required");
+  if (!plan_run && !(duration > 0.0)) return fail("--duration S (> 0) is required");
+  Status s = llama_bullet_sim::parseControllerType(controller, &options.controller.type);
   if (!s.ok()) return fail(s.error);
-  s = llama_bullet_sim::parseControllerType(controller, &options.controller.type);
-  if (!s.ok()) return fail(s.error);
-  options.duration = duration;
   s = llama_bullet_sim::loadTableOneParams(&options.config);
   if (!s.ok()) return fail(s.error);
+  llama_bullet_sim::Scenario scenario;
   if (!scenario_file.empty()) {
-    llama_bullet_sim::Scenario scenario;
     s = llama_bullet_sim::loadScenario(scenario_file, &scenario);
     if (!s.ok()) return fail(s.error);
     options.config.scenario = scenario;
+  }
+  llama_bullet_sim::PlanFile plan_file;
+  std::unique_ptr<FollowerLoader> loader;
+  std::shared_ptr<llama_bullet_sim::PlanFollower> follower;
+  if (plan_run) {
+    if (tracker.empty()) tracker = "sbmpc";
+    s = llama_bullet_sim::readPlanFile(plan, &plan_file);
+    if (!s.ok()) return fail(s.error);
+    if (!plan_file.found()) return fail(plan + ": the plan has no path (status " + plan_file.status + ")");
+    s = makeFollower(tracker, &loader, &follower);
+    if (!s.ok()) return fail(s.error);
+    s = follower->initialize(plan_file, scenario, follower_options);
+    if (!s.ok()) return fail(tracker + ": " + s.error);
+  } else {
+    s = parseGait(gait_text, &options.gait);
+    if (!s.ok()) return fail(s.error);
+    options.duration = duration;
   }
 
   rosbag::Bag bag;
@@ -104,14 +179,23 @@ int main(int argc, char** argv) {
     }
   };
   llama_bullet_sim::RunSummary summary;
+  llama_bullet_sim::PlanRunReport report;
   std::string warning;
-  s = llama_bullet_sim::runGait(options, on_stride, &summary, &warning);
+  if (plan_run) {
+    llama_bullet_sim::PlanRunOptions run;
+    run.config = options.config;
+    run.controller = options.controller;
+    s = llama_bullet_sim::runPlan(run, plan_file, follower.get(), on_stride, &summary, &report);
+  } else {
+    s = llama_bullet_sim::runGait(options, on_stride, &summary, &warning);
+  }
   if (bag.isOpen()) bag.close();
   if (!s.ok()) return fail(s.error);
   if (!bag_error.empty()) return fail(record + ": " + bag_error);
   if (!warning.empty()) std::cerr << "llama_sim_run: gait clamped: " << warning << "\n";
 
-  const nlohmann::json out = toJson(summary);
+  nlohmann::json out = toJson(summary);
+  if (plan_run) addPlanRun(plan_file, tracker, report, &out);
   if (json) {
     std::cout << out.dump(2) << "\n";
   } else {
