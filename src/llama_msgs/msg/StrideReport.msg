@@ -4,7 +4,7 @@ std_msgs/Header header             # stamp: end of the stride (sim time); frame_
 uint32 index                       # stride counter since the controller started
 bool startup                       # true for strides of the start-up transient (excluded from training)
 float64 f                          # commanded frequency during the stride [Hz]
-float64 dy                         # commanded turn gain during the stride [m]
+float64 dy                         # commanded turn gain DY during the stride [-]
 float64 duration                   # measured stride duration [s]
 geometry_msgs/Pose2D start_pose    # trunk pose at the stride start [m, m, rad]
 geometry_msgs/Pose2D end_pose      # trunk pose at the stride end [m, m, rad]
