@@ -1,8 +1,8 @@
 cmake_minimum_required(VERSION 3.16)
 project(sbmpo_planner)
 
-find_package(catkin REQUIRED COMPONENTS roscpp llama_description llama_msgs llama_bullet_sim stride_model
-  geometry_msgs nav_msgs visualization_msgs pluginlib tf2_ros)
+find_package(catkin REQUIRED COMPONENTS roscpp llama_description llama_controller llama_msgs llama_bullet_sim stride_model
+  geometry_msgs nav_msgs visualization_msgs pluginlib tf2_ros actionlib move_base_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -11,22 +11,22 @@ llama_default_build_settings()
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES sbmpo_planner_core sbmpo_planner_ros
-  CATKIN_DEPENDS roscpp llama_description llama_msgs llama_bullet_sim stride_model geometry_msgs nav_msgs
-    visualization_msgs pluginlib tf2_ros
+  LIBRARIES sbmpo_planner_core sbmpo_planner_ros sbmpc_tracker_ros
+  CATKIN_DEPENDS roscpp llama_description llama_controller llama_msgs llama_bullet_sim stride_model geometry_msgs nav_msgs
+    visualization_msgs pluginlib tf2_ros actionlib move_base_msgs
 )
 
 set(SHARE_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}")
 
 # ROS-free core: SBMPO, LPA*, samplers, costs, collision checking, plan I/O.
-llama_core_libraries(CORE_DEPS llama_bullet_sim llama_description stride_model)
+llama_core_libraries(CORE_DEPS llama_bullet_sim llama_controller llama_description stride_model)
 add_library(sbmpo_planner_core
   src/model.cpp src/sampler.cpp src/collision.cpp src/cost.cpp src/params.cpp src/planner.cpp src/heuristic.cpp src/plan_io.cpp
-  src/stride_model_adapter.cpp)
+  src/stride_model_adapter.cpp src/sbmpc_tracker.cpp src/sbmpc_follower.cpp src/goal_result.cpp)
 target_include_directories(sbmpo_planner_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
 target_include_directories(sbmpo_planner_core SYSTEM PUBLIC
-  ${llama_bullet_sim_INCLUDE_DIRS} ${llama_description_INCLUDE_DIRS} ${stride_model_INCLUDE_DIRS})
+  ${llama_bullet_sim_INCLUDE_DIRS} ${llama_controller_INCLUDE_DIRS} ${llama_description_INCLUDE_DIRS} ${stride_model_INCLUDE_DIRS})
 target_link_libraries(sbmpo_planner_core PUBLIC ${CORE_DEPS} yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(sbmpo_planner_core PRIVATE SBMPO_PLANNER_SHARE_DIR="${SHARE_DIR}")
 
@@ -49,23 +49,37 @@ target_link_libraries(sbmpo_planner_plugin sbmpo_planner_ros)
 add_executable(sbmpo_planner_node src/ros/sbmpo_planner_node.cpp)
 target_link_libraries(sbmpo_planner_node sbmpo_planner_ros)
 
+# The SBMPC tracker as llama_bullet_sim's PlanFollower plugin (sbmpc_follower_plugin.xml), loaded by
+# llama_sim_run --tracker sbmpc; its own library so that it links the core and pluginlib only.
+add_library(sbmpo_planner_follower_plugin src/ros/follower_plugin_export.cpp)
+target_include_directories(sbmpo_planner_follower_plugin SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(sbmpo_planner_follower_plugin sbmpo_planner_core ${catkin_LIBRARIES})
+
+# The SBMPC tracker node: move_base action server, one GaitCommand per stride.
+add_library(sbmpc_tracker_ros src/ros/sbmpc_tracker_ros.cpp)
+target_link_libraries(sbmpc_tracker_ros PUBLIC sbmpo_planner_ros)
+add_executable(sbmpc_tracker_node src/ros/sbmpc_tracker_node.cpp)
+target_link_libraries(sbmpc_tracker_node sbmpc_tracker_ros)
+
 # Benchmarks (not part of the test run): Google Benchmark timings and the OMPL peer comparison.
 find_package(benchmark REQUIRED)
 add_executable(bench_planner bench/bench_planner.cpp)
 target_link_libraries(bench_planner sbmpo_planner_core benchmark::benchmark)
+add_executable(bench_tracker bench/bench_tracker.cpp)
+target_link_libraries(bench_tracker sbmpo_planner_core benchmark::benchmark)
 find_package(ompl REQUIRED)
 add_executable(ompl_compare bench/ompl_compare.cpp)
 target_include_directories(ompl_compare SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(ompl_compare sbmpo_planner_core ${OMPL_LIBRARIES} CLI11::CLI11)
 
 install(TARGETS sbmpo_planner_core sbmpo_plan sbmpo_planner_ros sbmpo_planner_plugin sbmpo_planner_node
-  bench_planner ompl_compare
+  bench_planner ompl_compare sbmpo_planner_follower_plugin bench_tracker sbmpc_tracker_ros sbmpc_tracker_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/sbmpo_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(FILES sbmpo_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES sbmpo_planner_plugins.xml sbmpc_follower_plugin.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sbmpo_core
@@ -77,6 +91,9 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_sbmpo_scenarios PRIVATE SBMPO_PLAN_EXE="$<TARGET_FILE:sbmpo_plan>"
     SBMPO_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
   add_dependencies(test_sbmpo_scenarios sbmpo_plan)
+  # SBMPC tracker on stride-level plants (perfect and biased models, a blocked plan).
+  catkin_add_gtest(test_sbmpc_tracker test/test_sbmpc_tracker.cpp)
+  target_link_libraries(test_sbmpc_tracker sbmpo_planner_core gtest_main)
 
   # Node and plugin tests (rostest).
   find_package(rostest REQUIRED)
@@ -86,4 +103,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_plugin test/ros/plugin.test test/ros/test_plugin.cpp)
   target_link_libraries(test_plugin sbmpo_planner_ros)
   add_dependencies(test_plugin sbmpo_planner_plugin)
+  add_rostest_gtest(test_tracker_node test/ros/tracker_node.test test/ros/test_tracker_node.cpp)
+  target_link_libraries(test_tracker_node ${catkin_LIBRARIES})
+  target_include_directories(test_tracker_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_tracker_node sbmpc_tracker_node sbmpo_planner_node ${catkin_EXPORTED_TARGETS})
 endif()

@@ -8,6 +8,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>llama_description</depend>
+  <depend>llama_controller</depend>
   <depend>llama_msgs</depend>
   <depend>llama_bullet_sim</depend>
   <depend>stride_model</depend>
@@ -16,6 +17,8 @@
   <depend>visualization_msgs</depend>
   <depend>pluginlib</depend>
   <depend>tf2_ros</depend>
+  <depend>actionlib</depend>
+  <depend>move_base_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>
@@ -26,5 +29,6 @@
   <test_depend>rostest</test_depend>
   <export>
     <sbmpo_planner plugin="${prefix}/sbmpo_planner_plugins.xml"/>
+    <llama_bullet_sim plugin="${prefix}/sbmpc_follower_plugin.xml"/>
   </export>
 </package>

@@ -1,0 +1,17 @@
+# SBMPC tracker parameters (TrackerParams, include/sbmpo_planner/sbmpc_tracker.h; same defaults).
+position_tolerance: 0.05   # [m] cross-track error up to which the plan's control is sent unchanged
+heading_tolerance: 0.05    # [rad] heading error up to which the plan's control is sent unchanged
+heading_weight: 0.25       # [m/rad] heading error in the tracking cost
+along_track_weight: 0.3    # along-track error weight relative to cross-track (stride length is nearly fixed)
+horizon: 2                 # strides the receding-horizon SBMPO looks ahead
+samples: 32                # controls sampled for the first stride (the planner's sampler kind)
+deep_samples: 12           # controls per later stride
+refine_samples: 16         # second round around the best first control (0: none)
+cost_weight: 0.002         # [m^2 per nominal stride cost] planner cost (energy/distance) in the tracking cost
+turn_change_weight: 0.01   # [m^2] cost of a full-range DY change between consecutive strides
+rejoin_distance: 0.75      # [m] farther off the plan: plan again from the robot's pose
+rejoin_heading: 1.2        # [rad] heading error beyond which the robot plans again
+lookahead_strides: 4       # plan strides ahead of the last position searched for the robot
+stall_strides: 4           # give up after this many strides in a row that each moved less than
+stall_distance: 0.05       # [m] (pushing against an obstacle)
+repair: true               # keep an LPA* search so map changes are repaired with replan()

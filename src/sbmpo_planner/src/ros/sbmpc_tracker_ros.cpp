@@ -1,0 +1,421 @@
+#include "sbmpo_planner/ros/sbmpc_tracker_ros.h"
+
+#include <llama_msgs/GaitCommand.h>
+#include <llama_msgs/MakeStridePlan.h>
+#include <tf2/utils.h>
+
+#include <cmath>
+
+#include "llama_bullet_sim/scenario.h"
+#include "sbmpo_planner/plan_io.h"
+#include "sbmpo_planner/ros/conversions.h"
+#include "sbmpo_planner/stride_model_adapter.h"
+
+namespace sbmpo_planner {
+namespace {
+
+template <typename T>
+Status readParam(const ros::NodeHandle& nh, const std::string& key, T* value) {
+  if (!nh.hasParam(key)) return Status::success();
+  if (!nh.getParam(key, *value)) return Status::failure("parameter " + nh.resolveName(key) + " has the wrong type");
+  return Status::success();
+}
+
+// The planner node's StridePlan as the core's Plan, toward @p goal.
+Status fromStridePlan(const llama_msgs::StridePlan& msg, const GoalRegion& goal, Plan* plan) {
+  Plan p;
+  Status s = parsePlanStatus(msg.status, &p.status);
+  if (!s.ok()) return s;
+  p.message = msg.message;
+  p.start = {msg.start.x, msg.start.y, wrapAngle(msg.start.theta)};
+  p.goal = goal;
+  p.planning_time_ms = msg.planning_time_ms;
+  p.expansions = msg.expansions;
+  p.distance = msg.predicted_distance;
+  p.energy = msg.predicted_energy;
+  p.duration = msg.predicted_duration;
+  for (const llama_msgs::StridePlanElement& e : msg.strides) {
+    PlannedStride st;
+    st.control = {e.f, e.dy};
+    st.duration = e.duration;
+    st.energy = e.energy;
+    st.length = e.distance;
+    st.end = {e.pose.x, e.pose.y, wrapAngle(e.pose.theta)};
+    p.strides.push_back(st);
+  }
+  p.cost = msg.cost == "distance" ? p.distance : p.energy;
+  *plan = std::move(p);
+  return Status::success();
+}
+
+State compose(const State& frame, const State& local) {
+  const double c = std::cos(frame.theta), s = std::sin(frame.theta);
+  return {frame.x + c * local.x - s * local.y, frame.y + s * local.x + c * local.y, wrapAngle(frame.theta + local.theta)};
+}
+
+constexpr double kStillSpeed = 0.05;  // [m/s] below this the robot counts as standing still
+
+}  // namespace
+
+Status TrackerRosParams::validate() const {
+  if (!cost.empty() && cost != "energy" && cost != "distance") return Status::failure("~cost must be energy, distance or empty");
+  if (global_frame.empty()) return Status::failure("~global_frame must not be empty");
+  if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0)) return Status::failure("~goal_tolerance must be positive");
+  if (!(std::isfinite(stale_strides) && stale_strides > 0.0)) return Status::failure("~stale_strides must be positive");
+  if (!(std::isfinite(real_time_factor) && real_time_factor >= 0.0)) return Status::failure("~real_time_factor must be >= 0");
+  if (!(std::isfinite(settle_time) && settle_time >= 0.0)) return Status::failure("~settle_time must be >= 0");
+  if (!(std::isfinite(plan_timeout) && plan_timeout > 0.0)) return Status::failure("~plan_timeout must be positive");
+  if (auto_goal && scenario_file.empty()) return Status::failure("~auto_goal needs ~scenario_file");
+  return Status::success();
+}
+
+Status loadParams(const ros::NodeHandle& pnh, TrackerRosParams* params) {
+  TrackerRosParams p = *params;
+  for (Status s : {readParam(pnh, "planner_service", &p.planner_service), readParam(pnh, "cost", &p.cost),
+                   readParam(pnh, "model_file", &p.model_file), readParam(pnh, "params_file", &p.params_file),
+                   readParam(pnh, "tracker_params_file", &p.tracker_params_file),
+                   readParam(pnh, "global_frame", &p.global_frame), readParam(pnh, "goal_tolerance", &p.goal_tolerance),
+                   readParam(pnh, "stale_strides", &p.stale_strides),
+                   readParam(pnh, "real_time_factor", &p.real_time_factor), readParam(pnh, "settle_time", &p.settle_time),
+                   readParam(pnh, "plan_timeout", &p.plan_timeout), readParam(pnh, "result_file", &p.result_file),
+                   readParam(pnh, "scenario_file", &p.scenario_file), readParam(pnh, "auto_goal", &p.auto_goal)}) {
+    if (!s.ok()) return s;
+  }
+  const Status s = p.validate();
+  if (!s.ok()) return s;
+  *params = p;
+  return Status::success();
+}
+
+SbmpcTrackerRos::SbmpcTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
+    : nh_(std::move(nh)), pnh_(std::move(pnh)), tf_listener_(tf_buffer_) {}
+
+Status SbmpcTrackerRos::init() {
+  Status s = loadParams(pnh_, &params_);
+  if (!s.ok()) return s;
+  s = loadPlannerParams(params_.params_file.empty() ? defaultParamsFile() : params_.params_file, &planner_params_);
+  if (!s.ok()) return s;
+  s = loadTrackerParams(params_.tracker_params_file.empty() ? defaultTrackerParamsFile() : params_.tracker_params_file,
+                        &tracker_params_);
+  if (!s.ok()) return s;
+  Propagation propagation;
+  s = parsePropagation(planner_params_.propagation, &propagation);
+  if (!s.ok()) return s;
+  std::shared_ptr<const StrideModelAdapter> model;
+  s = StrideModelAdapter::load(params_.model_file.empty() ? defaultStrideModelFile() : params_.model_file, propagation,
+                               &model);
+  if (!s.ok()) return s;
+  model_ = model;
+  if (!params_.scenario_file.empty()) {
+    llama_bullet_sim::Scenario scenario;
+    s = llama_bullet_sim::loadScenario(params_.scenario_file, &scenario);
+    if (!s.ok()) return s;
+    scenario_name_ = scenario.name;
+    scenario_goal_ = GoalRegion{scenario.goal.x, scenario.goal.y, scenario.goal.tolerance};
+  }
+
+  command_pub_ = nh_.advertise<llama_msgs::GaitCommand>("llama/gait_command", 10);
+  path_pub_ = pnh_.advertise<nav_msgs::Path>("executed_path", 1, true);
+  goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
+  odom_sub_ = nh_.subscribe("odom", 10, &SbmpcTrackerRos::onOdom, this);
+  stride_sub_ = nh_.subscribe("llama/stride", 100, &SbmpcTrackerRos::onStride, this);
+  status_sub_ = nh_.subscribe("llama/sim_status", 10, &SbmpcTrackerRos::onStatus, this);
+  map_sub_ = nh_.subscribe("map", 1, &SbmpcTrackerRos::onMap, this);
+  simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &SbmpcTrackerRos::onSimpleGoal, this);
+  planner_client_ = nh_.serviceClient<llama_msgs::MakeStridePlan>(params_.planner_service);
+  server_ = std::make_unique<Server>(nh_, "move_base", false);
+  server_->registerGoalCallback([this] { onGoal(); });
+  server_->registerPreemptCallback([this] { onPreempt(); });
+  server_->start();
+  timer_ = nh_.createWallTimer(ros::WallDuration(0.02), &SbmpcTrackerRos::onTimer, this);
+  ROS_INFO_STREAM("sbmpc_tracker: move_base action ready; plans from " << params_.planner_service << ", model "
+                                                                        << model_->describe()
+                                                                        << (params_.auto_goal ? ", auto goal" : ""));
+  return Status::success();
+}
+
+State SbmpcTrackerRos::toGlobal(const State& odom_pose) const { return compose(odom_to_global_, odom_pose); }
+
+void SbmpcTrackerRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
+  // Like move_base: a topic goal becomes an action goal of our own server.
+  move_base_msgs::MoveBaseActionGoal goal;
+  goal.header.stamp = ros::Time::now();
+  goal.goal_id.stamp = goal.header.stamp;
+  static int counter = 0;
+  goal.goal_id.id = "move_base_simple-" + std::to_string(++counter) + "-" + std::to_string(goal.header.stamp.toSec());
+  goal.goal.target_pose = *msg;
+  goal_pub_.publish(goal);
+}
+
+void SbmpcTrackerRos::sendAutoGoal() {
+  auto msg = boost::make_shared<geometry_msgs::PoseStamped>();
+  msg->header.frame_id = params_.global_frame;
+  msg->header.stamp = ros::Time::now();
+  msg->pose.position.x = scenario_goal_->x;
+  msg->pose.position.y = scenario_goal_->y;
+  msg->pose.orientation.w = 1.0;
+  ROS_INFO_STREAM("sbmpc_tracker: sending the goal of scenario '" << scenario_name_ << "' (" << scenario_goal_->x << ", "
+                                                                   << scenario_goal_->y << ")");
+  onSimpleGoal(msg);
+  auto_goal_sent_ = true;
+}
+
+void SbmpcTrackerRos::onGoal() {
+  if (result_pending_) writeResult();
+  const bool was_running = phase_ == Phase::kRunning;
+  if (was_running) {
+    // acceptNewGoal() below preempts the server's goal; close our books on it first.
+    endGoal("preempted", "a new goal was received", ros::Time::now().toSec(), false);
+    if (result_pending_) writeResult();
+  }
+  const move_base_msgs::MoveBaseGoal::ConstPtr goal = server_->acceptNewGoal();
+  const geometry_msgs::PoseStamped& target = goal->target_pose;
+  result_ = GoalResult();
+  result_.scenario = scenario_name_;
+  result_.cost = params_.cost;
+  executed_path_ = nav_msgs::Path();
+  executed_path_.header.frame_id = params_.global_frame;
+  first_stride_start_ = -1.0;
+  goal_start_time_ = ros::Time::now().toSec();
+  collisions_at_start_ = have_status_ ? static_cast<int>(status_.collisions) : 0;
+  tracker_.reset();
+  if (!target.header.frame_id.empty() && target.header.frame_id != params_.global_frame) {
+    phase_ = Phase::kRunning;  // so that endGoal() answers the server
+    endGoal("aborted", "goal frame '" + target.header.frame_id + "' is not '" + params_.global_frame + "'",
+            goal_start_time_);
+    return;
+  }
+  double tolerance = params_.goal_tolerance;
+  if (scenario_goal_ && std::hypot(target.pose.position.x - scenario_goal_->x, target.pose.position.y - scenario_goal_->y) < 1e-6) {
+    tolerance = scenario_goal_->tolerance;
+  }
+  goal_ = {target.pose.position.x, target.pose.position.y, tolerance};
+  settle_since_ = -1.0;
+  phase_ = Phase::kSettling;
+  odom_wall_ = ros::WallTime::now();
+  ROS_INFO_STREAM("sbmpc_tracker: goal (" << goal_.x << ", " << goal_.y << ") within " << goal_.tolerance << " m"
+                                          << (was_running ? ", waiting for the robot to stand" : ""));
+}
+
+void SbmpcTrackerRos::onPreempt() {
+  // A new goal also raises a preempt request; onGoal() handles that case.
+  if (server_->isNewGoalAvailable() || phase_ == Phase::kIdle) return;
+  endGoal("preempted", "canceled", ros::Time::now().toSec());
+}
+
+bool SbmpcTrackerRos::startGoal() {
+  if (!map_) {
+    endGoal("aborted", "no plan: no map received on " + nh_.resolveName("map"), odom_time_);
+    return false;
+  }
+  try {
+    const geometry_msgs::TransformStamped t =
+        tf_buffer_.lookupTransform(params_.global_frame, "odom", ros::Time(0), ros::Duration(0.5));
+    odom_to_global_ = {t.transform.translation.x, t.transform.translation.y, tf2::getYaw(t.transform.rotation)};
+  } catch (const tf2::TransformException& e) {
+    ROS_WARN_STREAM("sbmpc_tracker: no " << params_.global_frame << " -> odom transform (" << e.what()
+                                         << "), taking them as the same frame");
+    odom_to_global_ = State();
+  }
+  llama_msgs::MakeStridePlan srv;
+  srv.request.start = poseStamped(pose_, params_.global_frame, ros::Time::now());
+  srv.request.goal = poseStamped({goal_.x, goal_.y, 0.0}, params_.global_frame, ros::Time::now());
+  srv.request.cost = params_.cost;
+  if (!planner_client_.waitForExistence(ros::Duration(params_.plan_timeout)) || !planner_client_.call(srv)) {
+    endGoal("aborted", "no plan: the planner service " + params_.planner_service + " did not answer", odom_time_);
+    return false;
+  }
+  odom_wall_ = ros::WallTime::now();  // the call blocked the callbacks
+  const llama_msgs::StridePlan& sp = srv.response.plan;
+  result_.cost = sp.cost;
+  result_.planning_time_ms = sp.planning_time_ms;
+  result_.predicted_distance_m = sp.predicted_distance;
+  result_.predicted_energy_J = sp.predicted_energy;
+  result_.predicted_duration_s = sp.predicted_duration;
+  Plan plan;
+  Status s = fromStridePlan(sp, goal_, &plan);
+  if (!srv.response.success || !s.ok() || plan.strides.empty()) {
+    endGoal("aborted", "no plan: " + (s.ok() ? srv.response.message : s.error), odom_time_);
+    return false;
+  }
+  result_.planned.assign(1, plan.start);
+  for (const PlannedStride& st : plan.strides) result_.planned.push_back(st.end);
+  PlannerParams pp = planner_params_;
+  pp.cost = sp.cost;
+  std::array<Control, 2> first;
+  s = SbmpcTracker::create(pp, tracker_params_, model_, &tracker_);
+  if (s.ok()) s = tracker_->setMap(*map_);
+  if (s.ok()) s = tracker_->start(plan, &first);
+  if (!s.ok()) {
+    endGoal("aborted", "tracker: " + s.error, odom_time_);
+    return false;
+  }
+  odom_wall_ = ros::WallTime::now();
+  const ros::Time now = ros::Time::now();
+  command_time_ = now.toSec();
+  sendCommand(first[0], false, now);
+  sendCommand(first[1], false, now);
+  running_duration_ = 1.0 / first[0].f;
+  phase_ = Phase::kRunning;
+  ROS_INFO_STREAM("sbmpc_tracker: " << sp.cost << " plan of " << plan.strides.size() << " strides, "
+                                    << sp.predicted_distance << " m, " << sp.predicted_energy << " J predicted, planned in "
+                                    << sp.planning_time_ms << " ms");
+  return true;
+}
+
+void SbmpcTrackerRos::sendCommand(const Control& u, bool stand, const ros::Time& stamp) {
+  llama_msgs::GaitCommand msg;
+  msg.header.stamp = stamp;
+  msg.f = stand ? 0.0 : u.f;  // f = 0: stand (one slowest straight stride, then stand)
+  msg.dy = stand ? 0.0 : u.dy;
+  command_pub_.publish(msg);
+}
+
+void SbmpcTrackerRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
+  const State local{msg->pose.pose.position.x, msg->pose.pose.position.y, tf2::getYaw(msg->pose.pose.orientation)};
+  pose_ = toGlobal(local);
+  speed_ = std::hypot(msg->twist.twist.linear.x, msg->twist.twist.linear.y);
+  odom_time_ = msg->header.stamp.toSec();
+  odom_wall_ = ros::WallTime::now();
+  if (phase_ != Phase::kRunning) return;
+  const auto& poses = executed_path_.poses;
+  if (poses.empty() || std::hypot(poses.back().pose.position.x - pose_.x, poses.back().pose.position.y - pose_.y) >= 0.05) {
+    executed_path_.poses.push_back(poseStamped(pose_, params_.global_frame, msg->header.stamp));
+    executed_path_.header.stamp = msg->header.stamp;
+    path_pub_.publish(executed_path_);
+  }
+  if (goal_.contains(pose_.x, pose_.y)) {
+    result_.reached_goal = true;
+    endGoal("succeeded", "reached the goal region", odom_time_);
+  }
+}
+
+void SbmpcTrackerRos::onStride(const llama_msgs::StrideReport::ConstPtr& msg) {
+  last_stride_end_ = msg->header.stamp.toSec();
+  if (phase_ != Phase::kRunning || !tracker_) return;
+  const double start = msg->header.stamp.toSec() - msg->duration;
+  if (start < command_time_ - 1e-6) return;  // a stride from before this goal's commands
+  if (first_stride_start_ < 0.0) first_stride_start_ = start;
+  ++result_.strides;
+  const State measured = toGlobal({msg->end_pose.x, msg->end_pose.y, msg->end_pose.theta});
+  const TrackerDecision d = tracker_->next(measured, {msg->f, msg->dy});
+  sendCommand(d.control, d.stand, msg->header.stamp);
+  running_duration_ = 1.0 / tracker_->running().f;
+  move_base_msgs::MoveBaseFeedback feedback;
+  feedback.base_position = poseStamped(pose_, params_.global_frame, msg->header.stamp);
+  server_->publishFeedback(feedback);
+  if (d.action == TrackerAction::kFailed) {
+    endGoal("aborted", "no way on: " + d.message, msg->header.stamp.toSec());
+  } else if (d.action == TrackerAction::kRepaired || d.action == TrackerAction::kResolved) {
+    ROS_INFO_STREAM("sbmpc_tracker: " << toString(d.action) << ": " << d.message);
+  }
+}
+
+void SbmpcTrackerRos::onStatus(const llama_msgs::SimStatus::ConstPtr& msg) {
+  status_ = *msg;
+  have_status_ = true;
+  totals_.add({msg->header.stamp.toSec(), msg->energy, msg->distance});
+  if (phase_ != Phase::kIdle && msg->fallen) {
+    endGoal("aborted", "robot fell: " + msg->fall_reason, msg->fall_time > 0.0 ? msg->fall_time : msg->header.stamp.toSec());
+  }
+}
+
+void SbmpcTrackerRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
+  OccupancyGrid grid;
+  const Status s = fromMsg(*msg, &grid);
+  if (!s.ok()) {
+    ROS_ERROR_STREAM("sbmpc_tracker: map refused: " << s.error);
+    return;
+  }
+  map_ = grid;
+  if (phase_ == Phase::kRunning && tracker_) {
+    const Status u = tracker_->updateMap(grid);
+    if (!u.ok()) ROS_WARN_STREAM("sbmpc_tracker: map update refused: " << u.error);
+  }
+}
+
+void SbmpcTrackerRos::onTimer(const ros::WallTimerEvent& /*event*/) {
+  if (result_pending_ && ((have_status_ && status_.header.stamp.toSec() >= result_end_time_ - 1e-9) ||
+                          ros::WallTime::now() - result_wall_ > ros::WallDuration(2.0))) {
+    writeResult();
+  }
+  if (params_.auto_goal && !auto_goal_sent_ && map_ && odom_time_ >= 0.0 && have_status_ &&
+      planner_client_.exists()) {
+    sendAutoGoal();
+  }
+  if (phase_ == Phase::kIdle) return;
+  // Odometry older than stale_strides strides of wall-clock time (at the simulator's pace).
+  const double pace = params_.real_time_factor > 0.0 ? params_.real_time_factor : 1.0;
+  const double stale = (ros::WallTime::now() - odom_wall_).toSec();
+  if (stale > params_.stale_strides * running_duration_ / pace) {
+    endGoal("aborted",
+            "odometry stale for " + std::to_string(stale) + " s (more than " + std::to_string(params_.stale_strides) +
+                " strides)",
+            odom_time_);
+    return;
+  }
+  if (phase_ == Phase::kSettling) {
+    // Plan from a robot that stands still: after the last stride, for settle_time of sim time.
+    if (speed_ >= kStillSpeed || odom_time_ < last_stride_end_) {
+      settle_since_ = -1.0;
+      return;
+    }
+    if (settle_since_ < 0.0) settle_since_ = odom_time_;
+    if (odom_time_ - settle_since_ >= params_.settle_time) startGoal();
+  }
+}
+
+void SbmpcTrackerRos::endGoal(const std::string& outcome, const std::string& reason, double end_time, bool answer_server) {
+  if (phase_ == Phase::kIdle) return;
+  const bool was_running = phase_ == Phase::kRunning && tracker_;
+  if (was_running) sendCommand({}, true, ros::Time::now());
+  phase_ = Phase::kIdle;
+  if (answer_server && server_->isActive()) {
+    move_base_msgs::MoveBaseResult r;
+    if (outcome == "succeeded") {
+      server_->setSucceeded(r, reason);
+    } else if (outcome == "preempted") {
+      server_->setPreempted(r, reason);
+    } else {
+      server_->setAborted(r, reason);
+    }
+  }
+  result_.outcome = outcome;
+  result_.reason = reason;
+  result_.fell = have_status_ && status_.fallen;
+  result_.collisions = have_status_ ? static_cast<int>(status_.collisions) - collisions_at_start_ : 0;
+  if (tracker_) {
+    result_.replans = tracker_->stats().repairs + tracker_->stats().resolves;
+    result_.corrections = tracker_->stats().corrections;
+  }
+  result_.executed.clear();
+  for (const auto& p : executed_path_.poses) result_.executed.push_back({p.pose.position.x, p.pose.position.y, 0.0});
+  result_end_time_ = end_time;
+  result_pending_ = true;
+  result_wall_ = ros::WallTime::now();
+  ROS_INFO_STREAM("sbmpc_tracker: goal " << outcome << ": " << reason);
+}
+
+void SbmpcTrackerRos::writeResult() {
+  result_pending_ = false;
+  TotalsSample end, begin;
+  if (first_stride_start_ >= 0.0 && totals_.at(result_end_time_, &end) && totals_.at(first_stride_start_, &begin)) {
+    result_.energy_J = end.energy - begin.energy;
+    result_.distance_m = end.distance - begin.distance;
+    result_.duration_s = result_end_time_ - first_stride_start_;
+  }
+  // The collision and fall flags as of the goal's end, now that the totals up to it arrived.
+  result_.fell = result_.fell || (have_status_ && status_.fallen && status_.fall_time <= result_end_time_ + 1e-9);
+  ROS_INFO_STREAM("sbmpc_tracker: " << result_.outcome << ", " << result_.strides << " strides, " << result_.distance_m
+                                    << " m, " << result_.energy_J << " J, " << result_.duration_s << " s (predicted "
+                                    << result_.predicted_distance_m << " m, " << result_.predicted_energy_J << " J), "
+                                    << result_.corrections << " corrections, " << result_.replans << " replans, "
+                                    << result_.collisions << " collisions");
+  if (params_.result_file.empty()) return;
+  const Status s = writeJsonFile(params_.result_file, toJson(result_));
+  if (!s.ok()) ROS_ERROR_STREAM("sbmpc_tracker: " << s.error);
+  ROS_INFO_STREAM("sbmpc_tracker: result written to " << params_.result_file << "; shutting down");
+  ros::shutdown();
+}
+
+}  // namespace sbmpo_planner

@@ -1,0 +1,101 @@
+#include "sbmpo_planner/sbmpc_follower.h"
+
+#include "llama_bullet_sim/start_stop_controller.h"
+#include "sbmpo_planner/plan_io.h"
+#include "sbmpo_planner/stride_model_adapter.h"
+
+namespace sbmpo_planner {
+
+Status planFromPlanFile(const llama_bullet_sim::PlanFile& file, const llama_bullet_sim::Scenario& scenario, Plan* plan) {
+  Plan p;
+  Status s = parsePlanStatus(file.status, &p.status);
+  if (!s.ok()) return s;
+  p.message = file.message;
+  p.planning_time_ms = file.planning_time_ms;
+  p.expansions = file.expansions;
+  const llama_bullet_sim::Pose2D start = file.start ? *file.start : scenario.start;
+  const llama_bullet_sim::Goal goal = file.goal ? *file.goal : scenario.goal;
+  p.start = {start.x, start.y, wrapAngle(start.yaw)};
+  p.goal = {goal.x, goal.y, goal.tolerance};
+  p.distance = file.predicted_distance_m;
+  p.energy = file.predicted_energy_J;
+  p.duration = file.predicted_duration_s;
+  for (const llama_bullet_sim::PlanStride& e : file.strides) {
+    PlannedStride st;
+    st.control = {e.command.f, e.command.dy};
+    st.duration = e.duration;
+    st.energy = e.energy;
+    st.length = e.distance;
+    st.end = {e.end.x, e.end.y, wrapAngle(e.end.yaw)};
+    p.strides.push_back(st);
+  }
+  p.cost = file.cost == "distance" ? p.distance : p.energy;
+  *plan = std::move(p);
+  return Status::success();
+}
+
+llama_bullet_sim::StrideCommand toStrideCommand(const TrackerDecision& decision) {
+  return decision.stand ? llama_bullet_sim::kStandCommand
+                        : llama_bullet_sim::StrideCommand{decision.control.f, decision.control.dy};
+}
+
+Status SbmpcFollower::initialize(const llama_bullet_sim::PlanFile& plan, const llama_bullet_sim::Scenario& scenario,
+                                 const llama_bullet_sim::FollowerOptions& options) {
+  PlannerParams planner_params;
+  const std::string params_file = options.params_file.empty() ? defaultParamsFile() : options.params_file;
+  Status s = loadPlannerParams(params_file, &planner_params);
+  if (!s.ok()) return s;
+  if (plan.cost == "energy" || plan.cost == "distance") planner_params.cost = plan.cost;
+  TrackerParams tracker_params;
+  const std::string tracker_file =
+      options.tracker_params_file.empty() ? defaultTrackerParamsFile() : options.tracker_params_file;
+  s = loadTrackerParams(tracker_file, &tracker_params);
+  if (!s.ok()) return s;
+  Propagation propagation;
+  s = parsePropagation(planner_params.propagation, &propagation);
+  if (!s.ok()) return s;
+  std::shared_ptr<const StrideModelAdapter> model;
+  s = StrideModelAdapter::load(options.model_file.empty() ? defaultStrideModelFile() : options.model_file, propagation,
+                               &model);
+  if (!s.ok()) return s;
+  s = SbmpcTracker::create(planner_params, tracker_params, model, &tracker_);
+  if (!s.ok()) return s;
+  s = tracker_->setMap(problemFromScenario(scenario).grid);
+  if (!s.ok()) return Status::failure(scenario.file + ": " + s.error);
+  s = planFromPlanFile(plan, scenario, &plan_);
+  if (!s.ok()) return s;
+  if (!plan_.found() || plan_.strides.empty()) return Status::failure("the plan has no strides (status " + plan.status + ")");
+  decisions_.clear();
+  status_ = llama_bullet_sim::FollowerStatus();
+  return Status::success();
+}
+
+std::array<llama_bullet_sim::StrideCommand, 2> SbmpcFollower::begin(const llama_bullet_sim::Pose2D& /*pose*/) {
+  std::array<Control, 2> first;
+  const Status s = tracker_->start(plan_, &first);
+  if (!s.ok()) {
+    status_.failed = true;
+    status_.reason = s.error;
+    return {llama_bullet_sim::kStandCommand, llama_bullet_sim::kStandCommand};
+  }
+  return {llama_bullet_sim::StrideCommand{first[0].f, first[0].dy}, llama_bullet_sim::StrideCommand{first[1].f, first[1].dy}};
+}
+
+llama_bullet_sim::StrideCommand SbmpcFollower::next(const llama_bullet_sim::Pose2D& measured,
+                                                     const llama_bullet_sim::StrideRecord& finished) {
+  if (status_.failed) return llama_bullet_sim::kStandCommand;
+  const TrackerDecision d = tracker_->next({measured.x, measured.y, wrapAngle(measured.yaw)}, {finished.f, finished.dy});
+  decisions_.push_back(d);
+  const TrackerStats& st = tracker_->stats();
+  status_.decisions = st.decisions;
+  status_.corrections = st.corrections;
+  status_.replans = st.repairs + st.resolves;
+  status_.late_commands = st.late_commands;
+  if (d.action == TrackerAction::kFailed) {
+    status_.failed = true;
+    status_.reason = d.message;
+  }
+  return toStrideCommand(d);
+}
+
+}  // namespace sbmpo_planner

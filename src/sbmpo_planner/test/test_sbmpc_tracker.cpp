@@ -1,0 +1,224 @@
+// SBMPC tracker on stride-level plants: the simulator's command timing with a model playing the
+// robot (exact, biased), and map changes that block the plan.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+
+#include "sbmpo_planner/sbmpc_tracker.h"
+#include "test_helpers.h"
+#include "tracker_loop.h"
+
+namespace sbmpo_planner {
+namespace {
+
+using test::box;
+using test::cylinder;
+using test::makeGrid;
+
+// A field with a few obstacles between start and goal (the analytic model turns with a radius of
+// 1.6 m at best).
+std::vector<llama_bullet_sim::Obstacle> fieldObstacles() {
+  return {cylinder(4.0, 3.6, 0.35), cylinder(6.0, 2.2, 0.4), box(8.0, 4.2, 0.3, 1.6)};
+}
+OccupancyGrid fieldGrid(const std::vector<llama_bullet_sim::Obstacle>& extra = {}) {
+  std::vector<llama_bullet_sim::Obstacle> obs = fieldObstacles();
+  obs.insert(obs.end(), extra.begin(), extra.end());
+  return makeGrid(0.0, 13.0, 0.0, 6.0, 0.05, obs);
+}
+
+const State kStart{1.0, 3.0, 0.0};
+const GoalRegion kGoal{11.5, 3.0, 0.4};
+
+struct Fixture {
+  std::shared_ptr<const Model> model = test::analyticModel();
+  PlannerParams planner_params;
+  TrackerParams tracker_params;
+  OccupancyGrid grid = fieldGrid();
+  Plan plan;
+  std::unique_ptr<SbmpcTracker> tracker;
+
+  explicit Fixture(const std::string& cost = "energy") {
+    planner_params.cost = cost;
+    auto planner = test::makePlanner(planner_params, model);
+    EXPECT_TRUE(planner->setMap(grid).ok());
+    plan = planner->solve(kStart, kGoal);
+    EXPECT_EQ(plan.status, PlanStatus::kExact) << plan.message;
+    EXPECT_TRUE(SbmpcTracker::create(planner_params, tracker_params, model, &tracker).ok());
+    EXPECT_TRUE(tracker->setMap(grid).ok());
+  }
+};
+
+TEST(SbmpcTracker, PerfectModelSendsThePlanUnchanged) {
+  for (const std::string cost : {"energy", "distance"}) {
+    Fixture fx(cost);
+    const test::LoopResult r = test::runTracker(fx.tracker.get(), fx.plan, *fx.model, &fx.grid, 200);
+    EXPECT_TRUE(r.reached_goal) << cost;
+    EXPECT_FALSE(r.collided) << cost;
+    // Every stride ran exactly the plan's control, in order, until the goal was entered.
+    ASSERT_LE(r.executed.size(), fx.plan.strides.size());
+    EXPECT_GE(r.executed.size() + 2, fx.plan.strides.size());
+    for (std::size_t i = 0; i < r.executed.size(); ++i) {
+      EXPECT_EQ(r.executed[i].f, fx.plan.strides[i].control.f) << cost << " stride " << i;
+      EXPECT_EQ(r.executed[i].dy, fx.plan.strides[i].control.dy) << cost << " stride " << i;
+    }
+    for (const TrackerDecision& d : r.decisions) {
+      if (d.stand) continue;
+      EXPECT_EQ(d.action, TrackerAction::kFollow);
+      EXPECT_LT(d.cross_track_error, 1e-9);
+    }
+    EXPECT_EQ(fx.tracker->stats().corrections, 0);
+    EXPECT_EQ(fx.tracker->stats().late_commands, 0);
+  }
+}
+
+TEST(SbmpcTracker, BiasedModelIsCorrectedAndStillReachesTheGoal) {
+  Fixture fx;
+  // The "robot" is 8 % slower and drifts left at 0.06 rad/s, turning 15 % less than the model says.
+  const test::BiasedModel plant(fx.model, 0.92, 0.85, 0.06);
+  const test::LoopResult open = test::runOpenLoop(fx.plan, plant, &fx.grid);
+  const double open_miss = std::hypot(open.poses.back().x - kGoal.x, open.poses.back().y - kGoal.y);
+  EXPECT_FALSE(open.reached_goal) << "the bias must matter: open loop ends " << open_miss << " m from the goal";
+
+  const test::LoopResult r = test::runTracker(fx.tracker.get(), fx.plan, plant, &fx.grid, 200);
+  EXPECT_TRUE(r.reached_goal);
+  EXPECT_FALSE(r.collided);
+  EXPECT_GT(fx.tracker->stats().corrections, 0);
+  EXPECT_EQ(fx.tracker->stats().resolves, 0);  // small errors are corrected, not re-planned
+  // It stays near the plan: every predicted pose within the rejoin distance, mostly within 0.2 m.
+  int far = 0;
+  for (const TrackerDecision& d : r.decisions) {
+    EXPECT_LE(d.cross_track_error, fx.tracker_params.rejoin_distance);
+    if (d.cross_track_error > 0.2) ++far;
+  }
+  EXPECT_LE(far, static_cast<int>(r.decisions.size()) / 10);
+}
+
+TEST(SbmpcTracker, CorrectionsAreDeterministic) {
+  Fixture a, b;
+  const test::BiasedModel plant(a.model, 0.95, 1.1, -0.04);
+  const test::LoopResult ra = test::runTracker(a.tracker.get(), a.plan, plant, &a.grid, 200);
+  const test::LoopResult rb = test::runTracker(b.tracker.get(), b.plan, plant, &b.grid, 200);
+  ASSERT_EQ(ra.executed.size(), rb.executed.size());
+  for (std::size_t i = 0; i < ra.executed.size(); ++i) {
+    EXPECT_EQ(ra.executed[i].f, rb.executed[i].f);
+    EXPECT_EQ(ra.executed[i].dy, rb.executed[i].dy);
+  }
+}
+
+TEST(SbmpcTracker, BlockedPlanTriggersReplan) {
+  Fixture fx;
+  // A new obstacle on the plan, about 60 % of the way, appears after 5 strides.
+  const PlannedStride& on_path = fx.plan.strides[fx.plan.strides.size() * 6 / 10];
+  const OccupancyGrid blocked = fieldGrid({cylinder(on_path.end.x, on_path.end.y, 0.3)});
+  const test::LoopResult r = test::runTracker(fx.tracker.get(), fx.plan, *fx.model, &blocked, 200, [&](int stride) {
+    if (stride == 5) {
+      ASSERT_TRUE(fx.tracker->updateMap(blocked).ok());
+    }
+  });
+  int repaired = 0;
+  for (const TrackerDecision& d : r.decisions) repaired += d.action == TrackerAction::kRepaired;
+  EXPECT_EQ(repaired, 1);
+  EXPECT_EQ(fx.tracker->stats().repairs, 1);
+  EXPECT_EQ(fx.tracker->stats().resolves, 0);
+  EXPECT_TRUE(r.reached_goal);
+  EXPECT_FALSE(r.collided);  // checked against the new map
+  EXPECT_FALSE(test::planCollides(fx.tracker->plan(), *fx.model, blocked, FootprintParams()));
+}
+
+TEST(SbmpcTracker, MapChangeAwayFromThePlanKeepsIt) {
+  Fixture fx;
+  const OccupancyGrid changed = fieldGrid({cylinder(2.0, 0.8, 0.3)});  // far from the plan
+  const test::LoopResult r = test::runTracker(fx.tracker.get(), fx.plan, *fx.model, &changed, 200, [&](int stride) {
+    if (stride == 3) {
+      ASSERT_TRUE(fx.tracker->updateMap(changed).ok());
+    }
+  });
+  EXPECT_TRUE(r.reached_goal);
+  EXPECT_EQ(fx.tracker->stats().repairs + fx.tracker->stats().resolves, 0);
+  EXPECT_EQ(fx.tracker->stats().corrections, 0);
+}
+
+TEST(SbmpcTracker, RobotPushedOffThePlanPlansAgainFromItsPose) {
+  Fixture fx;
+  // A plant that, once, ends a stride 1 m to the side (a push).
+  int calls = 0;
+  std::array<Control, 2> first;
+  ASSERT_TRUE(fx.tracker->start(fx.plan, &first).ok());
+  std::vector<TrackerDecision> decisions;
+  const test::LoopResult r = test::runStrideLoop(
+      *fx.model, fx.plan.start, first,
+      [&](const State& measured, const Control& executed) -> std::optional<Control> {
+        State m = measured;
+        if (++calls == 4) m.y -= 1.0;  // what the decision sees; the loop's pose is unchanged
+        const TrackerDecision d = fx.tracker->next(m, executed);
+        decisions.push_back(d);
+        if (d.stand) return std::nullopt;
+        return d.control;
+      },
+      kGoal, &fx.grid, 200);
+  ASSERT_GE(decisions.size(), 4u);
+  EXPECT_EQ(decisions[3].action, TrackerAction::kResolved) << decisions[3].message;
+  EXPECT_GE(fx.tracker->stats().resolves, 1);
+  EXPECT_TRUE(fx.tracker->plan().found());
+  EXPECT_FALSE(r.collided);
+}
+
+TEST(SbmpcTracker, UnreachableGoalAfterTheMapChangeStands) {
+  Fixture fx;
+  // A wall around the goal.
+  const OccupancyGrid walled = fieldGrid({box(10.3, 3.0, 0.3, 6.0)});
+  const test::LoopResult r = test::runTracker(fx.tracker.get(), fx.plan, *fx.model, &walled, 200, [&](int stride) {
+    if (stride == 2) {
+      ASSERT_TRUE(fx.tracker->updateMap(walled).ok());
+    }
+  });
+  const auto failed = std::find_if(r.decisions.begin(), r.decisions.end(),
+                                   [](const TrackerDecision& d) { return d.action == TrackerAction::kFailed; });
+  ASSERT_NE(failed, r.decisions.end());
+  EXPECT_TRUE(failed->stand);
+  EXPECT_NE(failed->message.find("no new plan"), std::string::npos) << failed->message;
+  // Every later decision stands too, and the robot stops short of the wall.
+  for (auto it = failed; it != r.decisions.end(); ++it) EXPECT_TRUE(it->stand);
+  EXPECT_FALSE(r.reached_goal);
+  EXPECT_FALSE(r.collided);
+}
+
+TEST(SbmpcTracker, StuckRobotGivesUp) {
+  Fixture fx;
+  const test::BiasedModel stuck(fx.model, 0.0, 0.0, 0.0);  // strides that go nowhere
+  const test::LoopResult r = test::runTracker(fx.tracker.get(), fx.plan, stuck, &fx.grid, 50);
+  ASSERT_FALSE(r.decisions.empty());
+  const auto failed = std::find_if(r.decisions.begin(), r.decisions.end(),
+                                   [](const TrackerDecision& d) { return d.action == TrackerAction::kFailed; });
+  ASSERT_NE(failed, r.decisions.end());
+  EXPECT_EQ(failed - r.decisions.begin(), fx.tracker_params.stall_strides);  // the first decision has no previous pose
+  EXPECT_NE(failed->message.find("not advanced"), std::string::npos) << failed->message;
+}
+
+TEST(SbmpcTracker, RefusesPlansWithoutStrides) {
+  Fixture fx;
+  Plan empty;
+  empty.status = PlanStatus::kNoPath;
+  std::array<Control, 2> first;
+  EXPECT_FALSE(fx.tracker->start(empty, &first).ok());
+}
+
+TEST(TrackerParams, ValidateAndLoad) {
+  TrackerParams p;
+  EXPECT_TRUE(p.validate().ok());
+  p.horizon = 0;
+  EXPECT_NE(p.validate().error.find("horizon"), std::string::npos);
+  TrackerParams loaded;
+  EXPECT_TRUE(loadTrackerParams(defaultTrackerParamsFile(), &loaded).ok());
+  EXPECT_EQ(loaded.samples, TrackerParams().samples);  // the file holds the defaults
+  const std::string file = testing::TempDir() + "/tracker_bad.yaml";
+  std::ofstream(file) << "horizon: 2\nsamples_per_stride: 3\n";
+  const Status s = loadTrackerParams(file, &loaded);
+  EXPECT_NE(s.error.find("unknown key 'samples_per_stride'"), std::string::npos) << s.error;
+  std::ofstream(file) << "horizon: two\n";
+  EXPECT_NE(loadTrackerParams(file, &loaded).error.find("'horizon' has the wrong type"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sbmpo_planner
