@@ -1,10 +1,10 @@
 # SBMPO planner parameters (PlannerParams, include/sbmpo_planner/params.h; same defaults).
 cost: energy                # energy (Eq. 1) or distance
 sampler: halton             # halton, grid or random
-samples_per_expansion: 16   # controls (f, DY) propagated per expansion
+samples_per_expansion: 24   # controls (f, DY) propagated per expansion
 seed: 0                     # Halton skip / random seed
 xy_resolution: 0.3          # implicit grid cell in x and y [m]
-heading_cells: 48           # implicit grid cells over 2 pi of heading
+heading_cells: 96           # implicit grid cells over 2 pi of heading
 propagation: paper          # paper (Eq. 6-8) or arc (exact constant-twist integration)
 heuristic: geodesic         # geodesic (around large walls), euclidean (straight line) or none;
                             # both distances are to the goal region, times the cost-per-metre bound

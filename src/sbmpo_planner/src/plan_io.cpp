@@ -2,6 +2,8 @@
 
 #include <fstream>
 
+#include "llama_bullet_sim/plan_follower.h"
+
 namespace sbmpo_planner {
 
 PlanningProblem problemFromScenario(const llama_bullet_sim::Scenario& scenario) {
@@ -51,39 +53,40 @@ nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const s
   return j;
 }
 
-Status planFromJson(const nlohmann::json& j, Plan* plan) {
-  try {
-    Plan p;
-    const Status s = parsePlanStatus(j.at("status").get<std::string>(), &p.status);
-    if (!s.ok()) return s;
-    if (j.contains("message")) p.message = j.at("message").get<std::string>();
-    p.planning_time_ms = j.at("planning_time_ms").get<double>();
-    p.expansions = j.at("expansions").get<std::size_t>();
-    if (j.contains("start")) {
-      p.start = {j.at("start").at("x").get<double>(), j.at("start").at("y").get<double>(), j.at("start").at("yaw").get<double>()};
-    }
-    if (j.contains("goal")) {
-      p.goal = {j.at("goal").at("x").get<double>(), j.at("goal").at("y").get<double>(), j.at("goal").at("tolerance").get<double>()};
-    }
-    const auto& pred = j.at("predicted");
-    p.distance = pred.at("distance_m").get<double>();
-    p.energy = pred.at("energy_J").get<double>();
-    p.duration = pred.at("duration_s").get<double>();
-    for (const auto& e : j.at("strides")) {
-      PlannedStride st;
-      st.control = {e.at("f").get<double>(), e.at("dy").get<double>()};
-      st.duration = e.at("duration_s").get<double>();
-      st.end = {e.at("x").get<double>(), e.at("y").get<double>(), e.at("yaw").get<double>()};
-      if (e.contains("energy_J")) st.energy = e.at("energy_J").get<double>();
-      if (e.contains("distance_m")) st.length = e.at("distance_m").get<double>();
-      p.strides.push_back(st);
-    }
-    p.cost = j.value("cost", std::string("energy")) == "distance" ? p.distance : p.energy;
-    *plan = std::move(p);
-  } catch (const nlohmann::json::exception& e) {
-    return Status::failure(std::string("plan JSON: ") + e.what());
+Status planFromPlanFile(const llama_bullet_sim::PlanFile& file, const llama_bullet_sim::Scenario& scenario, Plan* plan) {
+  Plan p;
+  Status s = parsePlanStatus(file.status, &p.status);
+  if (!s.ok()) return s;
+  p.message = file.message;
+  p.planning_time_ms = file.planning_time_ms;
+  p.expansions = file.expansions;
+  const llama_bullet_sim::Pose2D start = file.start ? *file.start : scenario.start;
+  const llama_bullet_sim::Goal goal = file.goal ? *file.goal : scenario.goal;
+  p.start = {start.x, start.y, wrapAngle(start.yaw)};
+  p.goal = {goal.x, goal.y, goal.tolerance};
+  p.distance = file.predicted_distance_m;
+  p.energy = file.predicted_energy_J;
+  p.duration = file.predicted_duration_s;
+  for (const llama_bullet_sim::PlanStride& e : file.strides) {
+    PlannedStride st;
+    st.control = {e.command.f, e.command.dy};
+    st.duration = e.duration;
+    st.energy = e.energy;
+    st.length = e.distance;
+    st.end = {e.end.x, e.end.y, wrapAngle(e.end.yaw)};
+    p.strides.push_back(st);
   }
+  p.cost = file.cost == "distance" ? p.distance : p.energy;
+  *plan = std::move(p);
   return Status::success();
+}
+
+Status planFromJson(const nlohmann::json& j, Plan* plan) {
+  // One reader of the format for both sides: the simulator's (which cannot link the planner).
+  llama_bullet_sim::PlanFile file;
+  const Status s = llama_bullet_sim::parsePlanJson(j, &file);
+  if (!s.ok()) return Status::failure("plan JSON: " + s.error);
+  return planFromPlanFile(file, llama_bullet_sim::Scenario(), plan);
 }
 
 Status writeJsonFile(const std::string& file, const nlohmann::json& json) {
@@ -95,16 +98,10 @@ Status writeJsonFile(const std::string& file, const nlohmann::json& json) {
 }
 
 Status loadPlanFile(const std::string& file, Plan* plan) {
-  std::ifstream in(file);
-  if (!in) return Status::failure(file + ": cannot open plan file");
-  nlohmann::json j;
-  try {
-    in >> j;
-  } catch (const nlohmann::json::exception& e) {
-    return Status::failure(file + ": " + e.what());
-  }
-  const Status s = planFromJson(j, plan);
-  return s.ok() ? s : Status::failure(file + ": " + s.error);
+  llama_bullet_sim::PlanFile parsed;
+  const Status s = llama_bullet_sim::readPlanFile(file, &parsed);
+  if (!s.ok()) return s;
+  return planFromPlanFile(parsed, llama_bullet_sim::Scenario(), plan);
 }
 
 }  // namespace sbmpo_planner

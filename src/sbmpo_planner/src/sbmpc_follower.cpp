@@ -6,34 +6,6 @@
 
 namespace sbmpo_planner {
 
-Status planFromPlanFile(const llama_bullet_sim::PlanFile& file, const llama_bullet_sim::Scenario& scenario, Plan* plan) {
-  Plan p;
-  Status s = parsePlanStatus(file.status, &p.status);
-  if (!s.ok()) return s;
-  p.message = file.message;
-  p.planning_time_ms = file.planning_time_ms;
-  p.expansions = file.expansions;
-  const llama_bullet_sim::Pose2D start = file.start ? *file.start : scenario.start;
-  const llama_bullet_sim::Goal goal = file.goal ? *file.goal : scenario.goal;
-  p.start = {start.x, start.y, wrapAngle(start.yaw)};
-  p.goal = {goal.x, goal.y, goal.tolerance};
-  p.distance = file.predicted_distance_m;
-  p.energy = file.predicted_energy_J;
-  p.duration = file.predicted_duration_s;
-  for (const llama_bullet_sim::PlanStride& e : file.strides) {
-    PlannedStride st;
-    st.control = {e.command.f, e.command.dy};
-    st.duration = e.duration;
-    st.energy = e.energy;
-    st.length = e.distance;
-    st.end = {e.end.x, e.end.y, wrapAngle(e.end.yaw)};
-    p.strides.push_back(st);
-  }
-  p.cost = file.cost == "distance" ? p.distance : p.energy;
-  *plan = std::move(p);
-  return Status::success();
-}
-
 llama_bullet_sim::StrideCommand toStrideCommand(const TrackerDecision& decision) {
   return decision.stand ? llama_bullet_sim::kStandCommand
                         : llama_bullet_sim::StrideCommand{decision.control.f, decision.control.dy};

@@ -12,10 +12,10 @@ namespace sbmpo_planner {
 struct PlannerParams {
   std::string cost = "energy";          //!< "energy" (Eq. 1) or "distance"
   std::string sampler = "halton";       //!< "halton", "grid" or "random"
-  int samples_per_expansion = 16;       //!< controls propagated per expansion
+  int samples_per_expansion = 24;       //!< controls propagated per expansion
   std::uint64_t seed = 0;               //!< Halton skip / random seed
   double xy_resolution = 0.3;           //!< implicit grid cell size in x and y [m]
-  int heading_cells = 48;               //!< implicit grid cells over 2 pi of heading
+  int heading_cells = 96;               //!< implicit grid cells over 2 pi of heading
   std::string propagation = "paper";    //!< "paper" (Eq. 6-8) or "arc"
   std::string heuristic = "geodesic";   //!< "geodesic" (around large walls), "euclidean" or "none"
   double wall_min_length = 2.0;         //!< [m] shortest wall the geodesic heuristic goes around

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "llama_bullet_sim/plan_follower.h"
 #include "llama_bullet_sim/scenario.h"
 #include "sbmpo_planner/planner.h"
 
@@ -29,8 +30,12 @@ nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const s
                           const std::string& model = "");
 
 /// Inverse of planToJson() for what a follower needs (status, start, goal, strides with their
-/// predictions' totals); errors name the missing or bad field.
+/// predictions' totals); errors name the missing or bad field. Parsed by llama_bullet_sim's
+/// parsePlanJson(), the one reader of the format.
 Status planFromJson(const nlohmann::json& json, Plan* plan);
+/// A plan file as read by llama_bullet_sim (readPlanFile()) as the planner's Plan; start and goal
+/// from the file, or from @p scenario when the file has none. Per-stride predictions stay empty.
+Status planFromPlanFile(const llama_bullet_sim::PlanFile& file, const llama_bullet_sim::Scenario& scenario, Plan* plan);
 
 /// Writes @p json to @p file (pretty-printed); the error names the file.
 Status writeJsonFile(const std::string& file, const nlohmann::json& json);

@@ -9,10 +9,6 @@
 
 namespace sbmpo_planner {
 
-/// A plan file as the planner's Plan: controls, predicted poses and totals; start and goal from
-/// the file, or from @p scenario when the file has none. Per-stride predictions are left empty.
-Status planFromPlanFile(const llama_bullet_sim::PlanFile& file, const llama_bullet_sim::Scenario& scenario, Plan* plan);
-
 /// The SBMPC tracker as llama_bullet_sim's PlanFollower, so that `llama_sim_run --tracker sbmpc`
 /// runs the same loop as the tracker node. Exported as the pluginlib class
 /// "sbmpo_planner/SbmpcFollower" (sbmpc_follower_plugin.xml); usable directly as well.

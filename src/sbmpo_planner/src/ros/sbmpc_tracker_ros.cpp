@@ -21,31 +21,24 @@ Status readParam(const ros::NodeHandle& nh, const std::string& key, T* value) {
   return Status::success();
 }
 
-// The planner node's StridePlan as the core's Plan, toward @p goal.
+// The planner node's StridePlan as the core's Plan, toward @p goal (through the plan file's form,
+// so that one function makes Plans of plans from elsewhere).
 Status fromStridePlan(const llama_msgs::StridePlan& msg, const GoalRegion& goal, Plan* plan) {
-  Plan p;
-  Status s = parsePlanStatus(msg.status, &p.status);
-  if (!s.ok()) return s;
-  p.message = msg.message;
-  p.start = {msg.start.x, msg.start.y, wrapAngle(msg.start.theta)};
-  p.goal = goal;
-  p.planning_time_ms = msg.planning_time_ms;
-  p.expansions = msg.expansions;
-  p.distance = msg.predicted_distance;
-  p.energy = msg.predicted_energy;
-  p.duration = msg.predicted_duration;
+  llama_bullet_sim::PlanFile file;
+  file.cost = msg.cost;
+  file.status = msg.status;
+  file.message = msg.message;
+  file.planning_time_ms = msg.planning_time_ms;
+  file.expansions = msg.expansions;
+  file.start = llama_bullet_sim::Pose2D{msg.start.x, msg.start.y, msg.start.theta};
+  file.goal = llama_bullet_sim::Goal{goal.x, goal.y, goal.tolerance};
+  file.predicted_distance_m = msg.predicted_distance;
+  file.predicted_energy_J = msg.predicted_energy;
+  file.predicted_duration_s = msg.predicted_duration;
   for (const llama_msgs::StridePlanElement& e : msg.strides) {
-    PlannedStride st;
-    st.control = {e.f, e.dy};
-    st.duration = e.duration;
-    st.energy = e.energy;
-    st.length = e.distance;
-    st.end = {e.pose.x, e.pose.y, wrapAngle(e.pose.theta)};
-    p.strides.push_back(st);
+    file.strides.push_back({{e.f, e.dy}, {e.pose.x, e.pose.y, e.pose.theta}, e.duration, e.energy, e.distance});
   }
-  p.cost = msg.cost == "distance" ? p.distance : p.energy;
-  *plan = std::move(p);
-  return Status::success();
+  return planFromPlanFile(file, llama_bullet_sim::Scenario(), plan);
 }
 
 State compose(const State& frame, const State& local) {

@@ -9,6 +9,7 @@
 #include <ros/ros.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace {
@@ -102,9 +103,18 @@ TEST_F(TrackerNodeTest, ImpossibleGoalAbortsGoalsSucceedCancelStops) {
   ASSERT_TRUE(waitFor([&] { return done(); }, 20.0));
   EXPECT_EQ(client_.getState(), SimpleClientGoalState::PREEMPTED) << client_.getState().getText();
   ASSERT_TRUE(waitFor([&] { return odom_.header.stamp.toSec() > t_cancel + 3.0; }, 30.0));
-  int after_cancel = 0;
-  for (const auto& s : strides_) after_cancel += s.header.stamp.toSec() > t_cancel;
-  EXPECT_LE(after_cancel, 2) << "strides that ended after the cancel";
+  // Counted by their start (end stamp - duration): t_cancel is the last odometry stamp, which may
+  // lag the simulator by an odometry period, so a stride that ended just before the cancel could
+  // look as if it ended after it. Only the stop's slow stride may begin after the cancel.
+  int began_after_cancel = 0;
+  std::string after;
+  for (const auto& s : strides_) {
+    if (s.header.stamp.toSec() <= t_cancel) continue;
+    after += " [f " + std::to_string(s.f) + ", ends " + std::to_string(s.header.stamp.toSec()) + ", " +
+             std::to_string(s.duration) + " s]";
+    began_after_cancel += s.header.stamp.toSec() - s.duration > t_cancel;
+  }
+  EXPECT_LE(began_after_cancel, 1) << "strides that began after the cancel at " << t_cancel << ":" << after;
   EXPECT_LT(speed(), 0.1);
 }
 
