@@ -21,4 +21,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_view_robot ${catkin_LIBRARIES})
   # The results tools on hand-made result files and bags: tables, figures, figure bag, rviz export.
   add_rostest(launch/results_scripts.test)
+  # The whole stack (navigate.launch) on both scenarios with both costs, the energy saving and the
+  # retraining bag; a cancelled goal stops the robot; a killed simulator aborts the goal.
+  add_rostest(launch/navigation.test)
+  add_rostest(launch/goal_cancel.test)
+  add_rostest(launch/goal_kill_sim.test)
 endif()
