@@ -94,7 +94,7 @@ install(TARGETS ${INSTALL_TARGETS}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/stride_model/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS scripts/plot_stride_model.py scripts/make_provisional_model.sh
+install(PROGRAMS scripts/plot_stride_model.py scripts/make_provisional_model.sh scripts/fit_transients.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <set>
@@ -7,6 +8,7 @@
 #include "stride_model/collector.h"
 #include "stride_model/run_plan.h"
 #include "stride_model/sim_stride_source.h"
+#include "stride_model/stride_model.h"
 #include "stride_model/synthetic_source.h"
 
 namespace stride_model {
@@ -91,6 +93,43 @@ TEST(SyntheticSource, FollowsItsRelationAndFlagsStartup) {
   const Status s = source.run(spec, [&](const StrideSample&) { return ++calls == 3 ? Status::failure("disk full") : Status::success(); });
   EXPECT_EQ(s.error, "disk full");
   EXPECT_EQ(calls, 3);
+}
+
+// The committed default model against the simulator's steady trot: at the Table II point and at a
+// slow turning one, 40 strides after the start-up and 5 settling strides; their mean forward speed
+// and mean power (energy over time) are within 10 % of the model's prediction.
+TEST(DefaultModel, PredictsTheSimulatorsSteadyTrotWithin10Percent) {
+  StrideModel model;
+  const Status loaded = StrideModel::load(std::string(STRIDE_MODEL_SOURCE_DIR) + "/models/default.json", &model);
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  std::unique_ptr<StrideSource> source;
+  ASSERT_TRUE(makeSimulatorStrideSource(&source).ok());
+  for (const auto& point : {std::pair<double, double>{4.74, 0.0}, std::pair<double, double>{3.0, 0.06}}) {
+    RunSpec spec;
+    spec.id = 1;
+    spec.kind = "sweep";
+    spec.startup_strides = 3;
+    spec.segments = {{point.first, point.second, 48}};
+    std::vector<StrideSample> strides;
+    const Status s = source->run(spec, [&](const StrideSample& x) { strides.push_back(x); return Status::success(); });
+    ASSERT_TRUE(s.ok()) << s.error;
+    ASSERT_EQ(strides.size(), 48u);
+    double vx = 0.0, energy = 0.0, time = 0.0;
+    int n = 0;
+    for (std::size_t i = 8; i < strides.size(); ++i) {  // after start-up (3) and settling (5)
+      vx += strides[i].vx;
+      energy += strides[i].energy;
+      time += strides[i].duration;
+      ++n;
+    }
+    vx /= n;
+    const double power = energy / time;
+    const Prediction p = model.predict(point.first, point.second);
+    EXPECT_NEAR(vx, p.vx, 0.10 * p.vx) << "f " << point.first << " dy " << point.second;
+    EXPECT_NEAR(power, p.power, 0.10 * p.power) << "f " << point.first << " dy " << point.second;
+    std::printf("default model at f %.2f dy %.2f: simulated vx %.3f m/s, P %.0f W; model vx %.3f m/s, P %.0f W\n",
+                point.first, point.second, vx, power, p.vx, p.power);
+  }
 }
 
 TEST(SimulatorSource, RunsTheTrotThroughThePlannedCommands) {

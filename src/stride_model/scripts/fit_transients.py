@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""Fits the energy of command changes that the steady-stride model does not see.
+
+    fit_transients.py --bag strides.bag [--bag ...] [--model MODEL.json] [--json]
+
+A new (f, DY) takes effect at a stride boundary and the gait needs about two strides to settle:
+those strides spend more (or less) than the model predicts for their control. Over every
+change of command inside a run (start-up strides excluded), this regresses the excess energy of
+the two strides after the change, E - P_model(f, DY) * t summed, on |df| and |dDY| (least
+squares through the origin: no change, no excess), and reports the start-up excess (the flagged
+start-up strides of each run against the model). The planner's transition_energy_per_hz
+(sbmpo_planner config/sbmpo.yaml) is the |df| coefficient. Strides of one run follow each other in
+the bag (collect's order); a run begins where the stride index does not increase.
+"""
+import argparse
+import json
+import sys
+
+import numpy as np
+import rosbag
+import rospkg
+
+
+class Mlp(object):
+    """The model file's network (stride_model/mlp format 1): logistic hidden layers, linear output."""
+
+    def __init__(self, path):
+        with open(path) as fh:
+            m = json.load(fh)
+        if m.get("format") != "stride_model/mlp" or m.get("outputs") != ["omega", "vx", "vy", "power"]:
+            raise ValueError("%s: not a stride_model/mlp model with outputs omega, vx, vy, power" % path)
+        self.layers = [(np.array(l["W"], dtype=float), np.array(l["b"], dtype=float)) for l in m["weights"]]
+        self.x_off = np.array(m["input_normalization"]["offset"])
+        self.x_scale = np.array(m["input_normalization"]["scale"])
+        self.y_off = np.array(m["output_normalization"]["offset"])
+        self.y_scale = np.array(m["output_normalization"]["scale"])
+        d = m["domain"]
+        self.lo = np.array([d["f_min"], d["dy_min"]])
+        self.hi = np.array([d["f_max"], d["dy_max"]])
+
+    def power(self, f, dy):
+        x = (np.clip([f, dy], self.lo, self.hi) - self.x_off) / self.x_scale
+        for i, (w, b) in enumerate(self.layers):
+            x = w.dot(x) + b
+            if i + 1 < len(self.layers):
+                x = 1.0 / (1.0 + np.exp(-x))
+        return float(x[3] * self.y_scale[3] + self.y_off[3])
+
+
+def read_runs(bags):
+    runs = []
+    for path in bags:
+        previous = None
+        try:
+            with rosbag.Bag(path) as bag:
+                for _, msg, _ in bag.read_messages(topics=["/llama/stride"]):
+                    if previous is None or msg.index <= previous:
+                        runs.append([])
+                    runs[-1].append(msg)
+                    previous = msg.index
+        except (rosbag.ROSBagException, OSError) as e:
+            raise ValueError("cannot read bag %s: %s" % (path, e))
+    return runs
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[1])
+    ap.add_argument("--bag", action="append", required=True, help="stride bag (repeatable)")
+    ap.add_argument("--model", help="stride model (default: the installed default model)")
+    ap.add_argument("--json", action="store_true", help="print the result as JSON")
+    args = ap.parse_args()
+    model_path = args.model or rospkg.RosPack().get_path("stride_model") + "/models/default.json"
+    try:
+        model = Mlp(model_path)
+        runs = read_runs(args.bag)
+    except (ValueError, OSError, KeyError) as e:
+        sys.stderr.write("fit_transients: error: %s\n" % e)
+        return 1
+    changes, excess, startup = [], [], []
+    for run in runs:
+        ex = [s.energy - model.power(s.f, s.dy) * s.duration for s in run]
+        if any(s.startup for s in run):
+            startup.append(sum(e for e, s in zip(ex, run) if s.startup))
+        for i in range(1, len(run) - 1):
+            a, b = run[i - 1], run[i]
+            if b.startup or (a.f == b.f and a.dy == b.dy):
+                continue
+            changes.append((abs(b.f - a.f), abs(b.dy - a.dy)))
+            excess.append(ex[i] + ex[i + 1])
+    if len(changes) < 10:
+        sys.stderr.write("fit_transients: error: only %d command changes in %s; need 10 or more (collect's random runs)\n"
+                         % (len(changes), ", ".join(args.bag)))
+        return 1
+    x, y = np.array(changes), np.array(excess)
+    coef = np.linalg.lstsq(x, y, rcond=None)[0]
+    per_hz = np.linalg.lstsq(x[:, :1], y, rcond=None)[0][0]
+    result = {"runs": len(runs), "changes": len(changes), "mean_excess_J": float(y.mean()),
+              "per_hz_and_dy_J": [float(coef[0]), float(coef[1])], "transition_energy_per_hz": float(per_hz),
+              "startup_excess_J": float(np.mean(startup)) if startup else None,
+              "startup_excess_sd_J": float(np.std(startup)) if startup else None, "model": model_path}
+    if args.json:
+        print(json.dumps(result, indent=1))
+    else:
+        print("fit_transients: %d runs, %d command changes; excess of the two strides after a change: mean %.1f J"
+              % (len(runs), len(changes), y.mean()))
+        print("fit_transients: excess = %.1f J/Hz |df| + %.1f J |dDY|; |df| alone: %.1f J/Hz"
+              % (coef[0], coef[1], per_hz))
+        if startup:
+            print("fit_transients: start-up strides: %.0f J above the model per start (sd %.0f J, %d runs)"
+                  % (np.mean(startup), np.std(startup), len(startup)))
+        print("transition_energy_per_hz: %.1f" % per_hz)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
