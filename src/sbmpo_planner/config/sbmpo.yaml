@@ -15,3 +15,5 @@ max_expansions: 200000
 time_limit: 1.0             # [s] per solve / replan
 allow_approximate: false    # on a limit, return the path to the node nearest the goal
 goal_tolerance: 0.5         # [m] goal radius when a request gives none
+transition_energy_per_hz: 111.1  # [J/Hz] energy of a change of f between strides, fitted on the data set:
+                            # rosrun stride_model fit_transients.py --bag strides.bag (docs/navigation.md)

@@ -60,6 +60,9 @@ Status PlannerParams::validate() const {
   if (max_expansions < 1) return Status::failure("max_expansions must be at least 1");
   if (!(std::isfinite(time_limit) && time_limit > 0.0)) return Status::failure("time_limit must be positive");
   if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0)) return Status::failure("goal_tolerance must be positive");
+  if (!(std::isfinite(transition_energy_per_hz) && transition_energy_per_hz >= 0.0)) {
+    return Status::failure("transition_energy_per_hz must be finite and >= 0");
+  }
   return Status::success();
 }
 
@@ -75,7 +78,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(unknownKeys(root,
                                     {"cost", "sampler", "samples_per_expansion", "seed", "xy_resolution",
                                      "heading_cells", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
-                                     "time_limit", "allow_approximate", "goal_tolerance"},
+                                     "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz"},
                                     ctx));
   PlannerParams p = *params;
   SBMPO_RETURN_IF_ERROR(readKey(root, "cost", ctx, &p.cost));
@@ -92,6 +95,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(readKey(root, "time_limit", ctx, &p.time_limit));
   SBMPO_RETURN_IF_ERROR(readKey(root, "allow_approximate", ctx, &p.allow_approximate));
   SBMPO_RETURN_IF_ERROR(readKey(root, "goal_tolerance", ctx, &p.goal_tolerance));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "transition_energy_per_hz", ctx, &p.transition_energy_per_hz));
   if (root["footprint"]) {
     const YAML::Node fp = root["footprint"];
     if (!fp.IsMap()) return Status::failure(ctx + "'footprint' must be a map");

@@ -37,7 +37,11 @@ nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const s
   j["expansions"] = plan.expansions;
   j["start"] = {{"x", plan.start.x}, {"y", plan.start.y}, {"yaw", plan.start.theta}};
   j["goal"] = {{"x", plan.goal.x}, {"y", plan.goal.y}, {"tolerance", plan.goal.tolerance}};
-  j["predicted"] = {{"distance_m", plan.distance}, {"energy_J", plan.energy}, {"duration_s", plan.duration}};
+  double transitions = 0.0;
+  for (const PlannedStride& s : plan.strides) transitions += s.transition_energy;
+  // energy_J includes transition_energy_J (the f changes, PlannerParams::transition_energy_per_hz).
+  j["predicted"] = {{"distance_m", plan.distance}, {"energy_J", plan.energy}, {"duration_s", plan.duration},
+                    {"transition_energy_J", transitions}};
   nlohmann::json strides = nlohmann::json::array();
   for (const PlannedStride& s : plan.strides) {
     strides.push_back({{"f", s.control.f},

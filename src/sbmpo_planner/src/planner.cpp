@@ -95,6 +95,7 @@ struct Node {
   std::uint64_t key;
   State state;      //!< the state its strides start from (valid once expanded)
   State rhs_state;  //!< end state of best_edge
+  double in_f;      //!< f of the stride that delivered state (-1: none, the start); see transition()
   double g, rhs;
   double h_state, h_rhs;  //!< heuristic of state and of rhs_state
   std::int32_t best_edge, heap_pos, out_begin, out_count, in_head, prim_begin;
@@ -184,6 +185,29 @@ struct Planner::Impl {
   double inv_xy = 1.0, inv_heading = 1.0;
 
   const PlannerParams& params() const { return self.params_; }
+
+  // ---- transitions (PlannerParams::transition_energy_per_hz) ----
+  // A stride's energy depends on the f of the stride before it, so a node's strides depend on
+  // the stride that delivered its state as well as on the state: in_f joins the state in the
+  // checks that make a node's strides be regenerated (inconsistent(), expandOverconsistent()).
+  double transition_energy_weight = 0.0;  // [J/Hz], for the predicted energy
+  double transition_cost_weight = 0.0;    // the same for the energy cost, 0 for distance
+  double transitionEnergy(double from_f, const Control& u) const {
+    return from_f > 0.0 ? transition_energy_weight * std::abs(u.f - from_f) : 0.0;
+  }
+  double transitionCost(double from_f, const Primitive& p) const {
+    return from_f > 0.0 ? transition_cost_weight * std::abs(p.u.f - from_f) : 0.0;
+  }
+  /// f of the node's best incoming stride (what in_f becomes when the node is expanded).
+  double rhsF(const Node& nd) const {
+    if (nd.best_edge < 0) return -1.0;
+    const std::int32_t p = edges[static_cast<size_t>(nd.best_edge)].prim;
+    return p >= 0 ? prims[static_cast<size_t>(p)].u.f : -1.0;
+  }
+  double strideCost(const Edge& ed) const {
+    const Primitive& p = prims[static_cast<size_t>(ed.prim)];
+    return p.cost + transitionCost(nodes[ed.from].in_f, p);
+  }
 
   // ---- grid keys ----
   std::uint64_t cellKey(const State& s) const {
@@ -323,7 +347,8 @@ struct Planner::Impl {
   /// Locally inconsistent: g != rhs, or the node's strides start from another state than the one
   /// its cheapest incoming stride delivers (possible when two paths tie exactly).
   bool inconsistent(const Node& nd) const {
-    return nd.g != nd.rhs || (nd.expanded && std::isfinite(nd.rhs) && !sameState(nd.state, nd.rhs_state));
+    return nd.g != nd.rhs ||
+           (nd.expanded && std::isfinite(nd.rhs) && (!sameState(nd.state, nd.rhs_state) || nd.in_f != rhsF(nd)));
   }
 
   void updateVertex(std::int32_t n) {
@@ -354,6 +379,7 @@ struct Planner::Impl {
       nd.key = key;
       nd.g = nd.rhs = kInf;
       nd.h_state = nd.h_rhs = 0.0;
+      nd.in_f = -1.0;
       nd.best_edge = nd.heap_pos = nd.out_begin = nd.in_head = nd.prim_begin = -1;
       nd.out_count = 0;
       nd.expanded = false;
@@ -373,17 +399,16 @@ struct Planner::Impl {
     Edge& ed = edges[static_cast<size_t>(e)];
     if (std::isnan(ed.cost)) {
       if (std::isnan(ed.h_end)) ed.h_end = pot(ed.end);
-      ed.cost = reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state, ed.h_end);
+      ed.cost = reducedCost(strideCost(ed), nodes[ed.from].h_state, ed.h_end);
     }
     return ed.cost;
   }
   /// The same without caching (for const checks).
   double edgeCostNow(const Edge& ed) const {
     if (!std::isnan(ed.cost)) return ed.cost;
-    return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state,
-                       std::isnan(ed.h_end) ? pot(ed.end) : ed.h_end);
+    return reducedCost(strideCost(ed), nodes[ed.from].h_state, std::isnan(ed.h_end) ? pot(ed.end) : ed.h_end);
   }
-  /// A lower bound of edgeCost() that needs no geodesic query.
+  /// A lower bound of edgeCost() that needs no geodesic query (transitions only add).
   double edgeCostLowerBound(const Edge& ed) const {
     if (!std::isnan(ed.cost)) return ed.cost;
     return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state, euclid->GoalRegionHeuristic::costToGo(ed.end));
@@ -528,14 +553,15 @@ struct Planner::Impl {
   void expandOverconsistent(std::int32_t u) {
     if (u == kGoalNode) return;
     Node& nd = nodes[u];
-    if (!nd.expanded || !sameState(nd.state, nd.rhs_state)) {
-      // A cheaper stride moved the node's state: its strides change with it.
+    if (!nd.expanded || !sameState(nd.state, nd.rhs_state) || nd.in_f != rhsF(nd)) {
+      // A cheaper stride moved the node's state (or came with another f): its strides change with it.
       if (nd.expanded) {
         ++self.stats_.state_changes;
         killOutEdges(u);
       }
       nodes[u].state = nodes[u].rhs_state;
       nodes[u].h_state = nodes[u].h_rhs;
+      nodes[u].in_f = rhsF(nodes[u]);
       generateOutEdges(u);
     } else {
       const std::int32_t begin = nd.out_begin, count = nd.out_count;
@@ -700,6 +726,7 @@ struct Planner::Impl {
       if (edges[static_cast<size_t>(e)].prim >= 0) chain.push_back(e);
       n = edges[static_cast<size_t>(e)].from;
     }
+    double prev_f = -1.0;  // the plan starts from a stand (or an unknown stride): no transition
     for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
       const Edge& ed = edges[static_cast<size_t>(*it)];
       const Primitive& p = prims[static_cast<size_t>(ed.prim)];
@@ -707,9 +734,11 @@ struct Planner::Impl {
       s.control = p.u;
       s.prediction = p.prediction;
       s.duration = p.duration;
-      s.energy = p.energy;
+      s.transition_energy = transitionEnergy(prev_f, p.u);
+      s.energy = p.energy + s.transition_energy;
       s.length = p.length;
-      s.cost = p.cost;
+      s.cost = p.cost + transitionCost(prev_f, p);
+      prev_f = p.u.f;
       s.end = ed.end;
       plan.cost += s.cost;
       plan.energy += s.energy;
@@ -749,6 +778,8 @@ Planner::Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sa
                  std::unique_ptr<CostFunction> cost, const PlannerParams& params)
     : model_(std::move(model)), sampler_(std::move(sampler)), cost_(std::move(cost)), params_(params),
       impl_(std::make_unique<Impl>(*this)) {
+  impl_->transition_energy_weight = params_.transition_energy_per_hz;
+  impl_->transition_cost_weight = cost_->name() == "energy" ? params_.transition_energy_per_hz : 0.0;
   impl_->inv_xy = 1.0 / params_.xy_resolution;
   impl_->inv_heading = params_.heading_cells / (2.0 * M_PI);
   impl_->nodes.reserve(4096);

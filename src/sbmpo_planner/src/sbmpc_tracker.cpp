@@ -250,7 +250,16 @@ double SbmpcTracker::turnChangeCost(double from, double to) const {
   return params_.turn_change_weight * r * r;
 }
 
-double SbmpcTracker::searchDeeper(const State& from, double s, int stride, int level, double previous_dy) const {
+double SbmpcTracker::changeCost(const Control& from, const Control& to, int stride) const {
+  double c = turnChangeCost(from.dy, to.dy);
+  if (from.f > 0.0 && planner_->costFunction().name() == "energy") {
+    const double transition = planner_->params().transition_energy_per_hz * std::abs(to.f - from.f);
+    c += params_.cost_weight * transition / plan_costs_[static_cast<size_t>(stride)];
+  }
+  return c;
+}
+
+double SbmpcTracker::searchDeeper(const State& from, double s, int stride, int level, const Control& previous) const {
   if (level > params_.horizon) return 0.0;
   const int n = static_cast<int>(plan_.strides.size());
   const int k = std::min(stride, n - 1);
@@ -260,9 +269,9 @@ double SbmpcTracker::searchDeeper(const State& from, double s, int stride, int l
   double best = kInf;
   auto consider = [&](const Control& u, const Prediction& p) {
     const Stride st = model.propagate(from, u, p);
-    const double c = poseCost(st.end, target) + stepCost(st, k) + turnChangeCost(previous_dy, u.dy);
+    const double c = poseCost(st.end, target) + stepCost(st, k) + changeCost(previous, u, k);
     if (c >= best) return;  // the deeper levels only add cost: prune
-    best = std::min(best, c + searchDeeper(st.end, target_s, stride + 1, level + 1, u.dy));
+    best = std::min(best, c + searchDeeper(st.end, target_s, stride + 1, level + 1, u));
   };
   consider(plan_.strides[static_cast<size_t>(k)].control, plan_predictions_[static_cast<size_t>(k)]);
   for (std::size_t i = 0; i < deep_set_.size(); ++i) consider(deep_set_[i], deep_predictions_[i]);
@@ -289,8 +298,8 @@ TrackerDecision SbmpcTracker::correct(const State& from, double s, int stride, c
     Candidate c;
     c.control = u;
     const Stride st = model.propagate(from, u, p);
-    c.cost = poseCost(st.end, target) + stepCost(st, stride) + turnChangeCost(previous.dy, u.dy) +
-             searchDeeper(st.end, target_s, stride + 1, 2, u.dy);
+    c.cost = poseCost(st.end, target) + stepCost(st, stride) + changeCost(previous, u, stride) +
+             searchDeeper(st.end, target_s, stride + 1, 2, u);
     candidates.push_back(c);
   };
   evaluate(nominal.control, plan_predictions_[static_cast<size_t>(stride)]);

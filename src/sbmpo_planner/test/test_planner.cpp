@@ -102,14 +102,16 @@ INSTANTIATE_TEST_SUITE_P(AllSamplers, PlannerContract, ::testing::Values("halton
 
 // ---- optimality against brute force ----
 
+/// The cheapest control sequence to the goal region by depth-first enumeration; with @p per_hz,
+/// each change of f between consecutive strides adds per_hz |df| (the energy cost's transitions).
 double bruteForce(const Planner& planner, const State& start, const GoalRegion& goal, const std::vector<Control>& controls,
-                  int max_depth, int* deepest) {
+                  int max_depth, int* deepest, double per_hz = 0.0) {
   double best = std::numeric_limits<double>::infinity();
   double min_step = std::numeric_limits<double>::infinity();
   for (const Control& u : controls) {
     min_step = std::min(min_step, planner.costFunction().stepCost(planner.model().propagate(State{}, u)));
   }
-  std::function<void(const State&, double, int)> dfs = [&](const State& s, double cost, int depth) {
+  std::function<void(const State&, double, int, double)> dfs = [&](const State& s, double cost, int depth, double prev_f) {
     if (goal.contains(s.x, s.y)) {
       best = std::min(best, cost);
       *deepest = std::max(*deepest, depth);
@@ -119,10 +121,11 @@ double bruteForce(const Planner& planner, const State& start, const GoalRegion& 
     for (const Control& u : controls) {
       if (!planner.strideCollisionFree(s, u)) continue;
       const Stride st = planner.model().propagate(s, u);
-      dfs(st.end, cost + planner.costFunction().stepCost(st), depth + 1);
+      const double transition = prev_f > 0.0 ? per_hz * std::abs(u.f - prev_f) : 0.0;
+      dfs(st.end, cost + planner.costFunction().stepCost(st) + transition, depth + 1, u.f);
     }
   };
-  dfs(start, 0.0, 0);
+  dfs(start, 0.0, 0, -1.0);
   // Completeness of the depth limit: no sequence longer than max_depth can be cheaper.
   EXPECT_LT(best, (max_depth + 1) * min_step);
   return best;
@@ -156,6 +159,67 @@ TEST(PlannerOptimality, EqualsBruteForceOnASmallProblem) {
     EXPECT_LT(unobstructed, best);  // the obstacle matters
     EXPECT_NEAR(planner.solve(start, goal).cost, unobstructed, 1e-9 * unobstructed);
   }
+}
+
+TEST(PlannerOptimality, EqualsBruteForceWithTransitionEnergy) {
+  // As above, with a transition energy large enough to change the optimum: the plan's cost is the
+  // brute-force optimum of stride energies plus per_hz |df| at every change of f, and its
+  // predicted energy is that sum.
+  const std::vector<Control> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}, {4.5, 0.1}};
+  const OccupancyGrid grid = makeGrid(0.0, 4.0, 0.0, 3.0, 0.05, {box(1.9, 1.1, 0.2, 0.3)});
+  const State start{0.7, 1.5, 0.0};
+  const GoalRegion goal{3.2, 1.5, 0.3};
+  double without = 0.0;
+  for (const double per_hz : {0.0, 400.0}) {
+    PlannerParams p;
+    p.cost = "energy";
+    p.xy_resolution = 0.001;
+    p.heading_cells = 4096;
+    p.transition_energy_per_hz = per_hz;
+    std::unique_ptr<CostFunction> c;
+    ASSERT_TRUE(makeCostFunction("energy", &c).ok());
+    Planner planner(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
+    ASSERT_TRUE(planner.setMap(grid).ok());
+    const Plan plan = planner.solve(start, goal);
+    ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
+    int deepest = 0;
+    const double best = bruteForce(planner, start, goal, controls, 10, &deepest, per_hz);
+    ASSERT_TRUE(std::isfinite(best));
+    EXPECT_NEAR(plan.cost, best, 1e-9 * best) << per_hz;
+    double sum = 0.0, transitions = 0.0;
+    for (std::size_t i = 0; i < plan.strides.size(); ++i) {
+      const double expected = i == 0 ? 0.0 : per_hz * std::abs(plan.strides[i].control.f - plan.strides[i - 1].control.f);
+      EXPECT_NEAR(plan.strides[i].transition_energy, expected, 1e-9);
+      sum += plan.strides[i].energy;
+      transitions += plan.strides[i].transition_energy;
+    }
+    EXPECT_NEAR(plan.energy, sum, 1e-9 * sum);
+    EXPECT_NEAR(plan.cost, plan.energy, 1e-9 * plan.energy);  // the energy cost is the energy
+    if (per_hz == 0.0) {
+      without = best;
+      EXPECT_EQ(transitions, 0.0);
+    } else {
+      EXPECT_GT(best, without);  // the changes of f cost energy
+    }
+  }
+}
+
+TEST(PlannerOptimality, TransitionsAddToTheDistancePlansEnergyNotToItsCost) {
+  PlannerParams p;
+  p.cost = "distance";
+  p.transition_energy_per_hz = 100.0;
+  auto with = makePlanner(p);
+  p.transition_energy_per_hz = 0.0;
+  auto without = makePlanner(p);
+  with->setMap(fieldGrid());
+  without->setMap(fieldGrid());
+  const Plan a = with->solve(kStart, kGoal), b = without->solve(kStart, kGoal);
+  ASSERT_TRUE(a.found() && b.found());
+  EXPECT_EQ(a.cost, b.cost);  // the same search
+  double transitions = 0.0;
+  for (const PlannedStride& s : a.strides) transitions += s.transition_energy;
+  EXPECT_GT(transitions, 0.0);
+  EXPECT_NEAR(a.energy, b.energy + transitions, 1e-6 * a.energy);
 }
 
 // ---- admissibility ----
@@ -410,6 +474,9 @@ TEST(PlannerParams, ValidateNamesTheBadField) {
   p = PlannerParams();
   p.propagation = "euler";
   EXPECT_FALSE(p.validate().ok());
+  p = PlannerParams();
+  p.transition_energy_per_hz = -1.0;
+  EXPECT_NE(p.validate().error.find("transition_energy_per_hz"), std::string::npos);
   std::unique_ptr<Planner> planner;
   p = PlannerParams();
   p.propagation = "arc";  // the analytic model propagates "paper"
@@ -430,6 +497,9 @@ TEST(PlannerParams, InstalledConfigHoldsTheDefaults) {
   EXPECT_EQ(p.footprint.inflation, d.footprint.inflation);
   EXPECT_EQ(p.max_expansions, d.max_expansions);
   EXPECT_EQ(p.time_limit, d.time_limit);
+  // The one departure: the file sets the fitted transition energy, the default is the paper's 0.
+  EXPECT_GT(p.transition_energy_per_hz, 0.0);
+  EXPECT_EQ(d.transition_energy_per_hz, 0.0);
   PlannerParams q;
   EXPECT_FALSE(loadPlannerParams("/nonexistent/sbmpo.yaml", &q).ok());
   const std::string file = ::testing::TempDir() + "/sbmpo_bad.yaml";

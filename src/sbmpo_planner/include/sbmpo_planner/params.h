@@ -24,6 +24,12 @@ struct PlannerParams {
   int max_expansions = 200000;          //!< per solve() / replan() call
   double time_limit = 1.0;              //!< [s] deadline of solve() / replan() when none is given
   bool allow_approximate = false;       //!< on a limit, return the path to the node nearest the goal
+  /// [J per Hz] energy of a change of the stride frequency between consecutive strides (the
+  /// transient after a new command, which the steady-stride model does not see): a stride whose f
+  /// differs by |df| from its predecessor's costs this times |df| more energy. 0 is the paper's
+  /// model; config/sbmpo.yaml sets the value fitted on the data set (stride_model's
+  /// fit_transients.py). Added to the predicted energy of every plan, and to the energy cost.
+  double transition_energy_per_hz = 0.0;
   double goal_tolerance = 0.5;          //!< [m] goal radius used when a request gives none
 
   /// Readable error naming the first bad field, or success.

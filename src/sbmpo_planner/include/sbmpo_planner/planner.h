@@ -33,9 +33,10 @@ struct PlannedStride {
   Control control;
   Prediction prediction;
   double duration = 0.0;  //!< [s]
-  double energy = 0.0;    //!< [J]
+  double energy = 0.0;    //!< [J], transition_energy included
+  double transition_energy = 0.0;  //!< [J] of the change of f from the previous stride (params)
   double length = 0.0;    //!< [m]
-  double cost = 0.0;      //!< stepCost of the planner's cost function
+  double cost = 0.0;      //!< stepCost of the planner's cost function (+ transition for energy)
   State end;              //!< predicted pose at the end of the stride
 };
 

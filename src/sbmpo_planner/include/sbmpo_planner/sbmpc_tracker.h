@@ -161,11 +161,15 @@ class SbmpcTracker {
   /// the control of the stride before (the running one).
   TrackerDecision correct(const State& from, double s, int stride, const Control& previous);
   /// Best cost of the strides after the first (depth-first over the deeper levels).
-  double searchDeeper(const State& from, double s, int stride, int level, double previous_dy) const;
+  double searchDeeper(const State& from, double s, int stride, int level, const Control& previous) const;
   /// Poses of the stride from @p from with @p u that touch the inflated obstacles.
   int blockedPoses(const State& from, const Control& u) const;
   /// Smoothness cost of going from DY @p from to @p to.
   double turnChangeCost(double from, double to) const;
+  /// Cost of going from control @p from to @p to: turnChangeCost() of DY plus, for the energy cost,
+  /// the planner's transition energy of the change of f (PlannerParams::transition_energy_per_hz),
+  /// weighted like stepCost() of @p stride.
+  double changeCost(const Control& from, const Control& to, int stride) const;
   double stepCost(const Stride& st, int stride) const;
   /// True when the remaining plan (from the stride at progress_) collides with the map.
   bool remainingPlanBlocked() const;

@@ -19,9 +19,9 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   path_pub_ = pnh_.advertise<nav_msgs::Path>("plan", 1, true);
   stride_plan_pub_ = pnh_.advertise<llama_msgs::StridePlan>("stride_plan", 1, true);
   tree_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("search_tree", 1, true);
+  // The services are advertised once the first map is in (onMap()): a client that waits for them
+  // (the tracker's auto goal, waitForService) then never gets "no map received yet".
   map_sub_ = nh_.subscribe("map", 1, &PlannerRos::onMap, this);
-  make_plan_srv_ = pnh_.advertiseService("make_plan", &PlannerRos::onMakePlan, this);
-  make_stride_plan_srv_ = pnh_.advertiseService("make_stride_plan", &PlannerRos::onMakeStridePlan, this);
   ROS_INFO_STREAM("sbmpo_planner_node: " << params.planner.cost << " cost, " << params.planner.sampler << " sampler ("
                                          << params.planner.samples_per_expansion << " per expansion), waiting for "
                                          << nh_.resolveName("map"));
@@ -36,6 +36,10 @@ void PlannerRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
   }
   const std::string frame = msg->header.frame_id.empty() ? planner_.params().global_frame : msg->header.frame_id;
   costmap_->update(std::move(grid), frame);
+  if (!make_plan_srv_) {
+    make_plan_srv_ = pnh_.advertiseService("make_plan", &PlannerRos::onMakePlan, this);
+    make_stride_plan_srv_ = pnh_.advertiseService("make_stride_plan", &PlannerRos::onMakeStridePlan, this);
+  }
   ROS_INFO_STREAM("sbmpo_planner_node: map " << msg->info.width << " x " << msg->info.height << " cells of "
                                              << msg->info.resolution << " m in '" << frame << "'");
 }
