@@ -17,9 +17,9 @@ rc=$?
 set -e
 cat "$WS/log/test-result.txt"
 summary=$(grep -E '^Summary: ' "$WS/log/test-result.txt" | tail -n 1)
-total=$(sed -E 's/^Summary: ([0-9]+) tests.*/\1/' <<<"$summary")
-errors=$(sed -E 's/.* ([0-9]+) errors.*/\1/' <<<"$summary")
-failures=$(sed -E 's/.* ([0-9]+) failures.*/\1/' <<<"$summary")
+total=$(sed -E 's/^Summary: ([0-9]+) tests?[ ,].*/\1/' <<<"$summary")
+errors=$(sed -E 's/.* ([0-9]+) errors?[ ,].*/\1/' <<<"$summary")
+failures=$(sed -E 's/.* ([0-9]+) failures?[ ,].*/\1/' <<<"$summary")
 skipped=$(sed -E 's/.* ([0-9]+) skipped.*/\1/' <<<"$summary")
 if [ -z "$summary" ] || [ "$total" -eq 0 ]; then
   echo "test: no test results found"

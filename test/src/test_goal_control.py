@@ -2,7 +2,7 @@
 """Goal control through the move_base action of the launched stack (navigate.launch under rostest):
 
 - `test_goal_control.py cancel`: cancelling a goal stops the robot within two strides: at most two
-  strides end after the cancel, then the robot stands (no more strides, the trunk stays put);
+  strides begin after the cancel, then the robot stands (no more strides, the trunk stays put);
 - `test_goal_control.py kill_sim`: killing the simulator node makes the tracker abort the goal with
   a reason.
 The goal is the scenario's (private parameter ~scenario, a name or file).
@@ -59,7 +59,8 @@ class GoalControl(object):
     def on_stride(cls, msg):
         if not msg.startup:
             with cls.lock:
-                cls.strides.append((msg.header.stamp.to_sec(), msg.end_pose.x, msg.end_pose.y))
+                cls.strides.append((msg.header.stamp.to_sec(), msg.end_pose.x, msg.end_pose.y,
+                                    msg.header.stamp.to_sec() - msg.duration))
 
     @classmethod
     def on_odom(cls, msg):
@@ -95,8 +96,13 @@ class CancelGoal(GoalControl, unittest.TestCase):
                         "goal state %d, not PREEMPTED" % self.client.get_state())
         # Three seconds of sim time later (>= 7 strides of the slowest trot) the robot stands.
         self.assertTrue(wall_wait(lambda: rospy.Time.now().to_sec() > t_cancel + 3.0, 60.0))
+        # Within two strides: at most two strides begin after the cancel (the stop's slow stride,
+        # and one the tracker may have commanded at a stride boundary before the cancel reached
+        # it); the stride running at the cancel finishes.
         after = self.strides_after(t_cancel)
-        self.assertLessEqual(len(after), 2, "%d strides ended after the cancel" % len(after))
+        began = [s for s in after if s[3] > t_cancel]
+        self.assertLessEqual(len(began), 2, "%d strides began after the cancel at %.3f s (ends: %s)"
+                             % (len(began), t_cancel, ", ".join("%.3f" % s[0] for s in after)))
         with self.lock:
             last = [o for o in self.odom if o[0] > t_cancel + 2.0]
         self.assertGreater(len(last), 10)

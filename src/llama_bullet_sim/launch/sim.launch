@@ -7,7 +7,7 @@
   <arg name="controller" default="trot" doc="trot or stand"/>
   <arg name="wait_for_command" default="false" doc="stand until the first GaitCommand (f = 0 stands again)"/>
   <arg name="lockstep" default="false" doc="after each stride boundary wait for the command of the next stride"/>
-  <arg name="lockstep_timeout" default="2.0" doc="wall-clock seconds a lockstep boundary waits at most"/>
+  <arg name="lockstep_timeout" default="5.0" doc="wall-clock seconds a lockstep boundary waits at most (a loaded machine may delay the command)"/>
 
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find llama_description)/urdf/llama.urdf"/>

@@ -72,6 +72,34 @@ def top_down_config(config, spec, width, height, tmp):
     return out
 
 
+def capture(env, tmp, crop, timeout):
+    """Screenshots (xwd -> RGB PNG) once a second until one is not blank (some contrast) and
+    equals the one before, or until timeout; returns the PNG's path. A render that stays blank
+    is an error; one that keeps changing is taken as it is at the timeout."""
+    xwd = os.path.join(tmp, "screen.xwd")
+    deadline = time.time() + timeout
+    previous = None
+    n = 0
+    while True:
+        n += 1
+        shot = os.path.join(tmp, "shot%d.png" % (n % 2))
+        subprocess.check_call(["xwd", "-root", "-silent", "-out", xwd], env=env)
+        subprocess.check_call(["convert", xwd] + crop + ["PNG24:" + shot])  # always RGB
+        # Contrast and the pixel signature (a hash of the pixels, not of the file with its dates).
+        contrast, data = subprocess.check_output(
+            ["convert", shot, "-format", "%[fx:standard_deviation] %#", "info:"], universal_newlines=True).split()
+        contrast = float(contrast)
+        if contrast > 0.005 and data == previous:
+            return shot
+        if time.time() > deadline:
+            if contrast <= 0.005:
+                fail("rviz rendered nothing (a uniform image) within %.0f s" % timeout)
+            sys.stderr.write("rviz_export: the render still changed after %.0f s; writing the last one\n" % timeout)
+            return shot
+        previous = data
+        time.sleep(1.0)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[1])
     ap.add_argument("--config", required=True, help="rviz config (.rviz)")
@@ -79,6 +107,9 @@ def main():
     ap.add_argument("--bag", action="append", default=[], help="bag(s) to play (latched topics work best)")
     ap.add_argument("--size", default="1200x900", help="window size WxH [px]")
     ap.add_argument("--settle", type=float, default=6.0, help="seconds to wait after rviz starts")
+    ap.add_argument("--timeout", type=float, default=60.0,
+                    help="after --settle, seconds to wait for a render that is not blank and has "
+                         "stopped changing (a loaded machine renders late)")
     ap.add_argument("--use-master", action="store_true", help="use the running ROS master (live topics)")
     ap.add_argument("--robot-description", help="URDF to load as robot_description")
     ap.add_argument("--top-down", metavar="X,Y,SCALE",
@@ -134,13 +165,12 @@ def main():
         for bag in args.bag:
             start(["rosbag", "play", "-q", bag])
         time.sleep(args.settle)
-        xwd = os.path.join(tmp, "screen.xwd")
-        subprocess.check_call(["xwd", "-root", "-silent", "-out", xwd], env=env)
-        convert = ["convert", xwd]
+        crop = []
         if args.top_down:
             # Cut rviz's menu, tool bar, dock handles and status bar off the render view.
-            convert += ["-crop", "%dx%d+16+62" % (width - 32, height - 92), "+repage"]
-        subprocess.check_call(convert + [args.out])
+            crop = ["-crop", "%dx%d+16+62" % (width - 32, height - 92), "+repage"]
+        shot = capture(env, tmp, crop, args.timeout)
+        shutil.copyfile(shot, args.out)
     finally:
         for p in reversed(children):
             try:

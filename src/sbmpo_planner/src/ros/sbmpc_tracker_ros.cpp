@@ -1,5 +1,6 @@
 #include "sbmpo_planner/ros/sbmpc_tracker_ros.h"
 
+#include <algorithm>
 #include <llama_msgs/GaitCommand.h>
 #include <llama_msgs/MakeStridePlan.h>
 #include <tf2/utils.h>
@@ -55,6 +56,7 @@ Status TrackerRosParams::validate() const {
   if (global_frame.empty()) return Status::failure("~global_frame must not be empty");
   if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0)) return Status::failure("~goal_tolerance must be positive");
   if (!(std::isfinite(stale_strides) && stale_strides > 0.0)) return Status::failure("~stale_strides must be positive");
+  if (!(std::isfinite(stale_min_s) && stale_min_s >= 0.0)) return Status::failure("~stale_min_s must be >= 0");
   if (!(std::isfinite(real_time_factor) && real_time_factor >= 0.0)) return Status::failure("~real_time_factor must be >= 0");
   if (!(std::isfinite(settle_time) && settle_time >= 0.0)) return Status::failure("~settle_time must be >= 0");
   if (!(std::isfinite(plan_timeout) && plan_timeout > 0.0)) return Status::failure("~plan_timeout must be positive");
@@ -68,7 +70,7 @@ Status loadParams(const ros::NodeHandle& pnh, TrackerRosParams* params) {
                    readParam(pnh, "model_file", &p.model_file), readParam(pnh, "params_file", &p.params_file),
                    readParam(pnh, "tracker_params_file", &p.tracker_params_file),
                    readParam(pnh, "global_frame", &p.global_frame), readParam(pnh, "goal_tolerance", &p.goal_tolerance),
-                   readParam(pnh, "stale_strides", &p.stale_strides),
+                   readParam(pnh, "stale_strides", &p.stale_strides), readParam(pnh, "stale_min_s", &p.stale_min_s),
                    readParam(pnh, "real_time_factor", &p.real_time_factor), readParam(pnh, "settle_time", &p.settle_time),
                    readParam(pnh, "plan_timeout", &p.plan_timeout), readParam(pnh, "result_file", &p.result_file),
                    readParam(pnh, "scenario_file", &p.scenario_file), readParam(pnh, "auto_goal", &p.auto_goal)}) {
@@ -337,10 +339,11 @@ void SbmpcTrackerRos::onTimer(const ros::WallTimerEvent& /*event*/) {
     sendAutoGoal();
   }
   if (phase_ == Phase::kIdle) return;
-  // Odometry older than stale_strides strides of wall-clock time (at the simulator's pace).
+  // Odometry older than stale_strides strides of wall-clock time (at the simulator's pace), and
+  // older than stale_min_s.
   const double pace = params_.real_time_factor > 0.0 ? params_.real_time_factor : 1.0;
   const double stale = (ros::WallTime::now() - odom_wall_).toSec();
-  if (stale > params_.stale_strides * running_duration_ / pace) {
+  if (stale > std::max(params_.stale_strides * running_duration_ / pace, params_.stale_min_s)) {
     endGoal("aborted",
             "odometry stale for " + std::to_string(stale) + " s (more than " + std::to_string(params_.stale_strides) +
                 " strides)",

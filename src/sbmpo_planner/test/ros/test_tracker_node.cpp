@@ -94,8 +94,8 @@ TEST_F(TrackerNodeTest, ImpossibleGoalAbortsGoalsSucceedCancelStops) {
   ASSERT_TRUE(waitFor([&] { return odom_.header.stamp.toSec() > t_still + 1.0; }, 20.0));
   EXPECT_EQ(strides_.size(), after_first);  // standing: no strides
 
-  // 3. A far goal, canceled after three strides: preempted, and at most two more strides end
-  //    (the running one and the slow stride of the stop), then the robot stands.
+  // 3. A far goal, canceled after three strides: preempted, at most two more strides begin (see
+  //    below), then the robot stands.
   client_.sendGoal(goal(10.0, 0.0));
   ASSERT_TRUE(waitFor([&] { return strides_.size() >= after_first + 3; }, 60.0));
   client_.cancelGoal();
@@ -104,8 +104,9 @@ TEST_F(TrackerNodeTest, ImpossibleGoalAbortsGoalsSucceedCancelStops) {
   EXPECT_EQ(client_.getState(), SimpleClientGoalState::PREEMPTED) << client_.getState().getText();
   ASSERT_TRUE(waitFor([&] { return odom_.header.stamp.toSec() > t_cancel + 3.0; }, 30.0));
   // Counted by their start (end stamp - duration): t_cancel is the last odometry stamp, which may
-  // lag the simulator by an odometry period, so a stride that ended just before the cancel could
-  // look as if it ended after it. Only the stop's slow stride may begin after the cancel.
+  // lag the simulator by an odometry period. Within two strides: at most two begin after the
+  // cancel (the stop's slow stride, and one the tracker may have commanded at a stride boundary
+  // before the cancel reached it); the stride running at the cancel finishes.
   int began_after_cancel = 0;
   std::string after;
   for (const auto& s : strides_) {
@@ -114,7 +115,7 @@ TEST_F(TrackerNodeTest, ImpossibleGoalAbortsGoalsSucceedCancelStops) {
              std::to_string(s.duration) + " s]";
     began_after_cancel += s.header.stamp.toSec() - s.duration > t_cancel;
   }
-  EXPECT_LE(began_after_cancel, 1) << "strides that began after the cancel at " << t_cancel << ":" << after;
+  EXPECT_LE(began_after_cancel, 2) << "strides that began after the cancel at " << t_cancel << ":" << after;
   EXPECT_LT(speed(), 0.1);
 }
 

@@ -27,7 +27,7 @@ struct SimRosParams {
   /// ~lockstep: after every stride boundary (while trotting) wait for a GaitCommand stamped at or after
   /// the boundary before stepping on, so that a closed loop is deterministic at any real_time_factor.
   bool lockstep = false;
-  double lockstep_timeout = 2.0;     //!< ~lockstep_timeout: wall-clock seconds to wait, then step on [s]
+  double lockstep_timeout = 5.0;     //!< ~lockstep_timeout: wall-clock seconds to wait, then step on [s]
 
   Status validate() const;
 };

@@ -33,6 +33,8 @@ struct TrackerRosParams {
   std::string global_frame = "map"; //!< ~global_frame: frame of goals and plans
   double goal_tolerance = 0.5;      //!< ~goal_tolerance [m]: success radius (the planner's goal_tolerance)
   double stale_strides = 2.0;       //!< ~stale_strides: abort when odometry is older than this many strides
+  double stale_min_s = 6.0;         //!< ~stale_min_s: ... and older than this [s of wall clock] (a loaded
+                                    //!< machine may delay a decision; more than the sim's lockstep_timeout)
   /// ~real_time_factor of the simulator: wall-clock timeouts are divided by it (0: as 1).
   double real_time_factor = 1.0;
   double settle_time = 0.3;         //!< ~settle_time [s of sim time] standing still before planning
