@@ -95,7 +95,7 @@ struct Node {
   std::uint64_t key;
   State state;      //!< the state its strides start from (valid once expanded)
   State rhs_state;  //!< end state of best_edge
-  double in_f;      //!< f of the stride that delivered state (-1: none, the start); see transition()
+  double in_f;      //!< f of the stride that delivered state (-1: none, the start); see Planner::transitionCost()
   double g, rhs;
   double h_state, h_rhs;  //!< heuristic of state and of rhs_state
   std::int32_t best_edge, heap_pos, out_begin, out_count, in_head, prim_begin;
@@ -190,14 +190,6 @@ struct Planner::Impl {
   // A stride's energy depends on the f of the stride before it, so a node's strides depend on
   // the stride that delivered its state as well as on the state: in_f joins the state in the
   // checks that make a node's strides be regenerated (inconsistent(), expandOverconsistent()).
-  double transition_energy_weight = 0.0;  // [J/Hz], for the predicted energy
-  double transition_cost_weight = 0.0;    // the same for the energy cost, 0 for distance
-  double transitionEnergy(double from_f, const Control& u) const {
-    return from_f > 0.0 ? transition_energy_weight * std::abs(u.f - from_f) : 0.0;
-  }
-  double transitionCost(double from_f, const Primitive& p) const {
-    return from_f > 0.0 ? transition_cost_weight * std::abs(p.u.f - from_f) : 0.0;
-  }
   /// f of the node's best incoming stride (what in_f becomes when the node is expanded).
   double rhsF(const Node& nd) const {
     if (nd.best_edge < 0) return -1.0;
@@ -206,7 +198,7 @@ struct Planner::Impl {
   }
   double strideCost(const Edge& ed) const {
     const Primitive& p = prims[static_cast<size_t>(ed.prim)];
-    return p.cost + transitionCost(nodes[ed.from].in_f, p);
+    return p.cost + self.transitionCost(nodes[ed.from].in_f, p.u.f);
   }
 
   // ---- grid keys ----
@@ -734,10 +726,10 @@ struct Planner::Impl {
       s.control = p.u;
       s.prediction = p.prediction;
       s.duration = p.duration;
-      s.transition_energy = transitionEnergy(prev_f, p.u);
+      s.transition_energy = self.transitionEnergy(prev_f, p.u.f);
       s.energy = p.energy + s.transition_energy;
       s.length = p.length;
-      s.cost = p.cost + transitionCost(prev_f, p);
+      s.cost = p.cost + self.transitionCost(prev_f, p.u.f);
       prev_f = p.u.f;
       s.end = ed.end;
       plan.cost += s.cost;
@@ -778,8 +770,7 @@ Planner::Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sa
                  std::unique_ptr<CostFunction> cost, const PlannerParams& params)
     : model_(std::move(model)), sampler_(std::move(sampler)), cost_(std::move(cost)), params_(params),
       impl_(std::make_unique<Impl>(*this)) {
-  impl_->transition_energy_weight = params_.transition_energy_per_hz;
-  impl_->transition_cost_weight = cost_->name() == "energy" ? params_.transition_energy_per_hz : 0.0;
+  energy_cost_ = cost_->name() == "energy";
   impl_->inv_xy = 1.0 / params_.xy_resolution;
   impl_->inv_heading = params_.heading_cells / (2.0 * M_PI);
   impl_->nodes.reserve(4096);

@@ -251,12 +251,8 @@ double SbmpcTracker::turnChangeCost(double from, double to) const {
 }
 
 double SbmpcTracker::changeCost(const Control& from, const Control& to, int stride) const {
-  double c = turnChangeCost(from.dy, to.dy);
-  if (from.f > 0.0 && planner_->costFunction().name() == "energy") {
-    const double transition = planner_->params().transition_energy_per_hz * std::abs(to.f - from.f);
-    c += params_.cost_weight * transition / plan_costs_[static_cast<size_t>(stride)];
-  }
-  return c;
+  return turnChangeCost(from.dy, to.dy) +
+         params_.cost_weight * planner_->transitionCost(from.f, to.f) / plan_costs_[static_cast<size_t>(stride)];
 }
 
 double SbmpcTracker::searchDeeper(const State& from, double s, int stride, int level, const Control& previous) const {

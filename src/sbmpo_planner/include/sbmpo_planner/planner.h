@@ -120,6 +120,16 @@ class Planner {
   void clear();
   bool hasSearch() const;
 
+  /// Energy [J] of changing the stride frequency from @p from_f to @p to_f between consecutive
+  /// strides (PlannerParams::transition_energy_per_hz); 0 when @p from_f <= 0 (none: a stand).
+  double transitionEnergy(double from_f, double to_f) const {
+    return from_f > 0.0 ? params_.transition_energy_per_hz * std::abs(to_f - from_f) : 0.0;
+  }
+  /// What that change adds to the search cost: its energy for the energy cost, 0 for distance.
+  double transitionCost(double from_f, double to_f) const {
+    return energy_cost_ ? transitionEnergy(from_f, to_f) : 0.0;
+  }
+
   /// True when the stride from @p from with control @p u stays clear of obstacles at every pose.
   bool strideCollisionFree(const State& from, const Control& u) const;
 
@@ -148,6 +158,7 @@ class Planner {
   std::unique_ptr<Sampler> sampler_;
   std::unique_ptr<CostFunction> cost_;
   PlannerParams params_;
+  bool energy_cost_ = false;  //!< cost_ is the energy cost (transitions count in the search)
   SearchStats stats_;
   std::unique_ptr<Impl> impl_;
 };
