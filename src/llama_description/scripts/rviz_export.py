@@ -72,10 +72,24 @@ def top_down_config(config, spec, width, height, tmp):
     return out
 
 
+def stop(p):
+    """SIGINT to the child's process group, SIGKILL after 10 s."""
+    if p.poll() is not None:
+        return
+    try:
+        os.killpg(p.pid, signal.SIGINT)
+        p.wait(timeout=10)
+    except ProcessLookupError:
+        pass
+    except subprocess.TimeoutExpired:
+        os.killpg(p.pid, signal.SIGKILL)
+        p.wait()
+
+
 def capture(env, tmp, crop, timeout):
     """Screenshots (xwd -> RGB PNG) once a second until one is not blank (some contrast) and
-    equals the one before, or until timeout; returns the PNG's path. A render that stays blank
-    is an error; one that keeps changing is taken as it is at the timeout."""
+    equals the one before, or until timeout; returns the PNG's path, or None when the render stays
+    blank. One that keeps changing is taken as it is at the timeout."""
     xwd = os.path.join(tmp, "screen.xwd")
     deadline = time.time() + timeout
     previous = None
@@ -93,7 +107,7 @@ def capture(env, tmp, crop, timeout):
             return shot
         if time.time() > deadline:
             if contrast <= 0.005:
-                fail("rviz rendered nothing (a uniform image) within %.0f s" % timeout)
+                return None
             sys.stderr.write("rviz_export: the render still changed after %.0f s; writing the last one\n" % timeout)
             return shot
         previous = data
@@ -159,29 +173,35 @@ def main():
         config = os.path.abspath(args.config)
         if args.top_down:
             config = top_down_config(config, args.top_down, width, height, tmp)
-        rviz_log = open(os.path.join(tmp, "rviz.log"), "w")
-        start(["rviz", "-d", config], stdout=rviz_log)
-        time.sleep(3.0)  # rviz subscribes before the bag's latched messages arrive
-        for bag in args.bag:
-            start(["rosbag", "play", "-q", bag])
-        time.sleep(args.settle)
         crop = []
         if args.top_down:
             # Cut rviz's menu, tool bar, dock handles and status bar off the render view.
             crop = ["-crop", "%dx%d+16+62" % (width - 32, height - 92), "+repage"]
-        shot = capture(env, tmp, crop, args.timeout)
+        # Under Xvfb rviz now and then starts without ever drawing: then it is started once more.
+        attempts = 2
+        for attempt in range(1, attempts + 1):
+            rviz_log = os.path.join(tmp, "rviz%d.log" % attempt)
+            with open(rviz_log, "w") as log:
+                started = [start(["rviz", "-d", config], stdout=log)]
+            time.sleep(3.0)  # rviz subscribes before the bag's latched messages arrive
+            started += [start(["rosbag", "play", "-q", bag]) for bag in args.bag]
+            time.sleep(args.settle)
+            shot = capture(env, tmp, crop, args.timeout / attempts)
+            if shot is not None:
+                break
+            for p in started:
+                stop(p)
+            if attempt < attempts:
+                sys.stderr.write("rviz_export: rviz drew nothing in %.0f s; starting it again\n" % (args.timeout / attempts))
+        else:
+            with open(rviz_log) as fh:
+                last = " | ".join(l.strip() for l in fh.read().splitlines()[-3:])
+            fail("rviz rendered nothing (a uniform image) in %d attempts of %.0f s; rviz said: %s"
+                 % (attempts, args.timeout / attempts, last or "nothing"))
         shutil.copyfile(shot, args.out)
     finally:
         for p in reversed(children):
-            try:
-                os.killpg(p.pid, signal.SIGINT)
-            except ProcessLookupError:
-                pass
-        for p in reversed(children):
-            try:
-                p.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                os.killpg(p.pid, signal.SIGKILL)
+            stop(p)
         shutil.rmtree(tmp, ignore_errors=True)
     print(args.out)
     return 0

@@ -441,6 +441,7 @@ Status SbmpcTracker::start(const Plan& plan, std::array<Control, 2>* first) {
   stopped_ = false;
   last_measured_.reset();
   stalled_ = 0;
+  failed_resolves_ = 0;
   const Control second = plan.strides.size() > 1 ? plan.strides[1].control : plan.strides[0].control;
   queue_.assign({plan.strides[0].control, second});
   // Progress starts one stride in: the first decision comes at the end of stride 1.
@@ -512,9 +513,22 @@ TrackerDecision SbmpcTracker::next(const State& measured, const Control& execute
   double cross = 0.0, heading = 0.0;
   const double s = locate(predicted, false, &cross, &heading);
   if (cross > params_.rejoin_distance || std::abs(heading) > params_.rejoin_heading) {
-    return finish(resolve(predicted, "the robot is " + std::to_string(cross) + " m and " + std::to_string(heading) +
-                                         " rad off the plan"));
+    TrackerDecision r = resolve(predicted, "the robot is " + std::to_string(cross) + " m and " +
+                                               std::to_string(heading) + " rad off the plan");
+    if (r.action != TrackerAction::kFailed) {
+      failed_resolves_ = 0;
+      return finish(r);
+    }
+    // No plan from this pose (e.g. every stride from it collides): the plan followed so far is
+    // still clear, so keep steering back toward it, for at most stall_strides strides in a row.
+    if (++failed_resolves_ <= params_.stall_strides) {
+      const std::string why = r.message;
+      r = track(predicted, s, cross, heading);
+      r.message = why + "; still correcting toward the plan";
+    }
+    return finish(r);
   }
+  failed_resolves_ = 0;
   return finish(track(predicted, s, cross, heading));
 }
 

@@ -201,6 +201,7 @@ class SbmpcTracker {
   bool stopped_ = false;                     //!< a stand was decided
   std::optional<State> last_measured_;       //!< the measured pose of the previous decision
   int stalled_ = 0;                          //!< strides in a row that hardly moved
+  int failed_resolves_ = 0;                  //!< strides in a row whose re-plan from the robot failed
   TrackerStats stats_;
 };
 
