@@ -121,6 +121,9 @@ void BM_Reference(benchmark::State& state, const std::string& scenario, const st
   fine.samples_per_expansion *= 10;
   fine.xy_resolution /= 4.0;
   fine.heading_cells *= 4;
+  // Uniform cells: 0.075 m everywhere is already finer than the default's near-obstacle cells
+  // (fine_xy_factor); four times those as well ran out of memory on scattered (bad_alloc at 9.6 GB).
+  fine.fine_xy_factor = 1;
   fine.time_limit = 600.0;
   fine.max_expansions = 50000000;
   const Plan plan = makePlanner(base, pr)->solve(pr.start, pr.goal);

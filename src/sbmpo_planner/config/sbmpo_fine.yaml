@@ -1,11 +1,14 @@
-# SBMPO planner parameters, finer grid: plans closer to the optimum, about twice the planning time
-# (docs/planner.md "Speed and quality"). Same keys as sbmpo.yaml.
+# SBMPO planner parameters, finer search: 128 heading cells and 40 samples per expansion. Closer to
+# the 10x/4x reference on three of the four bundled problems at 2-5x the planning time
+# (docs/planner.md "Results"). Same keys as sbmpo.yaml.
 cost: energy                # energy (Eq. 1) or distance
 sampler: halton             # halton, grid or random
-samples_per_expansion: 16   # controls (f, DY) propagated per expansion
+samples_per_expansion: 40   # controls (f, DY) propagated per expansion
 seed: 0                     # Halton skip / random seed
-xy_resolution: 0.25         # implicit grid cell in x and y [m]
-heading_cells: 64           # implicit grid cells over 2 pi of heading
+xy_resolution: 0.3          # implicit grid cell in x and y [m]
+heading_cells: 128          # implicit grid cells over 2 pi of heading
+fine_xy_factor: 3           # x/y cells this many times smaller near obstacles (1: off)
+fine_clearance: 0.1         # [m] "near": clearance below the footprint's reach plus this
 propagation: paper          # paper (Eq. 6-8) or arc (exact constant-twist integration)
 heuristic: geodesic         # geodesic (around large walls), euclidean (straight line) or none;
                             # both distances are to the goal region, times the cost-per-metre bound
@@ -16,3 +19,5 @@ max_expansions: 200000
 time_limit: 1.0             # [s] per solve / replan
 allow_approximate: false    # on a limit, return the path to the node nearest the goal
 goal_tolerance: 0.5         # [m] goal radius when a request gives none
+transition_energy_per_hz: 111.1  # [J/Hz] energy of a change of f between strides, fitted on the data set:
+                            # rosrun stride_model fit_transients.py --bag strides.bag (docs/navigation.md)

@@ -49,6 +49,8 @@ Status PlannerParams::validate() const {
   }
   if (!(std::isfinite(xy_resolution) && xy_resolution > 0.0)) return Status::failure("xy_resolution must be positive");
   if (heading_cells < 1 || heading_cells > 4096) return Status::failure("heading_cells must be in [1, 4096]");
+  if (fine_xy_factor < 1 || fine_xy_factor > 16) return Status::failure("fine_xy_factor must be in [1, 16]");
+  if (!(std::isfinite(fine_clearance) && fine_clearance >= 0.0)) return Status::failure("fine_clearance must be a non-negative number");
   Propagation p;
   SBMPO_RETURN_IF_ERROR(parsePropagation(propagation, &p));
   if (heuristic != "geodesic" && heuristic != "euclidean" && heuristic != "none") {
@@ -77,7 +79,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   const std::string ctx = yaml_file + ": ";
   SBMPO_RETURN_IF_ERROR(unknownKeys(root,
                                     {"cost", "sampler", "samples_per_expansion", "seed", "xy_resolution",
-                                     "heading_cells", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
+                                     "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
                                      "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz"},
                                     ctx));
   PlannerParams p = *params;
@@ -87,6 +89,8 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(readKey(root, "seed", ctx, &p.seed));
   SBMPO_RETURN_IF_ERROR(readKey(root, "xy_resolution", ctx, &p.xy_resolution));
   SBMPO_RETURN_IF_ERROR(readKey(root, "heading_cells", ctx, &p.heading_cells));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "fine_xy_factor", ctx, &p.fine_xy_factor));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "fine_clearance", ctx, &p.fine_clearance));
   SBMPO_RETURN_IF_ERROR(readKey(root, "propagation", ctx, &p.propagation));
   SBMPO_RETURN_IF_ERROR(readKey(root, "heuristic", ctx, &p.heuristic));
   SBMPO_RETURN_IF_ERROR(readKey(root, "wall_min_length", ctx, &p.wall_min_length));

@@ -202,10 +202,51 @@ struct Planner::Impl {
   }
 
   // ---- grid keys ----
+  // Clearance-adaptive merging (PlannerParams::fine_xy_factor): map cells whose clearance is
+  // below the footprint's reach plus fine_clearance use x/y cells fine_xy_factor times smaller, so
+  // that states threading a narrow passage are not merged into (and replaced by) neighbours that
+  // cannot pass. setMap() and updateMap() rebuild the region; replan() moves the strides whose end
+  // changed cell (rekeyStrides()), so a repaired search and a fresh one use the same grid.
+  static constexpr std::int64_t kFineFlag = std::int64_t{1} << 42;
+  std::vector<char> fine_region;  // per map cell, empty when off
+  double inv_xy_fine = 1.0;
+  bool inFineRegion(double x, double y) const {
+    if (fine_region.empty()) return false;
+    const OccupancyGrid& g = checker.grid();
+    const std::int64_t ix = floorToInt((x - g.origin_x) / g.resolution);
+    const std::int64_t iy = floorToInt((y - g.origin_y) / g.resolution);
+    if (ix < 0 || iy < 0 || ix >= g.width || iy >= g.height) return false;
+    return fine_region[static_cast<size_t>(iy * g.width + ix)] != 0;
+  }
+  /// Rebuilds fine_region for the checker's map; returns the box of the cells that changed (empty
+  /// when none did, or when the old region had another size).
+  Box2 buildFineRegion() {
+    std::vector<char> old;
+    old.swap(fine_region);
+    Box2 changed;
+    if (params().fine_xy_factor <= 1 || !checker.hasMap()) return changed;
+    const OccupancyGrid& g = checker.grid();
+    const double limit = checker.reach() + params().fine_clearance;
+    fine_region.assign(static_cast<size_t>(g.width) * g.height, 0);
+    const bool compare = old.size() == fine_region.size();
+    for (int iy = 0; iy < g.height; ++iy) {
+      for (int ix = 0; ix < g.width; ++ix) {
+        const size_t i = static_cast<size_t>(iy) * g.width + ix;
+        const double x = g.origin_x + (ix + 0.5) * g.resolution, y = g.origin_y + (iy + 0.5) * g.resolution;
+        fine_region[i] = checker.clearance(x, y) < limit;
+        if (compare && fine_region[i] != old[i]) changed.extend(Box2{x - g.resolution, y - g.resolution, x + g.resolution, y + g.resolution});
+      }
+    }
+    return changed;
+  }
+  Box2 pending_fine;  // cells whose fineness changed since the last search (updateMap())
   std::uint64_t cellKey(const State& s) const {
     const OccupancyGrid& g = checker.grid();
-    const std::int64_t ix = floorToInt((s.x - g.origin_x) * inv_xy) + (1 << 20);
-    const std::int64_t iy = floorToInt((s.y - g.origin_y) * inv_xy) + (1 << 20);
+    const bool fine = inFineRegion(s.x, s.y);
+    const double inv = fine ? inv_xy_fine : inv_xy;
+    const std::int64_t ix = floorToInt((s.x - g.origin_x) * inv) + (1 << 20);
+    // Fine cells are a key space of their own (bit 54; coarse keys stay below 2^54).
+    const std::int64_t iy = floorToInt((s.y - g.origin_y) * inv) + (1 << 20) + (fine ? kFineFlag : 0);
     // Heading 0 lies at a cell centre, so straight runs do not straddle two cells.
     std::int64_t it = static_cast<std::int64_t>((s.theta + M_PI) * inv_heading + 0.5);
     if (it >= params().heading_cells) it -= params().heading_cells;
@@ -384,6 +425,45 @@ struct Planner::Impl {
     Edge& ed = edges[static_cast<size_t>(e)];
     ed.next_in = nodes[ed.to].in_head;
     nodes[ed.to].in_head = e;
+  }
+  void unlinkIn(std::int32_t e) {
+    Edge& ed = edges[static_cast<size_t>(e)];
+    std::int32_t* link = &nodes[ed.to].in_head;
+    while (*link >= 0 && *link != e) link = &edges[static_cast<size_t>(*link)].next_in;
+    if (*link == e) *link = ed.next_in;
+    ed.next_in = -1;
+  }
+
+  /// After the fine region changed inside @p region: strides ending there move to the cell their
+  /// end now belongs to (the LPA* graph change of merging on the new grid). Returns how many moved.
+  std::size_t rekeyStrides(const Box2& region) {
+    std::size_t moved = 0;
+    const std::size_t n_edges = edges.size();
+    for (std::size_t i = 0; i < n_edges; ++i) {
+      Edge& ed = edges[i];
+      if (!ed.alive || ed.prim < 0) continue;
+      if (ed.end.x < region.x_min || ed.end.x > region.x_max || ed.end.y < region.y_min || ed.end.y > region.y_max) continue;
+      const std::uint64_t key = cellKey(ed.end);
+      if (key == ed.end_key) continue;
+      ++moved;
+      const std::int32_t e = static_cast<std::int32_t>(i);
+      const std::int32_t old_to = ed.to;
+      if (old_to >= 0) {
+        unlinkIn(e);
+        if (nodes[old_to].best_edge == e) {
+          recomputeRhs(old_to);
+          updateVertex(old_to);
+        }
+      }
+      edges[i].end_key = key;
+      edges[i].to = -1;
+      if (edges[i].blocked) continue;  // linked when replan() frees it
+      const std::int32_t v = findOrCreate(key);
+      edges[i].to = v;
+      linkIn(e);
+      if (std::isfinite(nodes[edges[i].from].g)) relax(e);
+    }
+    return moved;
   }
 
   /// The reduced cost of a free stride, computed on first use.
@@ -670,6 +750,7 @@ struct Planner::Impl {
     best_partial = -1;
     best_partial_distance = kInf;
     pending = Box2();
+    pending_fine = Box2();
     has_search = false;
   }
 
@@ -772,6 +853,7 @@ Planner::Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sa
       impl_(std::make_unique<Impl>(*this)) {
   energy_cost_ = cost_->name() == "energy";
   impl_->inv_xy = 1.0 / params_.xy_resolution;
+  impl_->inv_xy_fine = impl_->inv_xy * std::max(1, params_.fine_xy_factor);
   impl_->inv_heading = params_.heading_cells / (2.0 * M_PI);
   impl_->nodes.reserve(4096);
   impl_->edges.reserve(4096 * 8);
@@ -805,6 +887,7 @@ Status Planner::setMap(const OccupancyGrid& grid) {
   impl_->has_map = s.ok();
   impl_->resetSearch();
   if (s.ok()) impl_->updateWalls();
+  if (s.ok()) impl_->buildFineRegion();
   return s;
 }
 
@@ -819,6 +902,7 @@ Status Planner::updateMap(const OccupancyGrid& grid) {
   }
   impl_->pending.extend(changed);
   impl_->updateWalls();
+  impl_->pending_fine.extend(impl_->buildFineRegion());
   return Status::success();
 }
 
@@ -873,6 +957,7 @@ Plan Planner::replan(Clock::time_point deadline) {
   }
   if (refuse(m.start, m.goal, t0, &plan)) return plan;
   stats_.edges_rechecked = 0;
+  stats_.edges_rekeyed = 0;
   if (!m.searchWallsCurrent()) {
     // The geodesic heuristic's walls changed with the map: every reduced cost and with them the
     // merging change, so the graph is a new one. Plan from scratch (what a fresh planner does).
@@ -880,6 +965,19 @@ Plan Planner::replan(Clock::time_point deadline) {
     fresh.message += " (replan: the heuristic's walls changed, planned from scratch)";
     fresh.planning_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     return fresh;
+  }
+  if (!m.pending_fine.empty()) {
+    const Box2 region = m.pending_fine;
+    m.pending_fine = Box2();
+    if (m.cellKey(m.start) != m.nodes[kStartNode].key) {
+      // The start's own cell changed: the search's root is another node, so start over.
+      m.pending = Box2();
+      Plan fresh = solve(m.start, m.goal, deadline);
+      fresh.message += " (replan: the start's grid cell changed, planned from scratch)";
+      fresh.planning_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      return fresh;
+    }
+    stats_.edges_rekeyed = m.rekeyStrides(region);
   }
   if (!m.pending.empty()) {
     // A stride can only change status if its swept footprint reaches a changed cell.

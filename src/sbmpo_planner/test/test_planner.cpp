@@ -352,6 +352,9 @@ TEST(PlannerReplan, AddingAnObstacleAcrossThePlanMatchesAFreshPlan) {
       EXPECT_NEAR(repaired.cost, scratch.cost, 1e-9 * scratch.cost) << heuristic << " " << cost;
       EXPECT_LT(repaired.expansions, scratch.expansions) << heuristic << " " << cost;
       EXPECT_GT(planner->stats().edges_rechecked, 0u);
+      // The barrier narrows the passage, so cells near it became fine ones (fine_xy_factor) and
+      // strides ending there moved to them: the repair covers that graph change as well.
+      EXPECT_GT(planner->stats().edges_rekeyed, 0u) << heuristic << " " << cost;
 
       // Removing it again returns to the original optimum.
       ASSERT_TRUE(planner->updateMap(before).ok());
@@ -475,6 +478,12 @@ TEST(PlannerParams, ValidateNamesTheBadField) {
   p.propagation = "euler";
   EXPECT_FALSE(p.validate().ok());
   p = PlannerParams();
+  p.fine_xy_factor = 0;
+  EXPECT_NE(p.validate().error.find("fine_xy_factor"), std::string::npos);
+  p = PlannerParams();
+  p.fine_clearance = -0.1;
+  EXPECT_NE(p.validate().error.find("fine_clearance"), std::string::npos);
+  p = PlannerParams();
   p.transition_energy_per_hz = -1.0;
   EXPECT_NE(p.validate().error.find("transition_energy_per_hz"), std::string::npos);
   std::unique_ptr<Planner> planner;
@@ -493,6 +502,8 @@ TEST(PlannerParams, InstalledConfigHoldsTheDefaults) {
   EXPECT_EQ(p.samples_per_expansion, d.samples_per_expansion);
   EXPECT_EQ(p.xy_resolution, d.xy_resolution);
   EXPECT_EQ(p.heading_cells, d.heading_cells);
+  EXPECT_EQ(p.fine_xy_factor, d.fine_xy_factor);
+  EXPECT_EQ(p.fine_clearance, d.fine_clearance);
   EXPECT_EQ(p.footprint.length, d.footprint.length);
   EXPECT_EQ(p.footprint.inflation, d.footprint.inflation);
   EXPECT_EQ(p.max_expansions, d.max_expansions);

@@ -62,6 +62,7 @@ struct SearchStats {
   std::size_t nodes = 0;            //!< grid cells touched (including the virtual goal)
   std::size_t edges = 0;            //!< live strides in the graph (blocked ones included)
   std::size_t edges_rechecked = 0;  //!< strides re-checked by the last replan()
+  std::size_t edges_rekeyed = 0;    //!< strides moved to another cell by the last replan() (fine region changed)
   std::size_t total_expansions = 0; //!< since the last solve(), replans included
   std::size_t state_changes = 0;    //!< expansions that moved a node's state (cheaper merge), last call
   std::size_t underconsistent = 0;  //!< expansions that raised g to infinity, last call

@@ -23,6 +23,8 @@ Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   q.seed = static_cast<std::uint64_t>(seed);
   nh.param("xy_resolution", q.xy_resolution, q.xy_resolution);
   nh.param("heading_cells", q.heading_cells, q.heading_cells);
+  nh.param("fine_xy_factor", q.fine_xy_factor, q.fine_xy_factor);
+  nh.param("fine_clearance", q.fine_clearance, q.fine_clearance);
   nh.param("propagation", q.propagation, q.propagation);
   nh.param("heuristic", q.heuristic, q.heuristic);
   nh.param("wall_min_length", q.wall_min_length, q.wall_min_length);
