@@ -183,8 +183,11 @@ def main():
             rviz_log = os.path.join(tmp, "rviz%d.log" % attempt)
             with open(rviz_log, "w") as log:
                 started = [start(["rviz", "-d", config], stdout=log)]
-            time.sleep(3.0)  # rviz subscribes before the bag's latched messages arrive
-            started += [start(["rosbag", "play", "-q", bag]) for bag in args.bag]
+            time.sleep(3.0)  # rviz usually subscribes before the bag's latched messages arrive
+            # --keep-alive: the player (and with it the latched topics) stays until the capture is
+            # done, so an rviz that starts slowly (a loaded machine) still receives every message;
+            # without it the player could exit before rviz subscribed and the render stayed blank.
+            started += [start(["rosbag", "play", "-q", "--keep-alive", bag]) for bag in args.bag]
             time.sleep(args.settle)
             shot = capture(env, tmp, crop, args.timeout / attempts)
             if shot is not None:
