@@ -5,7 +5,10 @@ samples_per_expansion: 24   # controls (f, DY) propagated per expansion
 seed: 0                     # Halton skip / random seed
 xy_resolution: 0.3          # implicit grid cell in x and y [m]
 heading_cells: 96           # implicit grid cells over 2 pi of heading
-fine_xy_factor: 3           # x/y cells this many times smaller near obstacles (1: off)
+fine_xy_factor: 1           # x/y cells this many times smaller near obstacles (1: off). Off for
+                            # navigation: with 3 the scattered plans thread the field and the
+                            # tracker's cross-track error (up to 0.5 m) touched a cylinder in 1 of
+                            # 4 runs; sbmpo_fine.yaml turns it on (docs/planner.md)
 fine_clearance: 0.1         # [m] "near": clearance below the footprint's reach plus this
 propagation: paper          # paper (Eq. 6-8) or arc (exact constant-twist integration)
 heuristic: geodesic         # geodesic (around large walls), euclidean (straight line) or none;

@@ -1,6 +1,7 @@
-# SBMPO planner parameters, finer search: 128 heading cells and 40 samples per expansion. Closer to
-# the 10x/4x reference on three of the four bundled problems at 2-5x the planning time
-# (docs/planner.md "Results"). Same keys as sbmpo.yaml.
+# SBMPO planner parameters for the closest plans: 0.1 m cells near obstacles (clearance-adaptive
+# merging), 128 heading cells, 40 samples per expansion. Within 4.3 % of the 10x/4x reference on
+# the bundled problems at 2-5x the planning time (docs/planner.md "Results"). For planning
+# studies; navigate.launch uses sbmpo.yaml. Same keys as sbmpo.yaml.
 cost: energy                # energy (Eq. 1) or distance
 sampler: halton             # halton, grid or random
 samples_per_expansion: 40   # controls (f, DY) propagated per expansion

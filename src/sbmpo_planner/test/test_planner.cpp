@@ -325,12 +325,14 @@ TEST(PlannerReplan, AddingAnObstacleAcrossThePlanMatchesAFreshPlan) {
     std::string heuristic;
     double x, length;  // barrier across the plan at x, 0.3 m thick
   };
-  for (const Case& c : {Case{"euclidean", 8.0, 2.0}, Case{"geodesic", 10.0, 0.8}}) {
+  // With fine_xy_factor 3 the barrier also changes the clearance-adaptive cells around it.
+  for (const int fine : {1, 3}) for (const Case& c : {Case{"euclidean", 8.0, 2.0}, Case{"geodesic", 10.0, 0.8}}) {
     const std::string& heuristic = c.heuristic;
     for (const std::string cost : {"energy", "distance"}) {
       PlannerParams p;
       p.cost = cost;
       p.heuristic = heuristic;
+      p.fine_xy_factor = fine;
       auto planner = makePlanner(p);
       const OccupancyGrid before = fieldGrid();
       planner->setMap(before);
@@ -354,7 +356,8 @@ TEST(PlannerReplan, AddingAnObstacleAcrossThePlanMatchesAFreshPlan) {
       EXPECT_GT(planner->stats().edges_rechecked, 0u);
       // The barrier narrows the passage, so cells near it became fine ones (fine_xy_factor) and
       // strides ending there moved to them: the repair covers that graph change as well.
-      EXPECT_GT(planner->stats().edges_rekeyed, 0u) << heuristic << " " << cost;
+      if (fine > 1) EXPECT_GT(planner->stats().edges_rekeyed, 0u) << heuristic << " " << cost;
+      else EXPECT_EQ(planner->stats().edges_rekeyed, 0u);
 
       // Removing it again returns to the original optimum.
       ASSERT_TRUE(planner->updateMap(before).ok());

@@ -59,6 +59,27 @@ TEST_P(ScenarioPlans, BothCostsGiveExactCollisionFreePlansWithTheExpectedTradeOf
   EXPECT_GT(distance.distance, span - problem.goal.tolerance);
 }
 
+TEST_P(ScenarioPlans, TheFineConfigPlansNoWorseThanTheShippedOne) {
+  // config/sbmpo_fine.yaml (clearance-adaptive cells, more headings and samples) against
+  // config/sbmpo.yaml: exact, collision-free, the same trade-off, and each plan at most as costly.
+  const PlanningProblem problem = loadProblem(GetParam());
+  PlannerParams shipped, fine;
+  ASSERT_TRUE(loadPlannerParams(defaultParamsFile(), &shipped).ok());
+  const std::string fine_file = defaultParamsFile().substr(0, defaultParamsFile().rfind('/')) + "/sbmpo_fine.yaml";
+  ASSERT_TRUE(loadPlannerParams(fine_file, &fine).ok()) << loadPlannerParams(fine_file, &fine).error;
+  ASSERT_GT(fine.fine_xy_factor, 1);
+  const Plan energy = planWith(problem, "energy", fine);
+  const Plan distance = planWith(problem, "distance", fine);
+  for (const Plan* p : {&energy, &distance}) {
+    ASSERT_EQ(p->status, PlanStatus::kExact) << p->message;
+    EXPECT_FALSE(test::planCollides(*p, *defaultModel(), problem.grid, fine.footprint));
+  }
+  EXPECT_LT(energy.energy, distance.energy) << GetParam();
+  EXPECT_LE(distance.distance, energy.distance) << GetParam();
+  EXPECT_LE(energy.cost, planWith(problem, "energy", shipped).cost) << GetParam();
+  EXPECT_LE(distance.cost, planWith(problem, "distance", shipped).cost) << GetParam();
+}
+
 INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioPlans, ::testing::Values("gap", "scattered"));
 
 TEST(StrideModelAdapter, PredictsLikeTheLibraryAndBoundsEnergyPerMetre) {

@@ -18,7 +18,7 @@ struct PlannerParams {
   int heading_cells = 96;               //!< implicit grid cells over 2 pi of heading
   /// Clearance-adaptive merging: where the clearance to the nearest obstacle is below the
   /// footprint's reach plus fine_clearance, x/y cells are this many times smaller (1: off).
-  int fine_xy_factor = 3;
+  int fine_xy_factor = 1;
   double fine_clearance = 0.1;          //!< [m] see fine_xy_factor
   std::string propagation = "paper";    //!< "paper" (Eq. 6-8) or "arc"
   std::string heuristic = "geodesic";   //!< "geodesic" (around large walls), "euclidean" or "none"
