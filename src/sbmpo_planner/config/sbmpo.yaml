@@ -22,3 +22,5 @@ allow_approximate: false    # on a limit, return the path to the node nearest th
 goal_tolerance: 0.5         # [m] goal radius when a request gives none
 transition_energy_per_hz: 111.1  # [J/Hz] energy of a change of f between strides, fitted on the data set:
                             # rosrun stride_model fit_transients.py --bag strides.bag (docs/navigation.md)
+start_energy_per_hz: 156.1  # [J/Hz] energy of the start from a stand (times the first stride's f), fitted
+                            # on the main job's navigation bags: fit_transients.py --bag results/runs/<s>_<c>.bag ...

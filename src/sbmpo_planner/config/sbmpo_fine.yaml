@@ -1,6 +1,6 @@
 # SBMPO planner parameters for the closest plans: 0.1 m cells near obstacles (clearance-adaptive
-# merging), 128 heading cells, 40 samples per expansion. Within 4.3 % of the 10x/4x reference on
-# the bundled problems at 2-5x the planning time (docs/planner.md "Results"). For planning
+# merging), 128 heading cells, 40 samples per expansion. Within 1.6 % of the 10x/4x reference on
+# the bundled problems at 2.5-12x the planning time (docs/planner.md "Results"). For planning
 # studies; navigate.launch uses sbmpo.yaml. Same keys as sbmpo.yaml.
 cost: energy                # energy (Eq. 1) or distance
 sampler: halton             # halton, grid or random
@@ -22,3 +22,5 @@ allow_approximate: false    # on a limit, return the path to the node nearest th
 goal_tolerance: 0.5         # [m] goal radius when a request gives none
 transition_energy_per_hz: 111.1  # [J/Hz] energy of a change of f between strides, fitted on the data set:
                             # rosrun stride_model fit_transients.py --bag strides.bag (docs/navigation.md)
+start_energy_per_hz: 156.1  # [J/Hz] energy of the start from a stand (times the first stride's f), fitted
+                            # on the main job's navigation bags: fit_transients.py --bag results/runs/<s>_<c>.bag ...

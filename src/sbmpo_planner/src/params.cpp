@@ -65,6 +65,9 @@ Status PlannerParams::validate() const {
   if (!(std::isfinite(transition_energy_per_hz) && transition_energy_per_hz >= 0.0)) {
     return Status::failure("transition_energy_per_hz must be finite and >= 0");
   }
+  if (!(std::isfinite(start_energy_per_hz) && start_energy_per_hz >= 0.0)) {
+    return Status::failure("start_energy_per_hz must be finite and >= 0");
+  }
   return Status::success();
 }
 
@@ -80,7 +83,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(unknownKeys(root,
                                     {"cost", "sampler", "samples_per_expansion", "seed", "xy_resolution",
                                      "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
-                                     "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz"},
+                                     "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz", "start_energy_per_hz"},
                                     ctx));
   PlannerParams p = *params;
   SBMPO_RETURN_IF_ERROR(readKey(root, "cost", ctx, &p.cost));
@@ -100,6 +103,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(readKey(root, "allow_approximate", ctx, &p.allow_approximate));
   SBMPO_RETURN_IF_ERROR(readKey(root, "goal_tolerance", ctx, &p.goal_tolerance));
   SBMPO_RETURN_IF_ERROR(readKey(root, "transition_energy_per_hz", ctx, &p.transition_energy_per_hz));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "start_energy_per_hz", ctx, &p.start_energy_per_hz));
   if (root["footprint"]) {
     const YAML::Node fp = root["footprint"];
     if (!fp.IsMap()) return Status::failure(ctx + "'footprint' must be a map");

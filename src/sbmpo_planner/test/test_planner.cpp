@@ -105,7 +105,7 @@ INSTANTIATE_TEST_SUITE_P(AllSamplers, PlannerContract, ::testing::Values("halton
 /// The cheapest control sequence to the goal region by depth-first enumeration; with @p per_hz,
 /// each change of f between consecutive strides adds per_hz |df| (the energy cost's transitions).
 double bruteForce(const Planner& planner, const State& start, const GoalRegion& goal, const std::vector<Control>& controls,
-                  int max_depth, int* deepest, double per_hz = 0.0) {
+                  int max_depth, int* deepest, double per_hz = 0.0, double start_per_hz = 0.0) {
   double best = std::numeric_limits<double>::infinity();
   double min_step = std::numeric_limits<double>::infinity();
   for (const Control& u : controls) {
@@ -121,13 +121,16 @@ double bruteForce(const Planner& planner, const State& start, const GoalRegion& 
     for (const Control& u : controls) {
       if (!planner.strideCollisionFree(s, u)) continue;
       const Stride st = planner.model().propagate(s, u);
-      const double transition = prev_f > 0.0 ? per_hz * std::abs(u.f - prev_f) : 0.0;
+      const double transition = prev_f > 0.0 ? per_hz * std::abs(u.f - prev_f) : start_per_hz * u.f;
       dfs(st.end, cost + planner.costFunction().stepCost(st) + transition, depth + 1, u.f);
     }
   };
   dfs(start, 0.0, 0, -1.0);
-  // Completeness of the depth limit: no sequence longer than max_depth can be cheaper.
-  EXPECT_LT(best, (max_depth + 1) * min_step);
+  // Completeness of the depth limit: no sequence longer than max_depth can be cheaper (each one also
+  // pays at least the cheapest start).
+  double min_start = std::numeric_limits<double>::infinity();
+  for (const Control& u : controls) min_start = std::min(min_start, start_per_hz * u.f);
+  EXPECT_LT(best, (max_depth + 1) * min_step + min_start);
   return best;
 }
 
@@ -170,12 +173,14 @@ TEST(PlannerOptimality, EqualsBruteForceWithTransitionEnergy) {
   const State start{0.7, 1.5, 0.0};
   const GoalRegion goal{3.2, 1.5, 0.3};
   double without = 0.0;
-  for (const double per_hz : {0.0, 400.0}) {
+  // The last case adds the start from a stand: start_per_hz times the first stride's f.
+  for (const auto& [per_hz, start_per_hz] : {std::pair<double, double>{0.0, 0.0}, {400.0, 0.0}, {400.0, 150.0}}) {
     PlannerParams p;
     p.cost = "energy";
     p.xy_resolution = 0.001;
     p.heading_cells = 4096;
     p.transition_energy_per_hz = per_hz;
+    p.start_energy_per_hz = start_per_hz;
     std::unique_ptr<CostFunction> c;
     ASSERT_TRUE(makeCostFunction("energy", &c).ok());
     Planner planner(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
@@ -183,12 +188,14 @@ TEST(PlannerOptimality, EqualsBruteForceWithTransitionEnergy) {
     const Plan plan = planner.solve(start, goal);
     ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
     int deepest = 0;
-    const double best = bruteForce(planner, start, goal, controls, 10, &deepest, per_hz);
+    // The start energy is paid once, so the depth bound needs more room with it.
+    const double best = bruteForce(planner, start, goal, controls, start_per_hz > 0.0 ? 12 : 10, &deepest, per_hz, start_per_hz);
     ASSERT_TRUE(std::isfinite(best));
     EXPECT_NEAR(plan.cost, best, 1e-9 * best) << per_hz;
     double sum = 0.0, transitions = 0.0;
     for (std::size_t i = 0; i < plan.strides.size(); ++i) {
-      const double expected = i == 0 ? 0.0 : per_hz * std::abs(plan.strides[i].control.f - plan.strides[i - 1].control.f);
+      const double expected = i == 0 ? start_per_hz * plan.strides[0].control.f
+                                     : per_hz * std::abs(plan.strides[i].control.f - plan.strides[i - 1].control.f);
       EXPECT_NEAR(plan.strides[i].transition_energy, expected, 1e-9);
       sum += plan.strides[i].energy;
       transitions += plan.strides[i].transition_energy;
@@ -199,7 +206,7 @@ TEST(PlannerOptimality, EqualsBruteForceWithTransitionEnergy) {
       without = best;
       EXPECT_EQ(transitions, 0.0);
     } else {
-      EXPECT_GT(best, without);  // the changes of f cost energy
+      EXPECT_GT(best, without);  // the changes of f (and the start) cost energy
     }
   }
 }
@@ -487,6 +494,9 @@ TEST(PlannerParams, ValidateNamesTheBadField) {
   p.fine_clearance = -0.1;
   EXPECT_NE(p.validate().error.find("fine_clearance"), std::string::npos);
   p = PlannerParams();
+  p.start_energy_per_hz = std::nan("");
+  EXPECT_NE(p.validate().error.find("start_energy_per_hz"), std::string::npos);
+  p = PlannerParams();
   p.transition_energy_per_hz = -1.0;
   EXPECT_NE(p.validate().error.find("transition_energy_per_hz"), std::string::npos);
   std::unique_ptr<Planner> planner;
@@ -511,9 +521,11 @@ TEST(PlannerParams, InstalledConfigHoldsTheDefaults) {
   EXPECT_EQ(p.footprint.inflation, d.footprint.inflation);
   EXPECT_EQ(p.max_expansions, d.max_expansions);
   EXPECT_EQ(p.time_limit, d.time_limit);
-  // The one departure: the file sets the fitted transition energy, the default is the paper's 0.
+  // The departures: the file sets the fitted transition and start energies, the defaults are the paper's 0.
   EXPECT_GT(p.transition_energy_per_hz, 0.0);
   EXPECT_EQ(d.transition_energy_per_hz, 0.0);
+  EXPECT_GT(p.start_energy_per_hz, 0.0);  // and the fitted start from a stand
+  EXPECT_EQ(d.start_energy_per_hz, 0.0);
   PlannerParams q;
   EXPECT_FALSE(loadPlannerParams("/nonexistent/sbmpo.yaml", &q).ok());
   const std::string file = ::testing::TempDir() + "/sbmpo_bad.yaml";

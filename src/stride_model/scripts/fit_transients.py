@@ -76,11 +76,16 @@ def main():
     except (ValueError, OSError, KeyError) as e:
         sys.stderr.write("fit_transients: error: %s\n" % e)
         return 1
-    changes, excess, startup = [], [], []
+    changes, excess, startup, start_f, start_excess = [], [], [], [], []
     for run in runs:
         ex = [s.energy - model.power(s.f, s.dy) * s.duration for s in run]
         if any(s.startup for s in run):
             startup.append(sum(e for e, s in zip(ex, run) if s.startup))
+            # The start from a stand as a plan sees it: the two strides after the flagged ones.
+            first = max(i for i, s in enumerate(run) if s.startup) + 1
+            if first + 1 < len(run):
+                start_f.append(run[first].f)
+                start_excess.append(ex[first] + ex[first + 1])
         for i in range(1, len(run) - 1):
             a, b = run[i - 1], run[i]
             if b.startup or (a.f == b.f and a.dy == b.dy):
@@ -91,13 +96,16 @@ def main():
         sys.stderr.write("fit_transients: error: only %d command changes in %s; need 10 or more (collect's random runs)\n"
                          % (len(changes), ", ".join(args.bag)))
         return 1
+    # Least squares through the origin: a start to f costs start_energy_per_hz * f beyond the model.
+    start_per_hz = float(np.dot(start_f, start_excess) / np.dot(start_f, start_f)) if start_f else None
     x, y = np.array(changes), np.array(excess)
     coef = np.linalg.lstsq(x, y, rcond=None)[0]
     per_hz = np.linalg.lstsq(x[:, :1], y, rcond=None)[0][0]
     result = {"runs": len(runs), "changes": len(changes), "mean_excess_J": float(y.mean()),
               "per_hz_and_dy_J": [float(coef[0]), float(coef[1])], "transition_energy_per_hz": float(per_hz),
               "startup_excess_J": float(np.mean(startup)) if startup else None,
-              "startup_excess_sd_J": float(np.std(startup)) if startup else None, "model": model_path}
+              "startup_excess_sd_J": float(np.std(startup)) if startup else None,
+              "start_energy_per_hz": start_per_hz, "starts": len(start_f), "model": model_path}
     if args.json:
         print(json.dumps(result, indent=1))
     else:
@@ -108,7 +116,12 @@ def main():
         if startup:
             print("fit_transients: start-up strides: %.0f J above the model per start (sd %.0f J, %d runs)"
                   % (np.mean(startup), np.std(startup), len(startup)))
+        if start_f:
+            print("fit_transients: the two strides after the start-up ones: %.0f J above the model on average"
+                  " (%d starts); per Hz of the first stride's f: %.1f J/Hz" % (np.mean(start_excess), len(start_f), start_per_hz))
         print("transition_energy_per_hz: %.1f" % per_hz)
+        if start_f:
+            print("start_energy_per_hz: %.1f" % start_per_hz)
     return 0
 
 

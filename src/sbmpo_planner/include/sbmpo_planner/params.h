@@ -34,6 +34,11 @@ struct PlannerParams {
   /// model; config/sbmpo.yaml sets the value fitted on the data set (stride_model's
   /// fit_transients.py). Added to the predicted energy of every plan, and to the energy cost.
   double transition_energy_per_hz = 0.0;
+  /// [J per Hz] energy of the start from a stand that the steady-stride model does not see (the
+  /// acceleration in the plan's first two strides): the first stride of a plan costs this times its
+  /// f more. 0 is the paper's model; config/sbmpo.yaml sets the value fitted on navigation runs
+  /// (stride_model's fit_transients.py on the main job's bags).
+  double start_energy_per_hz = 0.0;
   double goal_tolerance = 0.5;          //!< [m] goal radius used when a request gives none
 
   /// Readable error naming the first bad field, or success.

@@ -122,9 +122,11 @@ class Planner {
   bool hasSearch() const;
 
   /// Energy [J] of changing the stride frequency from @p from_f to @p to_f between consecutive
-  /// strides (PlannerParams::transition_energy_per_hz); 0 when @p from_f <= 0 (none: a stand).
+  /// strides (PlannerParams::transition_energy_per_hz); from a stand (@p from_f <= 0: the plan's
+  /// first stride) the start's, PlannerParams::start_energy_per_hz * @p to_f.
   double transitionEnergy(double from_f, double to_f) const {
-    return from_f > 0.0 ? params_.transition_energy_per_hz * std::abs(to_f - from_f) : 0.0;
+    return from_f > 0.0 ? params_.transition_energy_per_hz * std::abs(to_f - from_f)
+                        : params_.start_energy_per_hz * to_f;
   }
   /// What that change adds to the search cost: its energy for the energy cost, 0 for distance.
   double transitionCost(double from_f, double to_f) const {

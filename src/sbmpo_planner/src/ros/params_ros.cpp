@@ -37,6 +37,7 @@ Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   nh.param("allow_approximate", q.allow_approximate, q.allow_approximate);
   nh.param("goal_tolerance", q.goal_tolerance, q.goal_tolerance);
   nh.param("transition_energy_per_hz", q.transition_energy_per_hz, q.transition_energy_per_hz);
+  nh.param("start_energy_per_hz", q.start_energy_per_hz, q.start_energy_per_hz);
   nh.param("model_file", p.model_file, p.model_file);
   nh.param("global_frame", p.global_frame, p.global_frame);
   nh.param("base_frame", p.base_frame, p.base_frame);
