@@ -3,11 +3,13 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "stride_model/ros/stride_bag.h"
 #include "stride_model/stride_model.h"
 #include "test_helpers.h"
 
@@ -142,6 +144,58 @@ TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {
   EXPECT_EQ(nlohmann::json::parse(p.out).at("power_W").get<double>(), trained.predict(3.0, 0.0).power);
 
   const Output bad = runTool("train", "--bag /nonexistent.bag --out " + model);
+  EXPECT_NE(bad.code, 0);
+  EXPECT_EQ(lineCount(bad.err), 1) << bad.err;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(FitTransientsTool, RecoversTheTransitionAndStartEnergiesOfSyntheticRuns) {
+  // Strides that spend exactly the default model's energy, plus 100 J per Hz of |df| over the two
+  // strides after every change of command and 150 J per Hz of the first stride's f over the two
+  // strides after the start-up one: the tool must find both coefficients.
+  StrideModel model;
+  ASSERT_TRUE(StrideModel::load(defaultModelFile(), &model).ok());
+  const std::string dir = test::tempPath("transients");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  const std::string bag = dir + "/strides.bag";
+  std::unique_ptr<StrideBagWriter> w;
+  ASSERT_TRUE(StrideBagWriter::open(bag, "unit-test", &w).ok());
+  const double fs[] = {2.5, 3.0, 3.6, 4.2, 4.74}, dys[] = {-0.1, 0.0, 0.06};
+  double stamp = 0.0;
+  for (int run = 0; run < 12; ++run) {
+    std::vector<std::pair<double, double>> commands;  // (f, dy) per stride, 4 strides each
+    for (int c = 0; c < 5; ++c)
+      for (int k = 0; k < 4; ++k) commands.emplace_back(fs[(run + 2 * c) % 5], dys[(run + c) % 3]);
+    for (std::uint32_t i = 0; i <= commands.size(); ++i) {
+      StrideSample s;
+      s.index = i + 1;
+      s.startup = i == 0;
+      s.f = i == 0 ? commands[0].first : commands[i - 1].first;
+      s.dy = i == 0 ? 0.0 : commands[i - 1].second;
+      s.duration = 1.0 / s.f;
+      s.energy = model.predict(s.f, s.dy).power * s.duration;
+      if (i == 1 || i == 2) s.energy += 0.5 * 150.0 * commands[0].first;
+      for (std::size_t j : {static_cast<std::size_t>(i) - 1, static_cast<std::size_t>(i) - 2}) {
+        if (j < 1 || j >= commands.size()) continue;
+        const auto& a = commands[j - 1];
+        const auto& b = commands[j];
+        if (a != b) s.energy += 0.5 * 100.0 * std::abs(b.first - a.first);
+      }
+      s.power = s.energy / s.duration;
+      stamp += s.duration;
+      s.stamp = stamp;
+      ASSERT_TRUE(w->write(s).ok());
+    }
+  }
+  ASSERT_TRUE(w->close().ok());
+  const Output o = runTool("fit_transients.py", "--json --bag " + bag);
+  ASSERT_EQ(o.code, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j.at("runs").get<int>(), 12);
+  EXPECT_NEAR(j.at("transition_energy_per_hz").get<double>(), 100.0, 1e-3);
+  EXPECT_NEAR(j.at("start_energy_per_hz").get<double>(), 150.0, 1e-3);
+  EXPECT_EQ(j.at("starts").get<int>(), 12);
+  const Output bad = runTool("fit_transients.py", "--bag " + dir + "/missing.bag");
   EXPECT_NE(bad.code, 0);
   EXPECT_EQ(lineCount(bad.err), 1) << bad.err;
   std::system(("rm -rf '" + dir + "'").c_str());
