@@ -205,41 +205,24 @@ struct Planner::Impl {
   // Clearance-adaptive merging (PlannerParams::fine_xy_factor): map cells whose clearance is
   // below the footprint's reach plus fine_clearance use x/y cells fine_xy_factor times smaller, so
   // that states threading a narrow passage are not merged into (and replaced by) neighbours that
-  // cannot pass. setMap() and updateMap() rebuild the region; replan() moves the strides whose end
-  // changed cell (rekeyStrides()), so a repaired search and a fresh one use the same grid.
+  // cannot pass. The region follows the checker's map; after updateMap() replan() moves the
+  // strides whose end changed cell (rekeyStrides()), so a repaired search and a fresh one use the
+  // same grid.
   static constexpr std::int64_t kFineFlag = std::int64_t{1} << 42;
-  std::vector<char> fine_region;  // per map cell, empty when off
   double inv_xy_fine = 1.0;
   bool inFineRegion(double x, double y) const {
-    if (fine_region.empty()) return false;
-    const OccupancyGrid& g = checker.grid();
-    const std::int64_t ix = floorToInt((x - g.origin_x) / g.resolution);
-    const std::int64_t iy = floorToInt((y - g.origin_y) / g.resolution);
-    if (ix < 0 || iy < 0 || ix >= g.width || iy >= g.height) return false;
-    return fine_region[static_cast<size_t>(iy * g.width + ix)] != 0;
+    return params().fine_xy_factor > 1 && checker.clearance(x, y) < checker.reach() + params().fine_clearance;
   }
-  /// Rebuilds fine_region for the checker's map; returns the box of the cells that changed (empty
-  /// when none did, or when the old region had another size).
-  Box2 buildFineRegion() {
-    std::vector<char> old;
-    old.swap(fine_region);
-    Box2 changed;
-    if (params().fine_xy_factor <= 1 || !checker.hasMap()) return changed;
-    const OccupancyGrid& g = checker.grid();
-    const double limit = checker.reach() + params().fine_clearance;
-    fine_region.assign(static_cast<size_t>(g.width) * g.height, 0);
-    const bool compare = old.size() == fine_region.size();
-    for (int iy = 0; iy < g.height; ++iy) {
-      for (int ix = 0; ix < g.width; ++ix) {
-        const size_t i = static_cast<size_t>(iy) * g.width + ix;
-        const double x = g.origin_x + (ix + 0.5) * g.resolution, y = g.origin_y + (iy + 0.5) * g.resolution;
-        fine_region[i] = checker.clearance(x, y) < limit;
-        if (compare && fine_region[i] != old[i]) changed.extend(Box2{x - g.resolution, y - g.resolution, x + g.resolution, y + g.resolution});
-      }
-    }
-    return changed;
+  /// Where a change of the map inside @p changed can have changed the fine region. Clearance is
+  /// the distance to the nearest cell the footprint can touch an obstacle from (the c-space mask,
+  /// which reaches `reach` beyond the obstacles), so a cell's fineness changes only if the mask
+  /// changed within reach + fine_clearance of it, i.e. within twice the reach plus fine_clearance
+  /// of a changed map cell (plus a cell of rounding either way).
+  Box2 fineRegionChange(const Box2& changed) const {
+    if (params().fine_xy_factor <= 1) return Box2();
+    return changed.grown(2.0 * checker.reach() + params().fine_clearance + 2.0 * checker.grid().resolution);
   }
-  Box2 pending_fine;  // cells whose fineness changed since the last search (updateMap())
+  Box2 pending_fine;  // where the fine region may have changed since the last search (updateMap())
   std::uint64_t cellKey(const State& s) const {
     const OccupancyGrid& g = checker.grid();
     const bool fine = inFineRegion(s.x, s.y);
@@ -887,7 +870,6 @@ Status Planner::setMap(const OccupancyGrid& grid) {
   impl_->has_map = s.ok();
   impl_->resetSearch();
   if (s.ok()) impl_->updateWalls();
-  if (s.ok()) impl_->buildFineRegion();
   return s;
 }
 
@@ -902,7 +884,7 @@ Status Planner::updateMap(const OccupancyGrid& grid) {
   }
   impl_->pending.extend(changed);
   impl_->updateWalls();
-  impl_->pending_fine.extend(impl_->buildFineRegion());
+  impl_->pending_fine.extend(impl_->fineRegionChange(changed));
   return Status::success();
 }
 
@@ -958,25 +940,21 @@ Plan Planner::replan(Clock::time_point deadline) {
   if (refuse(m.start, m.goal, t0, &plan)) return plan;
   stats_.edges_rechecked = 0;
   stats_.edges_rekeyed = 0;
-  if (!m.searchWallsCurrent()) {
-    // The geodesic heuristic's walls changed with the map: every reduced cost and with them the
-    // merging change, so the graph is a new one. Plan from scratch (what a fresh planner does).
+  // Plan from scratch (what a fresh planner does) when the graph is a new one.
+  auto from_scratch = [&](const char* why) {
     Plan fresh = solve(m.start, m.goal, deadline);
-    fresh.message += " (replan: the heuristic's walls changed, planned from scratch)";
+    fresh.message += std::string(" (replan: ") + why + ", planned from scratch)";
     fresh.planning_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     return fresh;
-  }
+  };
+  // The geodesic heuristic's walls changed with the map: every reduced cost and with them the
+  // merging change.
+  if (!m.searchWallsCurrent()) return from_scratch("the heuristic's walls changed");
   if (!m.pending_fine.empty()) {
     const Box2 region = m.pending_fine;
     m.pending_fine = Box2();
-    if (m.cellKey(m.start) != m.nodes[kStartNode].key) {
-      // The start's own cell changed: the search's root is another node, so start over.
-      m.pending = Box2();
-      Plan fresh = solve(m.start, m.goal, deadline);
-      fresh.message += " (replan: the start's grid cell changed, planned from scratch)";
-      fresh.planning_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      return fresh;
-    }
+    // The start's own cell changed: the search's root is another node.
+    if (m.cellKey(m.start) != m.nodes[kStartNode].key) return from_scratch("the start's grid cell changed");
     stats_.edges_rekeyed = m.rekeyStrides(region);
   }
   if (!m.pending.empty()) {

@@ -16,8 +16,9 @@ struct PlannerParams {
   std::uint64_t seed = 0;               //!< Halton skip / random seed
   double xy_resolution = 0.3;           //!< implicit grid cell size in x and y [m]
   int heading_cells = 96;               //!< implicit grid cells over 2 pi of heading
-  /// Clearance-adaptive merging: where the clearance to the nearest obstacle is below the
-  /// footprint's reach plus fine_clearance, x/y cells are this many times smaller (1: off).
+  /// Clearance-adaptive merging: where the collision checker's clearance (CollisionChecker::
+  /// clearance()) is below the footprint's reach plus fine_clearance, x/y cells are this many times
+  /// smaller (1: off).
   int fine_xy_factor = 1;
   double fine_clearance = 0.1;          //!< [m] see fine_xy_factor
   std::string propagation = "paper";    //!< "paper" (Eq. 6-8) or "arc"
