@@ -24,3 +24,10 @@ transition_energy_per_hz: 111.1  # [J/Hz] energy of a change of f between stride
                             # rosrun stride_model fit_transients.py --bag strides.bag (docs/navigation.md)
 start_energy_per_hz: 156.1  # [J/Hz] energy of the start from a stand (times the first stride's f), fitted
                             # on the main job's navigation bags: fit_transients.py --bag results/runs/<s>_<c>.bag ...
+transition_distance_per_hz: 0  # [m/Hz] a change of f in the distance cost (not in its predicted distance); 0 is the
+                            # paper's cost. 0.149 (the transition energy in metres, 111.1 J/Hz / 747 J/m) holds
+                            # the distance plan's f, but its gap plan then turns at the limit for 10 strides
+                            # and the tracker drifts 0.6-0.8 m off it (docs/navigation.md)
+turn_margin: 0              # [m] the plan's DY this far inside the model's range, the tracker keeps the whole
+                            # range; 0 is the paper's planner. 0.01-0.03 moved plans into the scattered field
+                            # or found none (merging); measured in docs/navigation.md

@@ -68,6 +68,10 @@ Status PlannerParams::validate() const {
   if (!(std::isfinite(start_energy_per_hz) && start_energy_per_hz >= 0.0)) {
     return Status::failure("start_energy_per_hz must be finite and >= 0");
   }
+  if (!(std::isfinite(transition_distance_per_hz) && transition_distance_per_hz >= 0.0)) {
+    return Status::failure("transition_distance_per_hz must be finite and >= 0");
+  }
+  if (!(std::isfinite(turn_margin) && turn_margin >= 0.0)) return Status::failure("turn_margin must be finite and >= 0");
   return Status::success();
 }
 
@@ -83,7 +87,8 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(unknownKeys(root,
                                     {"cost", "sampler", "samples_per_expansion", "seed", "xy_resolution",
                                      "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
-                                     "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz", "start_energy_per_hz"},
+                                     "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz", "start_energy_per_hz",
+                                     "transition_distance_per_hz", "turn_margin"},
                                     ctx));
   PlannerParams p = *params;
   SBMPO_RETURN_IF_ERROR(readKey(root, "cost", ctx, &p.cost));
@@ -104,6 +109,8 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(readKey(root, "goal_tolerance", ctx, &p.goal_tolerance));
   SBMPO_RETURN_IF_ERROR(readKey(root, "transition_energy_per_hz", ctx, &p.transition_energy_per_hz));
   SBMPO_RETURN_IF_ERROR(readKey(root, "start_energy_per_hz", ctx, &p.start_energy_per_hz));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "transition_distance_per_hz", ctx, &p.transition_distance_per_hz));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "turn_margin", ctx, &p.turn_margin));
   if (root["footprint"]) {
     const YAML::Node fp = root["footprint"];
     if (!fp.IsMap()) return Status::failure(ctx + "'footprint' must be a map");

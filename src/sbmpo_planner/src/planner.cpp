@@ -855,8 +855,16 @@ Status Planner::create(const PlannerParams& params, std::shared_ptr<const Model>
     return Status::failure(std::string("params.propagation is '") + params.propagation + "' but the model propagates '" +
                            toString(model->propagation()) + "'");
   }
+  // The plan's controls: the model's domain with DY turn_margin inside its bounds.
+  ControlDomain domain = model->domain();
+  domain.dy_min += params.turn_margin;
+  domain.dy_max -= params.turn_margin;
+  if (!(domain.dy_min < domain.dy_max)) {
+    return Status::failure("turn_margin " + std::to_string(params.turn_margin) + " leaves no DY of the model's range [" +
+                           std::to_string(model->domain().dy_min) + ", " + std::to_string(model->domain().dy_max) + "]");
+  }
   std::unique_ptr<Sampler> sampler;
-  Status s = makeSampler(params.sampler, model->domain(), params.samples_per_expansion, params.seed, &sampler);
+  Status s = makeSampler(params.sampler, domain, params.samples_per_expansion, params.seed, &sampler);
   if (!s.ok()) return s;
   std::unique_ptr<CostFunction> cost;
   s = makeCostFunction(params.cost, &cost);

@@ -229,6 +229,73 @@ TEST(PlannerOptimality, TransitionsAddToTheDistancePlansEnergyNotToItsCost) {
   EXPECT_NEAR(a.energy, b.energy + transitions, 1e-6 * a.energy);
 }
 
+TEST(PlannerOptimality, DistancePlansPayForChangesOfFInTheirCostOnly) {
+  // transition_distance_per_hz: the distance plan's cost is the brute-force optimum of stride
+  // lengths plus per_hz |df| at every change of f (none from the stand); its distance stays the sum
+  // of its stride lengths, and with the price the plan changes f less.
+  const std::vector<Control> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}, {4.5, 0.1}, {3.0, -0.1}};
+  const OccupancyGrid grid = makeGrid(0.0, 4.0, 0.0, 3.0, 0.05, {box(1.9, 1.1, 0.2, 0.3)});
+  const State start{0.7, 1.5, 0.0};
+  const GoalRegion goal{3.2, 1.5, 0.3};
+  double changes_without = 0.0;
+  for (const double per_hz : {0.0, 0.5}) {
+    PlannerParams p;
+    p.cost = "distance";
+    p.xy_resolution = 0.001;
+    p.heading_cells = 4096;
+    p.transition_distance_per_hz = per_hz;
+    std::unique_ptr<CostFunction> c;
+    ASSERT_TRUE(makeCostFunction("distance", &c).ok());
+    Planner planner(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
+    ASSERT_TRUE(planner.setMap(grid).ok());
+    const Plan plan = planner.solve(start, goal);
+    ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
+    int deepest = 0;
+    const double best = bruteForce(planner, start, goal, controls, 11, &deepest, per_hz, 0.0);
+    ASSERT_TRUE(std::isfinite(best));
+    EXPECT_NEAR(plan.cost, best, 1e-9 * best) << per_hz;
+    double length = 0.0, changes = 0.0;
+    for (std::size_t i = 0; i < plan.strides.size(); ++i) {
+      length += plan.strides[i].length;
+      if (i > 0) changes += std::abs(plan.strides[i].control.f - plan.strides[i - 1].control.f);
+    }
+    EXPECT_NEAR(plan.distance, length, 1e-9 * length);
+    EXPECT_NEAR(plan.cost, length + per_hz * changes, 1e-9 * plan.cost);
+    if (per_hz == 0.0) {
+      changes_without = changes;
+      EXPECT_GT(changes, 0.0);  // the price has something to change
+    } else {
+      EXPECT_LT(changes, changes_without);
+    }
+  }
+}
+
+TEST(PlannerParams, TurnMarginKeepsThePlansTurnGainsInsideTheModelsRange) {
+  // Both costs: without the margin the field's plans use turn gains beyond 0.1; with 0.02 none
+  // does, and the plan still reaches the goal. (With 0.04 the energy search on this field finds no
+  // path: merging, docs/navigation.md.)
+  for (const char* cost : {"energy", "distance"}) {
+    double widest = 0.0;
+    for (const double margin : {0.0, 0.02}) {
+      PlannerParams p;
+      p.cost = cost;
+      p.turn_margin = margin;
+      auto planner = makePlanner(p);
+      planner->setMap(fieldGrid());
+      const Plan plan = planner->solve(kStart, kGoal);
+      ASSERT_TRUE(plan.found()) << cost << " " << margin << ": " << plan.message;
+      double largest = 0.0;
+      for (const PlannedStride& s : plan.strides) largest = std::max(largest, std::abs(s.control.dy));
+      if (margin == 0.0) {
+        widest = largest;
+      } else {
+        EXPECT_LE(largest, 0.12 - margin + 1e-12) << cost;
+      }
+    }
+    EXPECT_GT(widest, 0.1) << cost << ": the margin has nothing to change";
+  }
+}
+
 // ---- admissibility ----
 
 /// The true cost-to-go's stand-in: Dijkstra (no heuristic) on a finer grid, same sampler and cost.
@@ -499,6 +566,17 @@ TEST(PlannerParams, ValidateNamesTheBadField) {
   p = PlannerParams();
   p.transition_energy_per_hz = -1.0;
   EXPECT_NE(p.validate().error.find("transition_energy_per_hz"), std::string::npos);
+  p = PlannerParams();
+  p.transition_distance_per_hz = std::numeric_limits<double>::infinity();
+  EXPECT_NE(p.validate().error.find("transition_distance_per_hz"), std::string::npos);
+  p = PlannerParams();
+  p.turn_margin = -0.01;
+  EXPECT_NE(p.validate().error.find("turn_margin"), std::string::npos);
+  p = PlannerParams();
+  p.turn_margin = 0.12;  // the analytic model's DY range is [-0.12, 0.12]: nothing left
+  std::unique_ptr<Planner> none;
+  const Status refused = Planner::create(p, test::analyticModel(), &none);
+  EXPECT_NE(refused.error.find("turn_margin"), std::string::npos) << refused.error;
   std::unique_ptr<Planner> planner;
   p = PlannerParams();
   p.propagation = "arc";  // the analytic model propagates "paper"
@@ -526,6 +604,9 @@ TEST(PlannerParams, InstalledConfigHoldsTheDefaults) {
   EXPECT_EQ(d.transition_energy_per_hz, 0.0);
   EXPECT_GT(p.start_energy_per_hz, 0.0);  // and the fitted start from a stand
   EXPECT_EQ(d.start_energy_per_hz, 0.0);
+  // The options measured and left off (docs/navigation.md): the paper's distance cost and turns.
+  EXPECT_EQ(p.transition_distance_per_hz, d.transition_distance_per_hz);
+  EXPECT_EQ(p.turn_margin, d.turn_margin);
   PlannerParams q;
   EXPECT_FALSE(loadPlannerParams("/nonexistent/sbmpo.yaml", &q).ok());
   const std::string file = ::testing::TempDir() + "/sbmpo_bad.yaml";

@@ -40,6 +40,22 @@ struct PlannerParams {
   /// f more. 0 is the paper's model; config/sbmpo.yaml sets the value fitted on navigation runs
   /// (stride_model's fit_transients.py on the main job's bags).
   double start_energy_per_hz = 0.0;
+  /// [m per Hz] what a change of the stride frequency adds to the distance cost (not to the
+  /// predicted distance): a stride whose f differs by |df| from its predecessor's costs this times
+  /// |df| more. The distance cost alone is indifferent to f, so its plans change f at random from
+  /// stride to stride, and every change is a transient the steady-stride model does not predict (the
+  /// tracker's cross-track error grows with it). 0 is the paper's cost, and the shipped configs keep
+  /// it: the transition energy's equivalent in metres (0.149, transition_energy_per_hz over the
+  /// cheapest energy per metre) holds f but made the gap plan turn at the limit (docs/navigation.md).
+  /// The energy cost ignores it (it has transition_energy_per_hz).
+  double transition_distance_per_hz = 0.0;
+  /// [m] the plan's turn gains stay this far inside the model's DY range (Planner::create() samples
+  /// DY in [dy_min + turn_margin, dy_max - turn_margin]); the SBMPC tracker still corrects over the
+  /// whole range. A plan that turns as hard as the robot can leaves the tracker nothing to turn
+  /// harder with when the robot is on the outside of the turn, and the error grows for the whole
+  /// turn (docs/navigation.md). 0 is the paper's planner, and the shipped configs keep it: with
+  /// 0.01-0.03 the bundled plans moved into the scattered field or were not found (merging).
+  double turn_margin = 0.0;
   double goal_tolerance = 0.5;          //!< [m] goal radius used when a request gives none
 
   /// Readable error naming the first bad field, or success.

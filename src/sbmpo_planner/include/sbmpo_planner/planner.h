@@ -128,9 +128,11 @@ class Planner {
     return from_f > 0.0 ? params_.transition_energy_per_hz * std::abs(to_f - from_f)
                         : params_.start_energy_per_hz * to_f;
   }
-  /// What that change adds to the search cost: its energy for the energy cost, 0 for distance.
+  /// What that change adds to the search cost: its energy for the energy cost; for the distance
+  /// cost PlannerParams::transition_distance_per_hz * |df| (nothing from a stand).
   double transitionCost(double from_f, double to_f) const {
-    return energy_cost_ ? transitionEnergy(from_f, to_f) : 0.0;
+    if (energy_cost_) return transitionEnergy(from_f, to_f);
+    return from_f > 0.0 ? params_.transition_distance_per_hz * std::abs(to_f - from_f) : 0.0;
   }
 
   /// True when the stride from @p from with control @p u stays clear of obstacles at every pose.

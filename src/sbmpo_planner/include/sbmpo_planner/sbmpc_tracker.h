@@ -166,9 +166,9 @@ class SbmpcTracker {
   int blockedPoses(const State& from, const Control& u) const;
   /// Smoothness cost of going from DY @p from to @p to.
   double turnChangeCost(double from, double to) const;
-  /// Cost of going from control @p from to @p to: turnChangeCost() of DY plus, for the energy cost,
-  /// the planner's transition energy of the change of f (PlannerParams::transition_energy_per_hz),
-  /// weighted like stepCost() of @p stride.
+  /// Cost of going from control @p from to @p to: turnChangeCost() of DY plus what the change of f
+  /// adds to the planner's cost (Planner::transitionCost(): the transition energy, or for the
+  /// distance cost PlannerParams::transition_distance_per_hz), weighted like stepCost() of @p stride.
   double changeCost(const Control& from, const Control& to, int stride) const;
   double stepCost(const Stride& st, int stride) const;
   /// True when the remaining plan (from the stride at progress_) collides with the map.

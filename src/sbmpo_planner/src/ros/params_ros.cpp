@@ -38,6 +38,8 @@ Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   nh.param("goal_tolerance", q.goal_tolerance, q.goal_tolerance);
   nh.param("transition_energy_per_hz", q.transition_energy_per_hz, q.transition_energy_per_hz);
   nh.param("start_energy_per_hz", q.start_energy_per_hz, q.start_energy_per_hz);
+  nh.param("transition_distance_per_hz", q.transition_distance_per_hz, q.transition_distance_per_hz);
+  nh.param("turn_margin", q.turn_margin, q.turn_margin);
   nh.param("model_file", p.model_file, p.model_file);
   nh.param("global_frame", p.global_frame, p.global_frame);
   nh.param("base_frame", p.base_frame, p.base_frame);

@@ -294,6 +294,10 @@ void SbmpcTrackerRos::onStride(const llama_msgs::StrideReport::ConstPtr& msg) {
   ++result_.strides;
   const State measured = toGlobal({msg->end_pose.x, msg->end_pose.y, msg->end_pose.theta});
   const TrackerDecision d = tracker_->next(measured, {msg->f, msg->dy});
+  ROS_DEBUG_STREAM("sbmpc_tracker: stride " << result_.strides << " at (" << measured.x << ", " << measured.y << ", "
+                   << measured.theta << "), predicted (" << d.predicted.x << ", " << d.predicted.y << ", " << d.predicted.theta
+                   << "), cross-track " << d.cross_track_error << " m, heading error " << d.heading_error << " rad, "
+                   << toString(d.action) << " plan stride " << d.stride << ": f " << d.control.f << " DY " << d.control.dy);
   sendCommand(d.control, d.stand, msg->header.stamp);
   running_duration_ = 1.0 / tracker_->running().f;
   move_base_msgs::MoveBaseFeedback feedback;
