@@ -49,7 +49,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     names = [s["name"] for s in scenarios]
     runs = nr.load_runs(args.runs, names)
-    rows = nr.table_rows(runs, names)
+    rows = nr.table_rows(runs, names, {s["name"]: s["obstacles"] for s in scenarios})
     figures = {}
     for scenario in scenarios:
         if all(runs[(scenario["name"], c)]["result"] is None for c in nr.COSTS):

@@ -112,6 +112,14 @@ class ResultsScripts(unittest.TestCase):
             md = fh.read()
         self.assertIn("| Energy [kJ] | 19.00 | 20.00 | 21.00 | 22.50 |", md)
         self.assertIn("2.50 kJ (11.1 %)", md)
+        # Tracking: the energy run is 5 cm above its plan (the most where the detour is flat); the
+        # trunk clears the gap's upper wall (y >= 3.6) by 3.6 - (3.05 + 0.2) m at the top of the
+        # detour; the distance run's trunk overlaps the lower wall (y <= 2.4): no room.
+        self.assertAlmostEqual(float(e["cross_track_max_m"]), 0.05, places=3)
+        self.assertLessEqual(float(e["cross_track_p95_m"]), float(e["cross_track_max_m"]))
+        self.assertAlmostEqual(float(e["least_room_m"]), 0.35, delta=0.01)
+        self.assertEqual(float(d["least_room_m"]), 0.0)
+        self.assertIn("| Least room to obstacles [m] |  | 0.3", md)
         self.assertNotIn("FAILED", md)
 
     def test_matplotlib_figure_draws_both_costs(self):

@@ -101,6 +101,60 @@ def box_corners(o):
             for px, py in ((-hx, -hy), (hx, -hy), (hx, hy), (-hx, hy))]
 
 
+# --------------------------------------------------------------------------- tracking and room
+
+TRUNK = (0.7, 0.4)  # LLAMA's trunk footprint [m] (length, width), the planner's footprint without inflation
+
+
+def _segment_distance(p, a, b):
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    n2 = dx * dx + dy * dy
+    t = 0.0 if n2 == 0.0 else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / n2))
+    return math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy)
+
+
+def cross_track(result):
+    """(95th percentile, maximum) distance [m] of the executed path's points to the planned path
+    (the polyline through the plan's points); None without both paths."""
+    plan, done = result.get("planned") or [], result.get("executed") or []
+    if len(plan) < 2 or not done:
+        return None
+    d = sorted(min(_segment_distance(q, plan[i], plan[i + 1]) for i in range(len(plan) - 1)) for q in done)
+    return d[min(len(d) - 1, int(0.95 * len(d)))], d[-1]
+
+
+def _obstacle_distance(x, y, o):
+    if o["type"] == "cylinder":
+        return max(0.0, math.hypot(x - o["x"], y - o["y"]) - o["radius"])
+    c, s = math.cos(o.get("yaw", 0.0)), math.sin(o.get("yaw", 0.0))
+    lx, ly = c * (x - o["x"]) + s * (y - o["y"]), -s * (x - o["x"]) + c * (y - o["y"])
+    return math.hypot(max(abs(lx) - 0.5 * o["size_x"], 0.0), max(abs(ly) - 0.5 * o["size_y"], 0.0))
+
+
+def least_room(result, obstacles, footprint=TRUNK, samples=8):
+    """Least distance [m] from the trunk's rectangle to an obstacle along the executed path (0 when
+    they overlap): the rectangle at every executed point but the ends, heading along the path
+    (from the neighbouring points), its outline sampled at samples + 1 points per side. None
+    without obstacles or with fewer than 3 executed points."""
+    done = result.get("executed") or []
+    if not obstacles or len(done) < 3:
+        return None
+    hl, hw = 0.5 * footprint[0], 0.5 * footprint[1]
+    outline = []
+    for i in range(samples + 1):
+        a, b = -hl + 2.0 * hl * i / samples, -hw + 2.0 * hw * i / samples
+        outline += [(a, -hw), (a, hw), (-hl, b), (hl, b)]
+    least = float("inf")
+    for k in range(1, len(done) - 1):
+        th = math.atan2(done[k + 1][1] - done[k - 1][1], done[k + 1][0] - done[k - 1][0])
+        c, s = math.cos(th), math.sin(th)
+        x, y = done[k][0], done[k][1]
+        for a, b in outline:
+            px, py = x + c * a - s * b, y + s * a + c * b
+            least = min(least, min(_obstacle_distance(px, py, o) for o in obstacles))
+    return least
+
+
 # --------------------------------------------------------------------------- result files
 
 def load_result(path):
@@ -197,15 +251,17 @@ CSV_COLUMNS = ("scenario", "cost", "status", "outcome", "reason", "reached_goal"
                "strides", "replans", "corrections", "planning_time_ms",
                "predicted_distance_m", "simulated_distance_m", "distance_error_pct",
                "predicted_energy_kJ", "simulated_energy_kJ", "energy_error_pct",
-               "predicted_duration_s", "simulated_duration_s", "energy_saving_kJ", "energy_saving_pct")
+               "predicted_duration_s", "simulated_duration_s", "energy_saving_kJ", "energy_saving_pct",
+               "cross_track_p95_m", "cross_track_max_m", "least_room_m")
 
 
 def _num(value, scale=1.0):
     return None if value is None else float(value) * scale
 
 
-def table_rows(runs, scenarios):
-    """One dict per run with the CSV_COLUMNS (numbers as floats, None when unknown)."""
+def table_rows(runs, scenarios, obstacles=None):
+    """One dict per run with the CSV_COLUMNS (numbers as floats, None when unknown); @p obstacles
+    maps a scenario name to its obstacle list (for least_room_m)."""
     rows = []
     for scenario in scenarios:
         saving = energy_saving(runs, scenario)
@@ -230,7 +286,11 @@ def table_rows(runs, scenarios):
                 distance_error_pct=percent_error(r["distance_m"], p["distance_m"]),
                 predicted_energy_kJ=_num(p["energy_J"], 1e-3), simulated_energy_kJ=_num(r["energy_J"], 1e-3),
                 energy_error_pct=percent_error(r["energy_J"], p["energy_J"]),
-                predicted_duration_s=_num(p["duration_s"]), simulated_duration_s=_num(r["duration_s"]))
+                predicted_duration_s=_num(p["duration_s"]), simulated_duration_s=_num(r["duration_s"]),
+                least_room_m=least_room(r, (obstacles or {}).get(scenario)))
+            track = cross_track(r)
+            if track:
+                row.update(cross_track_p95_m=track[0], cross_track_max_m=track[1])
             if cost == "energy" and saving is not None:
                 row.update(energy_saving_kJ=saving[0], energy_saving_pct=saving[1])
             rows.append(row)
@@ -287,6 +347,10 @@ def markdown(rows, runs, scenarios, figures=None):
                  ("Reached goal", ["", _fmt(e["reached_goal"]), "", _fmt(d["reached_goal"])]),
                  ("Collisions", ["", _fmt(e["collisions"]), "", _fmt(d["collisions"])]),
                  ("Fell", ["", _fmt(e["fell"]), "", _fmt(d["fell"])]),
+                 ("Cross-track error p95 / max [m]",
+                  ["", "%s / %s" % (_fmt(e["cross_track_p95_m"]), _fmt(e["cross_track_max_m"])),
+                   "", "%s / %s" % (_fmt(d["cross_track_p95_m"]), _fmt(d["cross_track_max_m"]))]),
+                 ("Least room to obstacles [m]", ["", _fmt(e["least_room_m"]), "", _fmt(d["least_room_m"])]),
                  ("Strides / replans / corrections",
                   ["", "%s / %s / %s" % (_fmt(e["strides"]), _fmt(e["replans"]), _fmt(e["corrections"])),
                    "", "%s / %s / %s" % (_fmt(d["strides"]), _fmt(d["replans"]), _fmt(d["corrections"]))])]
