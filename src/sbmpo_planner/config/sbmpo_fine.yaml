@@ -31,3 +31,5 @@ transition_distance_per_hz: 0  # [m/Hz] a change of f in the distance cost (not 
 turn_margin: 0              # [m] the plan's DY this far inside the model's range, the tracker keeps the whole
                             # range; 0 is the paper's planner. 0.01-0.03 moved plans into the scattered field
                             # or found none (merging); measured in docs/navigation.md
+refine_on_exhaustion: 2     # a search that runs out of graph without reaching the goal (merging lost the way
+                            # through) is repeated on cells half and a quarter as large (docs/planner.md)

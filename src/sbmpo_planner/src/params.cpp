@@ -72,6 +72,7 @@ Status PlannerParams::validate() const {
     return Status::failure("transition_distance_per_hz must be finite and >= 0");
   }
   if (!(std::isfinite(turn_margin) && turn_margin >= 0.0)) return Status::failure("turn_margin must be finite and >= 0");
+  if (refine_on_exhaustion < 0 || refine_on_exhaustion > 4) return Status::failure("refine_on_exhaustion must be in [0, 4]");
   return Status::success();
 }
 
@@ -88,7 +89,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
                                     {"cost", "sampler", "samples_per_expansion", "seed", "xy_resolution",
                                      "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
                                      "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz", "start_energy_per_hz",
-                                     "transition_distance_per_hz", "turn_margin"},
+                                     "transition_distance_per_hz", "turn_margin", "refine_on_exhaustion"},
                                     ctx));
   PlannerParams p = *params;
   SBMPO_RETURN_IF_ERROR(readKey(root, "cost", ctx, &p.cost));
@@ -111,6 +112,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(readKey(root, "start_energy_per_hz", ctx, &p.start_energy_per_hz));
   SBMPO_RETURN_IF_ERROR(readKey(root, "transition_distance_per_hz", ctx, &p.transition_distance_per_hz));
   SBMPO_RETURN_IF_ERROR(readKey(root, "turn_margin", ctx, &p.turn_margin));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "refine_on_exhaustion", ctx, &p.refine_on_exhaustion));
   if (root["footprint"]) {
     const YAML::Node fp = root["footprint"];
     if (!fp.IsMap()) return Status::failure(ctx + "'footprint' must be a map");

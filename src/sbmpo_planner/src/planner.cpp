@@ -183,6 +183,18 @@ struct Planner::Impl {
   double best_partial_distance = kInf;
   Box2 pending;
   double inv_xy = 1.0, inv_heading = 1.0;
+  int heading_cells = 1;                  //!< of the current search (params' or refined)
+  SearchEnd last_end = SearchEnd::kConverged;  //!< how the last computeShortestPath() ended
+  /// The cells of refinement level @p level: the params' cells halved @p level times (headings
+  /// at most 4096).
+  void setResolution(int level) {
+    const PlannerParams& p = params();
+    const double scale = static_cast<double>(1 << level);
+    inv_xy = scale / p.xy_resolution;
+    inv_xy_fine = inv_xy * std::max(1, p.fine_xy_factor);
+    heading_cells = std::min(4096, p.heading_cells << level);
+    inv_heading = heading_cells / (2.0 * M_PI);
+  }
 
   const PlannerParams& params() const { return self.params_; }
 
@@ -232,7 +244,7 @@ struct Planner::Impl {
     const std::int64_t iy = floorToInt((s.y - g.origin_y) * inv) + (1 << 20) + (fine ? kFineFlag : 0);
     // Heading 0 lies at a cell centre, so straight runs do not straddle two cells.
     std::int64_t it = static_cast<std::int64_t>((s.theta + M_PI) * inv_heading + 0.5);
-    if (it >= params().heading_cells) it -= params().heading_cells;
+    if (it >= heading_cells) it -= heading_cells;
     return (static_cast<std::uint64_t>(ix) << 33) | (static_cast<std::uint64_t>(iy) << 12) | static_cast<std::uint64_t>(it);
   }
 
@@ -835,9 +847,7 @@ Planner::Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sa
     : model_(std::move(model)), sampler_(std::move(sampler)), cost_(std::move(cost)), params_(params),
       impl_(std::make_unique<Impl>(*this)) {
   energy_cost_ = cost_->name() == "energy";
-  impl_->inv_xy = 1.0 / params_.xy_resolution;
-  impl_->inv_xy_fine = impl_->inv_xy * std::max(1, params_.fine_xy_factor);
-  impl_->inv_heading = params_.heading_cells / (2.0 * M_PI);
+  impl_->setResolution(0);
   impl_->nodes.reserve(4096);
   impl_->edges.reserve(4096 * 8);
   impl_->heap.reserve(4096);
@@ -907,14 +917,35 @@ Plan Planner::solve(const State& start, const GoalRegion& goal) {
 Plan Planner::solve(const State& start_in, const GoalRegion& goal, Clock::time_point deadline) {
   const Clock::time_point t0 = Clock::now();
   Impl& m = *impl_;
-  m.resetSearch();
   stats_ = SearchStats();
+  m.setResolution(0);
+  Plan plan = startSearch(start_in, goal, deadline, t0);
+  // Merging lost the way through: the same search on finer cells (refine_on_exhaustion).
+  std::size_t expansions = plan.expansions;
+  while (m.last_end == SearchEnd::kExhausted && stats_.refinements < params_.refine_on_exhaustion &&
+         Clock::now() < deadline) {
+    m.setResolution(++stats_.refinements);
+    plan = startSearch(start_in, goal, deadline, t0);
+    expansions += plan.expansions;
+    plan.message += " (search " + std::to_string(stats_.refinements + 1) + " on cells of " +
+                    std::to_string(1.0 / m.inv_xy) + " m and " + std::to_string(m.heading_cells) +
+                    " headings after exhausted coarser ones; " + std::to_string(expansions) + " expansions in all)";
+  }
+  return plan;
+}
+
+Plan Planner::startSearch(const State& start_in, const GoalRegion& goal, Clock::time_point deadline,
+                          Clock::time_point t0) {
+  Impl& m = *impl_;
+  m.resetSearch();
+  m.last_end = SearchEnd::kConverged;  // a refused request ends no search
   State start = start_in;
   start.theta = wrapAngle(start.theta);
   Plan plan;
   if (refuse(start, goal, t0, &plan)) return plan;
   if (sampler_->fixedSet()) {
     m.buildFixedPrimitives();
+    stats_.dropped_controls = 0;
     for (std::size_t i = 0; i < m.fixed_count; ++i) stats_.dropped_controls += m.prims[i].valid ? 0 : 1;
   }
   m.start = start;
@@ -1004,6 +1035,7 @@ Plan Planner::runSearch(Clock::time_point deadline, Clock::time_point t0) {
   Impl& m = *impl_;
   std::size_t expansions = 0;
   const SearchEnd end = m.computeShortestPath(deadline, &expansions);
+  m.last_end = end;
   stats_.total_expansions += expansions;
   Plan plan = m.finish(end, expansions);
   stats_.nodes = m.nodes.size();

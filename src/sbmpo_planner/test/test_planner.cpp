@@ -296,6 +296,40 @@ TEST(PlannerParams, TurnMarginKeepsThePlansTurnGainsInsideTheModelsRange) {
   }
 }
 
+TEST(PlannerParams, RefineOnExhaustionSearchesFinerCellsWhenMergingLostTheWay) {
+  // With the turn margin of 0.04 the energy search on the field runs out of graph (the merged
+  // states cannot turn past the obstacles); on finer cells it finds a collision-free plan.
+  PlannerParams p;
+  p.cost = "energy";
+  p.turn_margin = 0.04;
+  auto coarse = makePlanner(p);
+  coarse->setMap(fieldGrid());
+  const Plan lost = coarse->solve(kStart, kGoal);
+  ASSERT_EQ(lost.status, PlanStatus::kNoPath);
+  ASSERT_NE(lost.message.find("exhausted"), std::string::npos) << lost.message;
+  EXPECT_EQ(coarse->stats().refinements, 0);
+  p.refine_on_exhaustion = 2;
+  auto refined = makePlanner(p);
+  refined->setMap(fieldGrid());
+  const Plan found = refined->solve(kStart, kGoal);
+  ASSERT_EQ(found.status, PlanStatus::kExact) << found.message;
+  EXPECT_GE(refined->stats().refinements, 1);
+  EXPECT_NE(found.message.find("after exhausted coarser ones"), std::string::npos) << found.message;
+  EXPECT_FALSE(test::planCollides(found, refined->model(), fieldGrid(), p.footprint));
+  // The next solve() starts on the params' cells again, and a search that does not run out is not
+  // repeated: the same plan as without the option.
+  p.turn_margin = 0.0;
+  auto with = makePlanner(p);
+  p.refine_on_exhaustion = 0;
+  auto without = makePlanner(p);
+  with->setMap(fieldGrid());
+  without->setMap(fieldGrid());
+  EXPECT_EQ(with->solve(kStart, kGoal).cost, without->solve(kStart, kGoal).cost);
+  EXPECT_EQ(with->stats().refinements, 0);
+  const Plan again = refined->solve(kStart, kGoal);
+  EXPECT_EQ(again.cost, found.cost);  // deterministic, and the cells were reset first
+}
+
 // ---- admissibility ----
 
 /// The true cost-to-go's stand-in: Dijkstra (no heuristic) on a finer grid, same sampler and cost.
@@ -570,6 +604,9 @@ TEST(PlannerParams, ValidateNamesTheBadField) {
   p.transition_distance_per_hz = std::numeric_limits<double>::infinity();
   EXPECT_NE(p.validate().error.find("transition_distance_per_hz"), std::string::npos);
   p = PlannerParams();
+  p.refine_on_exhaustion = 5;
+  EXPECT_NE(p.validate().error.find("refine_on_exhaustion"), std::string::npos);
+  p = PlannerParams();
   p.turn_margin = -0.01;
   EXPECT_NE(p.validate().error.find("turn_margin"), std::string::npos);
   p = PlannerParams();
@@ -607,6 +644,8 @@ TEST(PlannerParams, InstalledConfigHoldsTheDefaults) {
   // The options measured and left off (docs/navigation.md): the paper's distance cost and turns.
   EXPECT_EQ(p.transition_distance_per_hz, d.transition_distance_per_hz);
   EXPECT_EQ(p.turn_margin, d.turn_margin);
+  EXPECT_GT(p.refine_on_exhaustion, 0);  // and the finer searches after an exhausted one
+  EXPECT_EQ(d.refine_on_exhaustion, 0);
   PlannerParams q;
   EXPECT_FALSE(loadPlannerParams("/nonexistent/sbmpo.yaml", &q).ok());
   const std::string file = ::testing::TempDir() + "/sbmpo_bad.yaml";

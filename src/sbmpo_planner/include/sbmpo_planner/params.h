@@ -56,6 +56,12 @@ struct PlannerParams {
   /// turn (docs/navigation.md). 0 is the paper's planner, and the shipped configs keep it: with
   /// 0.01-0.03 the bundled plans moved into the scattered field or were not found (merging).
   double turn_margin = 0.0;
+  /// Merging keeps one state per cell, so a search can run out of graph on a problem that has a
+  /// path (the state that would have got through was merged away). When a search exhausts its
+  /// graph without reaching the goal, solve() searches again with cells half as large in x, y and
+  /// heading, up to this many times (within the same deadline; each search has max_expansions).
+  /// 0 is the paper's planner; the shipped configs set 2.
+  int refine_on_exhaustion = 0;
   double goal_tolerance = 0.5;          //!< [m] goal radius used when a request gives none
 
   /// Readable error naming the first bad field, or success.

@@ -68,6 +68,7 @@ struct SearchStats {
   std::size_t underconsistent = 0;  //!< expansions that raised g to infinity, last call
   std::size_t dropped_controls = 0; //!< sampled controls refused (non-positive cost or speed)
   double heuristic_cost_per_metre = 0.0;  //!< the heuristic's multiplier
+  int refinements = 0;              //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
 };
 
 /// One branch of the search tree (Fig. 1): a propagated stride.
@@ -154,6 +155,8 @@ class Planner {
 
  private:
   struct Impl;
+  /// A new search from @p start at the current cells (the body of solve()).
+  Plan startSearch(const State& start, const GoalRegion& goal, Clock::time_point deadline, Clock::time_point t0);
   /// Runs LPA* to its end or a limit and builds the plan; @p t0 is when the call began.
   Plan runSearch(Clock::time_point deadline, Clock::time_point t0);
   /// Fills @p plan and returns true when the map, @p start or @p goal must be refused.

@@ -40,6 +40,7 @@ Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   nh.param("start_energy_per_hz", q.start_energy_per_hz, q.start_energy_per_hz);
   nh.param("transition_distance_per_hz", q.transition_distance_per_hz, q.transition_distance_per_hz);
   nh.param("turn_margin", q.turn_margin, q.turn_margin);
+  nh.param("refine_on_exhaustion", q.refine_on_exhaustion, q.refine_on_exhaustion);
   nh.param("model_file", p.model_file, p.model_file);
   nh.param("global_frame", p.global_frame, p.global_frame);
   nh.param("base_frame", p.base_frame, p.base_frame);
