@@ -136,6 +136,8 @@ class SbmpcTracker {
   TrackerDecision next(const State& measured, const Control& executed);
   /// The command the running stride executes (what the last decision predicted with).
   const Control& running() const { return queue_.back(); }
+  /// True once a decision stood the robot (goal region predicted, or failed).
+  bool stopped() const { return stopped_; }
 
   /// The plan being followed (the original, or the last repaired / re-solved one).
   const Plan& plan() const { return plan_; }

@@ -48,6 +48,7 @@ State compose(const State& frame, const State& local) {
 }
 
 constexpr double kStillSpeed = 0.05;  // [m/s] below this the robot counts as standing still
+constexpr int kMaxApproaches = 3;     // plans of one goal when the robot stands outside its region
 
 }  // namespace
 
@@ -173,6 +174,8 @@ void SbmpcTrackerRos::onGoal() {
   first_stride_start_ = -1.0;
   goal_start_time_ = ros::Time::now().toSec();
   collisions_at_start_ = have_status_ ? static_cast<int>(status_.collisions) : 0;
+  approaches_ = 0;
+  earlier_replans_ = earlier_corrections_ = 0;
   tracker_.reset();
   if (!target.header.frame_id.empty() && target.header.frame_id != params_.global_frame) {
     phase_ = Phase::kRunning;  // so that endGoal() answers the server
@@ -222,19 +225,27 @@ bool SbmpcTrackerRos::startGoal() {
   }
   odom_wall_ = ros::WallTime::now();  // the call blocked the callbacks
   const llama_msgs::StridePlan& sp = srv.response.plan;
-  result_.cost = sp.cost;
-  result_.planning_time_ms = sp.planning_time_ms;
-  result_.predicted_distance_m = sp.predicted_distance;
-  result_.predicted_energy_J = sp.predicted_energy;
-  result_.predicted_duration_s = sp.predicted_duration;
+  ++approaches_;
+  if (approaches_ == 1) {  // the goal's prediction is its first plan's
+    result_.cost = sp.cost;
+    result_.planning_time_ms = sp.planning_time_ms;
+    result_.predicted_distance_m = sp.predicted_distance;
+    result_.predicted_energy_J = sp.predicted_energy;
+    result_.predicted_duration_s = sp.predicted_duration;
+  }
   Plan plan;
   Status s = fromStridePlan(sp, goal_, &plan);
   if (!srv.response.success || !s.ok() || plan.strides.empty()) {
     endGoal("aborted", "no plan: " + (s.ok() ? srv.response.message : s.error), odom_time_);
     return false;
   }
-  result_.planned.assign(1, plan.start);
-  for (const PlannedStride& st : plan.strides) result_.planned.push_back(st.end);
+  if (approaches_ == 1) {
+    result_.planned.assign(1, plan.start);
+    for (const PlannedStride& st : plan.strides) result_.planned.push_back(st.end);
+  } else if (tracker_) {
+    earlier_replans_ += tracker_->stats().repairs + tracker_->stats().resolves + 1;  // + this plan
+    earlier_corrections_ += tracker_->stats().corrections;
+  }
   PlannerParams pp = planner_params_;
   pp.cost = sp.cost;
   std::array<Control, 2> first;
@@ -354,6 +365,28 @@ void SbmpcTrackerRos::onTimer(const ros::WallTimerEvent& /*event*/) {
             odom_time_);
     return;
   }
+  if (phase_ == Phase::kRunning && tracker_ && tracker_->stopped()) {
+    // The tracker stood the robot for the goal region it predicted; the odometry ends the goal
+    // when the trunk enters the region. A robot that stands still outside it approaches again.
+    if (speed_ >= kStillSpeed || odom_time_ < last_stride_end_) {
+      settle_since_ = -1.0;
+      return;
+    }
+    if (settle_since_ < 0.0) settle_since_ = odom_time_;
+    if (odom_time_ - settle_since_ < params_.settle_time) return;
+    const double off = std::hypot(pose_.x - goal_.x, pose_.y - goal_.y);
+    if (approaches_ >= kMaxApproaches) {
+      endGoal("aborted", "the robot stands " + std::to_string(off) + " m from the goal, outside its " +
+                             std::to_string(goal_.tolerance) + " m, after " + std::to_string(approaches_) + " plans",
+              odom_time_);
+      return;
+    }
+    ROS_WARN_STREAM("sbmpc_tracker: the robot stands " << off << " m from the goal, outside its " << goal_.tolerance
+                                                      << " m: planning again from here");
+    settle_since_ = -1.0;
+    startGoal();
+    return;
+  }
   if (phase_ == Phase::kSettling) {
     // Plan from a robot that stands still: after the last stride, for settle_time of sim time.
     if (speed_ >= kStillSpeed || odom_time_ < last_stride_end_) {
@@ -385,8 +418,8 @@ void SbmpcTrackerRos::endGoal(const std::string& outcome, const std::string& rea
   result_.fell = have_status_ && status_.fallen;
   result_.collisions = have_status_ ? static_cast<int>(status_.collisions) - collisions_at_start_ : 0;
   if (tracker_) {
-    result_.replans = tracker_->stats().repairs + tracker_->stats().resolves;
-    result_.corrections = tracker_->stats().corrections;
+    result_.replans = earlier_replans_ + tracker_->stats().repairs + tracker_->stats().resolves;
+    result_.corrections = earlier_corrections_ + tracker_->stats().corrections;
   }
   result_.executed.clear();
   for (const auto& p : executed_path_.poses) result_.executed.push_back({p.pose.position.x, p.pose.position.y, 0.0});
