@@ -58,4 +58,15 @@ nlohmann::json toJson(const GoalResult& r) {
           {"executed", points(r.executed)}};
 }
 
+StandWatch::Action StandWatch::update(double time, bool still, bool in_region) {
+  if (!still || in_region) {
+    since_ = -1.0;
+    return Action::kWait;
+  }
+  if (since_ < 0.0) since_ = time;
+  if (time - since_ < settle_time_) return Action::kWait;
+  since_ = -1.0;
+  return plans_ >= max_plans_ ? Action::kAbort : Action::kPlanAgain;
+}
+
 }  // namespace sbmpo_planner

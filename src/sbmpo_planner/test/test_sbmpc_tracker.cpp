@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 
+#include "sbmpo_planner/goal_result.h"
 #include "sbmpo_planner/sbmpc_tracker.h"
 #include "test_helpers.h"
 #include "tracker_loop.h"
@@ -202,6 +203,32 @@ TEST(SbmpcTracker, RefusesPlansWithoutStrides) {
   empty.status = PlanStatus::kNoPath;
   std::array<Control, 2> first;
   EXPECT_FALSE(fx.tracker->start(empty, &first).ok());
+}
+
+TEST(StandWatch, PlansAgainOutsideTheGoalRegionThenGivesUp) {
+  StandWatch w(0.3, 3);
+  w.reset();
+  w.planned();  // the goal's first plan
+  // Moving, or standing inside the region (the odometry ends the goal there): wait.
+  EXPECT_EQ(w.update(10.0, false, false), StandWatch::Action::kWait);
+  EXPECT_EQ(w.update(10.5, true, true), StandWatch::Action::kWait);
+  EXPECT_EQ(w.update(11.0, true, true), StandWatch::Action::kWait);
+  // Standing outside: wait for settle_time of standing, then plan again.
+  EXPECT_EQ(w.update(12.0, true, false), StandWatch::Action::kWait);
+  EXPECT_EQ(w.update(12.2, true, false), StandWatch::Action::kWait);
+  EXPECT_EQ(w.update(12.3, false, false), StandWatch::Action::kWait);  // moved: the settling restarts
+  EXPECT_EQ(w.update(12.4, true, false), StandWatch::Action::kWait);
+  EXPECT_EQ(w.update(12.69, true, false), StandWatch::Action::kWait);
+  EXPECT_EQ(w.update(12.71, true, false), StandWatch::Action::kPlanAgain);
+  w.planned();
+  EXPECT_EQ(w.update(20.0, true, false), StandWatch::Action::kWait);
+  EXPECT_EQ(w.update(20.4, true, false), StandWatch::Action::kPlanAgain);
+  w.planned();
+  EXPECT_EQ(w.plans(), 3);
+  EXPECT_EQ(w.update(30.0, true, false), StandWatch::Action::kWait);
+  EXPECT_EQ(w.update(30.3, true, false), StandWatch::Action::kAbort);  // three plans made: give up
+  w.reset();  // a new goal
+  EXPECT_EQ(w.plans(), 0);
 }
 
 TEST(TrackerParams, ValidateAndLoad) {

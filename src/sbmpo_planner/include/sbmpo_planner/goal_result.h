@@ -34,6 +34,38 @@ class TotalsHistory {
   std::deque<TotalsSample> samples_;
 };
 
+/// The tracker stands the robot when it predicts the goal region at the end of the running stride,
+/// and the goal ends when the trunk enters the region; a robot that passed beside its prediction
+/// stands outside. StandWatch decides, sample by sample of odometry while the robot is stood, when
+/// to plan the goal again from where it stands, and when to give up.
+class StandWatch {
+ public:
+  enum class Action { kWait, kPlanAgain, kAbort };
+  /// @p settle_time [s of sim time] standing still before acting; @p max_plans plans per goal.
+  StandWatch(double settle_time, int max_plans) : settle_time_(settle_time), max_plans_(max_plans) {}
+  /// A new goal: no plan yet.
+  void reset() {
+    plans_ = 0;
+    since_ = -1.0;
+  }
+  /// A plan of the goal was made (the first one included).
+  void planned() {
+    ++plans_;
+    since_ = -1.0;
+  }
+  /// One sample at @p time: whether the robot stands still, and whether it is inside the region.
+  /// kPlanAgain after settle_time standing still outside the region while fewer than max_plans
+  /// plans were made, kAbort once max_plans were; kWait otherwise (moving, inside, settling).
+  Action update(double time, bool still, bool in_region);
+  int plans() const { return plans_; }
+
+ private:
+  double settle_time_;
+  int max_plans_;
+  int plans_ = 0;
+  double since_ = -1.0;  //!< standing still outside the region since [s]
+};
+
 /// What the tracker reports when a goal ends (the result JSON of docs/navigation.md).
 struct GoalResult {
   std::string scenario;

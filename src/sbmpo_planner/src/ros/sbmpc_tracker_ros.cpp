@@ -48,7 +48,7 @@ State compose(const State& frame, const State& local) {
 }
 
 constexpr double kStillSpeed = 0.05;  // [m/s] below this the robot counts as standing still
-constexpr int kMaxApproaches = 3;     // plans of one goal when the robot stands outside its region
+constexpr int kMaxPlansPerGoal = 3;  // when the robot stands outside the goal region (StandWatch)
 
 }  // namespace
 
@@ -174,7 +174,7 @@ void SbmpcTrackerRos::onGoal() {
   first_stride_start_ = -1.0;
   goal_start_time_ = ros::Time::now().toSec();
   collisions_at_start_ = have_status_ ? static_cast<int>(status_.collisions) : 0;
-  approaches_ = 0;
+  stand_watch_ = StandWatch(params_.settle_time, kMaxPlansPerGoal);
   earlier_replans_ = earlier_corrections_ = 0;
   tracker_.reset();
   if (!target.header.frame_id.empty() && target.header.frame_id != params_.global_frame) {
@@ -225,8 +225,9 @@ bool SbmpcTrackerRos::startGoal() {
   }
   odom_wall_ = ros::WallTime::now();  // the call blocked the callbacks
   const llama_msgs::StridePlan& sp = srv.response.plan;
-  ++approaches_;
-  if (approaches_ == 1) {  // the goal's prediction is its first plan's
+  stand_watch_.planned();
+  const bool first_plan = stand_watch_.plans() == 1;
+  if (first_plan) {  // the goal's prediction is its first plan's
     result_.cost = sp.cost;
     result_.planning_time_ms = sp.planning_time_ms;
     result_.predicted_distance_m = sp.predicted_distance;
@@ -239,7 +240,7 @@ bool SbmpcTrackerRos::startGoal() {
     endGoal("aborted", "no plan: " + (s.ok() ? srv.response.message : s.error), odom_time_);
     return false;
   }
-  if (approaches_ == 1) {
+  if (first_plan) {
     result_.planned.assign(1, plan.start);
     for (const PlannedStride& st : plan.strides) result_.planned.push_back(st.end);
   } else if (tracker_) {
@@ -368,23 +369,19 @@ void SbmpcTrackerRos::onTimer(const ros::WallTimerEvent& /*event*/) {
   if (phase_ == Phase::kRunning && tracker_ && tracker_->stopped()) {
     // The tracker stood the robot for the goal region it predicted; the odometry ends the goal
     // when the trunk enters the region. A robot that stands still outside it approaches again.
-    if (speed_ >= kStillSpeed || odom_time_ < last_stride_end_) {
-      settle_since_ = -1.0;
-      return;
-    }
-    if (settle_since_ < 0.0) settle_since_ = odom_time_;
-    if (odom_time_ - settle_since_ < params_.settle_time) return;
+    const bool still = speed_ < kStillSpeed && odom_time_ >= last_stride_end_;
+    const StandWatch::Action a = stand_watch_.update(odom_time_, still, goal_.contains(pose_.x, pose_.y));
     const double off = std::hypot(pose_.x - goal_.x, pose_.y - goal_.y);
-    if (approaches_ >= kMaxApproaches) {
+    if (a == StandWatch::Action::kAbort) {
       endGoal("aborted", "the robot stands " + std::to_string(off) + " m from the goal, outside its " +
-                             std::to_string(goal_.tolerance) + " m, after " + std::to_string(approaches_) + " plans",
+                             std::to_string(goal_.tolerance) + " m, after " + std::to_string(stand_watch_.plans()) +
+                             " plans",
               odom_time_);
-      return;
+    } else if (a == StandWatch::Action::kPlanAgain) {
+      ROS_WARN_STREAM("sbmpc_tracker: the robot stands " << off << " m from the goal, outside its " << goal_.tolerance
+                                                        << " m: planning again from here");
+      startGoal();
     }
-    ROS_WARN_STREAM("sbmpc_tracker: the robot stands " << off << " m from the goal, outside its " << goal_.tolerance
-                                                      << " m: planning again from here");
-    settle_since_ = -1.0;
-    startGoal();
     return;
   }
   if (phase_ == Phase::kSettling) {

@@ -123,9 +123,8 @@ class SbmpcTrackerRos {
   double first_stride_start_ = -1.0;     //!< sim time the goal's first stride began [s]
   double running_duration_ = 0.4;        //!< duration of the running stride [s]
   int collisions_at_start_ = 0;
-  /// Approaches of the goal so far: the tracker stands when it predicts the goal region, and when
-  /// the robot then stands outside it the goal is planned again from there (kMaxApproaches at most).
-  int approaches_ = 0;
+  /// Plans of the goal so far; a robot stood outside the goal region is planned for again.
+  StandWatch stand_watch_{0.3, 3};
   int earlier_replans_ = 0, earlier_corrections_ = 0;  //!< of the earlier approaches' trackers
   llama_msgs::SimStatus status_;
   bool have_status_ = false;
