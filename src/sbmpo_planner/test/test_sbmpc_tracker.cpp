@@ -231,6 +231,49 @@ TEST(StandWatch, PlansAgainOutsideTheGoalRegionThenGivesUp) {
   EXPECT_EQ(w.plans(), 0);
 }
 
+TEST(TotalsHistory, InterpolatesInTimeKeepsItsSpanAndIgnoresOlderSamples) {
+  TotalsHistory h;
+  TotalsSample out;
+  EXPECT_FALSE(h.at(1.0, &out));
+  h.add({1.0, 100.0, 2.0});
+  h.add({3.0, 300.0, 6.0});
+  h.add({2.0, 999.0, 99.0});  // older than the last one: ignored
+  ASSERT_TRUE(h.at(2.5, &out));
+  EXPECT_DOUBLE_EQ(out.time, 2.5);
+  EXPECT_DOUBLE_EQ(out.energy, 250.0);
+  EXPECT_DOUBLE_EQ(out.distance, 5.0);
+  ASSERT_TRUE(h.at(0.0, &out));  // before the first sample: the first, at the asked time
+  EXPECT_DOUBLE_EQ(out.energy, 100.0);
+  EXPECT_DOUBLE_EQ(out.time, 0.0);
+  ASSERT_TRUE(h.at(9.0, &out));  // after the last: the last
+  EXPECT_DOUBLE_EQ(out.energy, 300.0);
+  // A span of 10 s: samples older than that before the newest are dropped (two always stay).
+  h.add({20.0, 2000.0, 40.0}, 10.0);
+  h.add({21.0, 2100.0, 42.0}, 10.0);
+  ASSERT_TRUE(h.at(2.0, &out));
+  EXPECT_DOUBLE_EQ(out.energy, 2000.0);
+  EXPECT_DOUBLE_EQ(h.latest().distance, 42.0);
+}
+
+TEST(GoalResult, JsonHasTheResultFileKeys) {
+  GoalResult r;
+  r.scenario = "gap";
+  r.outcome = "succeeded";
+  r.energy_J = 1234.5;
+  r.predicted_energy_J = 1200.0;
+  r.planned = {{0.0, 0.0, 0.0}, {1.0, 0.5, 0.2}};
+  const nlohmann::json j = toJson(r);
+  for (const char* key : {"scenario", "cost", "outcome", "reason", "reached_goal", "collisions", "fell", "strides",
+                          "distance_m", "energy_J", "duration_s", "planning_time_ms", "predicted", "replans",
+                          "corrections", "planned", "executed"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j.at("outcome").get<std::string>(), "succeeded");
+  EXPECT_DOUBLE_EQ(j.at("predicted").at("energy_J").get<double>(), 1200.0);
+  EXPECT_DOUBLE_EQ(j.at("planned").at(1).at(0).get<double>(), 1.0);
+  EXPECT_EQ(j.at("planned").at(1).size(), 2u);  // [x, y]
+}
+
 TEST(TrackerParams, ValidateAndLoad) {
   TrackerParams p;
   EXPECT_TRUE(p.validate().ok());
