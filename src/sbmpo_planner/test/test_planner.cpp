@@ -134,6 +134,16 @@ double bruteForce(const Planner& planner, const State& start, const GoalRegion& 
   return best;
 }
 
+/// A planner on @p p (its cost) over the fixed @p controls, with cells fine enough that no two
+/// sequences of the brute-force tests merge.
+std::unique_ptr<Planner> unmergedPlanner(PlannerParams p, const std::vector<Control>& controls) {
+  p.xy_resolution = 0.001;
+  p.heading_cells = 4096;
+  std::unique_ptr<CostFunction> c;
+  EXPECT_TRUE(makeCostFunction(p.cost, &c).ok());
+  return std::make_unique<Planner>(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
+}
+
 TEST(PlannerOptimality, EqualsBruteForceOnASmallProblem) {
   const std::vector<Control> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}};
   // The box blocks the straight line: the optimum must steer around it.
@@ -144,11 +154,8 @@ TEST(PlannerOptimality, EqualsBruteForceOnASmallProblem) {
   for (const std::string cost : {"energy", "distance"}) {
     PlannerParams p;
     p.cost = cost;
-    p.xy_resolution = 0.001;  // fine enough that no two sequences merge
-    p.heading_cells = 4096;
-    std::unique_ptr<CostFunction> c;
-    ASSERT_TRUE(makeCostFunction(cost, &c).ok());
-    Planner planner(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
+    const auto owned = unmergedPlanner(p, controls);
+    Planner& planner = *owned;
     ASSERT_TRUE(planner.setMap(grid).ok());
     const Plan plan = planner.solve(start, goal);
     ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
@@ -177,13 +184,10 @@ TEST(PlannerOptimality, EqualsBruteForceWithTransitionEnergy) {
   for (const auto& [per_hz, start_per_hz] : {std::pair<double, double>{0.0, 0.0}, {400.0, 0.0}, {400.0, 150.0}}) {
     PlannerParams p;
     p.cost = "energy";
-    p.xy_resolution = 0.001;
-    p.heading_cells = 4096;
     p.transition_energy_per_hz = per_hz;
     p.start_energy_per_hz = start_per_hz;
-    std::unique_ptr<CostFunction> c;
-    ASSERT_TRUE(makeCostFunction("energy", &c).ok());
-    Planner planner(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
+    const auto owned = unmergedPlanner(p, controls);
+    Planner& planner = *owned;
     ASSERT_TRUE(planner.setMap(grid).ok());
     const Plan plan = planner.solve(start, goal);
     ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
@@ -241,12 +245,9 @@ TEST(PlannerOptimality, DistancePlansPayForChangesOfFInTheirCostOnly) {
   for (const double per_hz : {0.0, 0.5}) {
     PlannerParams p;
     p.cost = "distance";
-    p.xy_resolution = 0.001;
-    p.heading_cells = 4096;
     p.transition_distance_per_hz = per_hz;
-    std::unique_ptr<CostFunction> c;
-    ASSERT_TRUE(makeCostFunction("distance", &c).ok());
-    Planner planner(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
+    const auto owned = unmergedPlanner(p, controls);
+    Planner& planner = *owned;
     ASSERT_TRUE(planner.setMap(grid).ok());
     const Plan plan = planner.solve(start, goal);
     ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;

@@ -43,6 +43,7 @@ class StandWatch {
   enum class Action { kWait, kPlanAgain, kAbort };
   /// @p settle_time [s of sim time] standing still before acting; @p max_plans plans per goal.
   StandWatch(double settle_time, int max_plans) : settle_time_(settle_time), max_plans_(max_plans) {}
+  StandWatch() = default;  //!< acts at once and allows no plan: assign a configured one before use
   /// A new goal: no plan yet.
   void reset() {
     plans_ = 0;
@@ -60,8 +61,8 @@ class StandWatch {
   int plans() const { return plans_; }
 
  private:
-  double settle_time_;
-  int max_plans_;
+  double settle_time_ = 0.0;
+  int max_plans_ = 0;
   int plans_ = 0;
   double since_ = -1.0;  //!< standing still outside the region since [s]
 };

@@ -89,6 +89,7 @@ SbmpcTrackerRos::SbmpcTrackerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
 Status SbmpcTrackerRos::init() {
   Status s = loadParams(pnh_, &params_);
   if (!s.ok()) return s;
+  stand_watch_ = StandWatch(params_.settle_time, kMaxPlansPerGoal);
   s = loadPlannerParams(params_.params_file.empty() ? defaultParamsFile() : params_.params_file, &planner_params_);
   if (!s.ok()) return s;
   s = loadTrackerParams(params_.tracker_params_file.empty() ? defaultTrackerParamsFile() : params_.tracker_params_file,
@@ -174,7 +175,7 @@ void SbmpcTrackerRos::onGoal() {
   first_stride_start_ = -1.0;
   goal_start_time_ = ros::Time::now().toSec();
   collisions_at_start_ = have_status_ ? static_cast<int>(status_.collisions) : 0;
-  stand_watch_ = StandWatch(params_.settle_time, kMaxPlansPerGoal);
+  stand_watch_.reset();
   earlier_replans_ = earlier_corrections_ = 0;
   tracker_.reset();
   if (!target.header.frame_id.empty() && target.header.frame_id != params_.global_frame) {

@@ -124,7 +124,7 @@ class SbmpcTrackerRos {
   double running_duration_ = 0.4;        //!< duration of the running stride [s]
   int collisions_at_start_ = 0;
   /// Plans of the goal so far; a robot stood outside the goal region is planned for again.
-  StandWatch stand_watch_{0.3, 3};
+  StandWatch stand_watch_;  //!< configured in init() (~settle_time), reset per goal
   int earlier_replans_ = 0, earlier_corrections_ = 0;  //!< of the earlier approaches' trackers
   llama_msgs::SimStatus status_;
   bool have_status_ = false;
