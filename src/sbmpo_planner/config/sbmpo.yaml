@@ -28,8 +28,13 @@ transition_distance_per_hz: 0  # [m/Hz] a change of f in the distance cost (not 
                             # paper's cost. 0.149 (the transition energy in metres, 111.1 J/Hz / 747 J/m) holds
                             # the distance plan's f, but its gap plan then turns at the limit for 10 strides
                             # and the tracker drifts 0.6-0.8 m off it (docs/navigation.md)
-turn_margin: 0              # [m] the plan's DY this far inside the model's range, the tracker keeps the whole
-                            # range; 0 is the paper's planner. 0.01-0.03 moved plans into the scattered field
-                            # or found none (merging); measured in docs/navigation.md
+turn_margin: 0.02           # [m] the plan's DY this far inside the model's range; the tracker keeps the whole range
+                            # to correct with (a plan that turns at the limit leaves it nothing on the outside of
+                            # the turn). 0 is the paper's planner; with the keep-clear zone below, 0.02 halved the
+                            # distance plans' cross-track error (docs/navigation.md)
 refine_on_exhaustion: 2     # a search that runs out of graph without reaching the goal (merging lost the way
                             # through) is repeated on cells half and a quarter as large (docs/planner.md)
+soft_inflation: 0.2         # [m] keep-clear zone beyond the footprint's inflation: a stride whose footprint comes
+soft_penalty: 0.5           # this close to an obstacle costs soft_penalty times its cost more (energy and distance
+                            # stay as predicted); keeps 0.3 m of room where it is cheap, against the tracker's
+                            # 0.1-0.3 m cross-track error (docs/navigation.md "Tracking margin near obstacles")

@@ -73,6 +73,10 @@ Status PlannerParams::validate() const {
   }
   if (!(std::isfinite(turn_margin) && turn_margin >= 0.0)) return Status::failure("turn_margin must be finite and >= 0");
   if (refine_on_exhaustion < 0 || refine_on_exhaustion > 4) return Status::failure("refine_on_exhaustion must be in [0, 4]");
+  if (!(std::isfinite(soft_inflation) && soft_inflation >= 0.0 && soft_inflation <= 2.0)) {
+    return Status::failure("soft_inflation must be in [0, 2] m");
+  }
+  if (!(std::isfinite(soft_penalty) && soft_penalty >= 0.0)) return Status::failure("soft_penalty must be finite and >= 0");
   return Status::success();
 }
 
@@ -89,7 +93,8 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
                                     {"cost", "sampler", "samples_per_expansion", "seed", "xy_resolution",
                                      "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
                                      "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz", "start_energy_per_hz",
-                                     "transition_distance_per_hz", "turn_margin", "refine_on_exhaustion"},
+                                     "transition_distance_per_hz", "turn_margin", "refine_on_exhaustion",
+                                     "soft_inflation", "soft_penalty"},
                                     ctx));
   PlannerParams p = *params;
   SBMPO_RETURN_IF_ERROR(readKey(root, "cost", ctx, &p.cost));
@@ -113,6 +118,8 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(readKey(root, "transition_distance_per_hz", ctx, &p.transition_distance_per_hz));
   SBMPO_RETURN_IF_ERROR(readKey(root, "turn_margin", ctx, &p.turn_margin));
   SBMPO_RETURN_IF_ERROR(readKey(root, "refine_on_exhaustion", ctx, &p.refine_on_exhaustion));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "soft_inflation", ctx, &p.soft_inflation));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "soft_penalty", ctx, &p.soft_penalty));
   if (root["footprint"]) {
     const YAML::Node fp = root["footprint"];
     if (!fp.IsMap()) return Status::failure(ctx + "'footprint' must be a map");

@@ -109,7 +109,8 @@ struct Edge {
   std::uint64_t end_key;
   std::int32_t from, to, prim, next_in;
   bool blocked;  //!< the stride collides
-  bool alive;    //!< (the two flags side by side keep the stride at 72 bytes)
+  bool alive;    //!< (the flags side by side keep the stride at 72 bytes)
+  bool near;     //!< the stride enters the keep-clear zone (PlannerParams::soft_inflation)
 };
 
 struct HeapEntry {
@@ -142,13 +143,22 @@ const char* toString(PlanStatus status) {
 }
 
 struct Planner::Impl {
-  Impl(Planner& owner) : self(owner), checker(owner.params_.footprint) {
+  Impl(Planner& owner) : self(owner), checker(owner.params_.footprint), soft_checker(softFootprint(owner.params_)) {
     parsePropagation(owner.params_.propagation, &mode);
+  }
+  static FootprintParams softFootprint(const PlannerParams& p) {
+    FootprintParams f = p.footprint;
+    f.inflation += p.soft_inflation;
+    return f;
   }
 
   Planner& self;
   Propagation mode = Propagation::kPaper;
   CollisionChecker checker;
+  // The keep-clear zone (PlannerParams::soft_inflation): the footprint with the larger inflation.
+  // Its masks are built only when the zone costs something (softZone()).
+  CollisionChecker soft_checker;
+  bool softZone() const { return params().soft_inflation > 0.0 && params().soft_penalty > 0.0; }
   bool has_map = false;
 
   // Primitive cache: fixed sets are built once per map resolution; random sets grow per node.
@@ -210,7 +220,11 @@ struct Planner::Impl {
   }
   double strideCost(const Edge& ed) const {
     const Primitive& p = prims[static_cast<size_t>(ed.prim)];
-    return p.cost + self.transitionCost(nodes[ed.from].in_f, p.u.f);
+    return stepCost(p, ed.near) + self.transitionCost(nodes[ed.from].in_f, p.u.f);
+  }
+  /// The primitive's step cost, with the keep-clear penalty when it enters the zone.
+  double stepCost(const Primitive& p, bool near) const {
+    return near ? p.cost * (1.0 + params().soft_penalty) : p.cost;
   }
 
   // ---- grid keys ----
@@ -304,13 +318,25 @@ struct Planner::Impl {
   }
 
   bool strideFree(const State& from, double c, double s, const Primitive& p) const {
+    return strideFreeOf(checker, from, c, s, p);
+  }
+  bool strideFreeOf(const CollisionChecker& ch, const State& from, double c, double s, const Primitive& p) const {
     const PoseSample* smp = samples.data() + p.samples_begin;
     for (std::int32_t k = 0; k < p.samples_count; ++k) {
       const double x = from.x + c * smp[k].x - s * smp[k].y;
       const double y = from.y + s * smp[k].x + c * smp[k].y;
-      if (checker.blocked(x, y, from.theta + smp[k].theta)) return false;
+      if (ch.blocked(x, y, from.theta + smp[k].theta)) return false;
     }
     return true;
+  }
+  /// True when the (free) stride enters the keep-clear zone; @p soft_clearance is the zone
+  /// checker's clearance at the stride's start less a cell diagonal (open space: one lookup).
+  bool strideNear(const State& from, double c, double s, const Primitive& p, double soft_clearance) const {
+    if (!softZone() || p.reach < soft_clearance) return false;
+    return !strideFreeOf(soft_checker, from, c, s, p);
+  }
+  double softClearance(const State& from) const {
+    return softZone() ? soft_checker.clearance(from.x, from.y) - soft_checker.cellDiagonal() : kInf;
   }
 
   double costPerMetre() {
@@ -568,6 +594,7 @@ struct Planner::Impl {
     const double c = std::cos(from.theta), s = std::sin(from.theta);
     // In open space one clearance lookup clears every stride of the expansion.
     const double clearance = checker.clearance(from.x, from.y) - checker.cellDiagonal();
+    const double soft_clearance = softClearance(from);
     nodes[u].out_begin = static_cast<std::int32_t>(edges.size());
     for (std::int32_t i = pbegin; i < pbegin + pcount; ++i) {
       const Primitive& p = prims[static_cast<size_t>(i)];
@@ -588,6 +615,7 @@ struct Planner::Impl {
       ed.h_end = std::numeric_limits<double>::quiet_NaN();  // computed on first use
       ed.cost = std::numeric_limits<double>::quiet_NaN();
       ed.blocked = !free;
+      ed.near = free && strideNear(from, c, s, p, soft_clearance);
       if (free) ed.to = findOrCreate(ed.end_key);
       edges.push_back(ed);
       if (free) {
@@ -602,6 +630,7 @@ struct Planner::Impl {
       ed.h_end = 0.0;
       ed.cost = reducedCost(0.0, h_from, 0.0);  // 0: the heuristic vanishes in the goal region
       ed.blocked = false;
+      ed.near = false;
       ed.end_key = kGoalKey;
       ed.from = u;
       ed.to = kGoalNode;
@@ -805,7 +834,7 @@ struct Planner::Impl {
       s.transition_energy = self.transitionEnergy(prev_f, p.u.f);
       s.energy = p.energy + s.transition_energy;
       s.length = p.length;
-      s.cost = p.cost + self.transitionCost(prev_f, p.u.f);
+      s.cost = stepCost(p, ed.near) + self.transitionCost(prev_f, p.u.f);
       prev_f = p.u.f;
       s.end = ed.end;
       plan.cost += s.cost;
@@ -884,7 +913,8 @@ Status Planner::create(const PlannerParams& params, std::shared_ptr<const Model>
 }
 
 Status Planner::setMap(const OccupancyGrid& grid) {
-  const Status s = impl_->checker.setMap(grid);
+  Status s = impl_->checker.setMap(grid);
+  if (s.ok() && impl_->softZone()) s = impl_->soft_checker.setMap(grid);
   impl_->has_map = s.ok();
   impl_->resetSearch();
   if (s.ok()) impl_->updateWalls();
@@ -894,7 +924,8 @@ Status Planner::setMap(const OccupancyGrid& grid) {
 Status Planner::updateMap(const OccupancyGrid& grid) {
   if (!impl_->has_map || !sameGeometry(impl_->checker.grid(), grid)) return setMap(grid);
   const Box2 changed = changedRegion(impl_->checker.grid(), grid);
-  const Status s = impl_->checker.setMap(grid);
+  Status s = impl_->checker.setMap(grid);
+  if (s.ok() && impl_->softZone()) s = impl_->soft_checker.setMap(grid);
   if (!s.ok()) {
     impl_->has_map = false;
     impl_->resetSearch();
@@ -998,7 +1029,8 @@ Plan Planner::replan(Clock::time_point deadline) {
   }
   if (!m.pending.empty()) {
     // A stride can only change status if its swept footprint reaches a changed cell.
-    const Box2 region = m.pending.grown(m.checker.reach());
+    // (The keep-clear zone reaches farther: a stride can enter or leave it from farther away.)
+    const Box2 region = m.pending.grown(m.softZone() ? m.soft_checker.reach() : m.checker.reach());
     const std::size_t n_edges = m.edges.size();
     for (std::size_t i = 0; i < n_edges; ++i) {
       Edge& ed = m.edges[i];
@@ -1008,9 +1040,24 @@ Plan Planner::replan(Clock::time_point deadline) {
       const Box2 swept{from.x - p.reach, from.y - p.reach, from.x + p.reach, from.y + p.reach};
       if (!swept.intersects(region)) continue;
       ++stats_.edges_rechecked;
-      const bool free = m.strideFree(from, std::cos(from.theta), std::sin(from.theta), p);
+      const double c = std::cos(from.theta), sn = std::sin(from.theta);
+      const bool free = m.strideFree(from, c, sn, p);
       const std::int32_t e = static_cast<std::int32_t>(i);
-      if (free && ed.blocked) {
+      const bool near = free && m.strideNear(from, c, sn, p, m.softClearance(from));
+      const bool cost_changed = near != ed.near;
+      if (cost_changed) {
+        ed.near = near;
+        ed.cost = std::numeric_limits<double>::quiet_NaN();
+      }
+      if (cost_changed && free && !ed.blocked) {
+        // Still free, another cost: the node it leads to takes its best stride again.
+        if (m.nodes[ed.to].best_edge == e) {
+          m.recomputeRhs(ed.to);
+          m.updateVertex(ed.to);
+        } else if (std::isfinite(m.nodes[ed.from].g)) {
+          m.relax(e);
+        }
+      } else if (free && ed.blocked) {
         ed.blocked = false;
         if (m.edges[i].to < 0) {
           const std::int32_t v = m.findOrCreate(m.edges[i].end_key);

@@ -297,6 +297,66 @@ TEST(PlannerParams, TurnMarginKeepsThePlansTurnGainsInsideTheModelsRange) {
   }
 }
 
+TEST(PlannerParams, SoftZoneKeepsThePlanClearWhereRoomCostsLittle) {
+  // The field's optimal plans pass obstacles at the 0.1 m inflation; with a keep-clear zone of 0.2 m
+  // beyond it, priced at half a stride's cost, they keep 0.3 m everywhere for a small detour. The
+  // plan's cost holds the penalty of the strides in the zone, its energy and distance do not.
+  for (const char* cost : {"energy", "distance"}) {
+    PlannerParams p;
+    p.cost = cost;
+    auto tight = makePlanner(p);
+    tight->setMap(fieldGrid());
+    const Plan close = tight->solve(kStart, kGoal);
+    ASSERT_TRUE(close.found()) << close.message;
+    FootprintParams zone = p.footprint;
+    zone.inflation += 0.2;
+    EXPECT_TRUE(test::planCollides(close, tight->model(), fieldGrid(), zone)) << cost << ": nothing to keep clear of";
+
+    p.soft_inflation = 0.2;
+    p.soft_penalty = 0.5;
+    auto planner = makePlanner(p);
+    planner->setMap(fieldGrid());
+    const Plan clear = planner->solve(kStart, kGoal);
+    ASSERT_EQ(clear.status, PlanStatus::kExact) << clear.message;
+    EXPECT_FALSE(test::planCollides(clear, planner->model(), fieldGrid(), zone)) << cost;
+    EXPECT_LT(test::repropagationError(clear, planner->model()), 1e-9);
+    const double detour = std::string(cost) == "energy" ? clear.energy / close.energy : clear.distance / close.distance;
+    EXPECT_GE(detour, 1.0 - 1e-9) << cost;
+    EXPECT_LT(detour, 1.05) << cost;
+    // Out of the zone the cost is the paper's: the sum of the strides' costs, no penalty in it.
+    double sum = 0.0;
+    for (const PlannedStride& st : clear.strides) sum += st.cost;
+    EXPECT_NEAR(clear.cost, sum, 1e-9 * sum);
+    EXPECT_NEAR(clear.cost, std::string(cost) == "energy" ? clear.energy : clear.distance, 1e-9 * clear.cost) << cost;
+  }
+}
+
+TEST(PlannerParams, SoftZonePenaltyIsPaidForEveryStrideInsideIt) {
+  // A slot 1.0 m wide and 5 m long in a wall across the map (0.3 m beside the trunk): the zone of
+  // 0.2 m beyond the 0.1 m inflation covers it whole, so every stride in it pays the penalty and
+  // the plan's cost exceeds its energy by half the energy of those strides.
+  const OccupancyGrid grid = makeGrid(0.0, 12.0, 0.0, 6.0, 0.05, {box(6.0, 1.25, 5.0, 2.5), box(6.0, 4.75, 5.0, 2.5)});
+  PlannerParams p;
+  p.soft_inflation = 0.2;
+  p.soft_penalty = 0.5;
+  auto planner = makePlanner(p);
+  planner->setMap(grid);
+  const Plan plan = planner->solve(kStart, kGoal);
+  ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
+  double penalised = 0.0, sum = 0.0;
+  for (const PlannedStride& st : plan.strides) {
+    sum += st.cost;
+    const double paid = st.cost - st.energy;
+    if (paid > 1e-9) {
+      EXPECT_NEAR(paid, 0.5 * (st.energy - st.transition_energy), 1e-9 * st.energy);
+      penalised += paid;
+    }
+  }
+  EXPECT_NEAR(plan.cost, sum, 1e-9 * sum);
+  EXPECT_GT(penalised, 0.1 * plan.energy);  // the corridor is 5 m of the 10 m
+  EXPECT_NEAR(plan.cost, plan.energy + penalised, 1e-9 * plan.cost);
+}
+
 TEST(PlannerParams, RefineOnExhaustionSearchesFinerCellsWhenMergingLostTheWay) {
   // With the turn margin of 0.04 the energy search on the field runs out of graph (the merged
   // states cannot turn past the obstacles); on finer cells it finds a collision-free plan.
@@ -434,14 +494,23 @@ TEST(PlannerReplan, AddingAnObstacleAcrossThePlanMatchesAFreshPlan) {
     std::string heuristic;
     double x, length;  // barrier across the plan at x, 0.3 m thick
   };
-  // With fine_xy_factor 3 the barrier also changes the clearance-adaptive cells around it.
-  for (const int fine : {1, 3}) for (const Case& c : {Case{"euclidean", 8.0, 2.0}, Case{"geodesic", 10.0, 0.8}}) {
+  // With fine_xy_factor 3 the barrier also changes the clearance-adaptive cells around it; with a
+  // keep-clear zone (soft_inflation) strides near it change their cost without being blocked.
+  struct Variant {
+    int fine;
+    double soft;
+  };
+  for (const Variant& v : {Variant{1, 0.0}, Variant{3, 0.0}, Variant{1, 0.2}})
+  for (const Case& c : {Case{"euclidean", 8.0, 2.0}, Case{"geodesic", 10.0, 0.8}}) {
+    const int fine = v.fine;
     const std::string& heuristic = c.heuristic;
     for (const std::string cost : {"energy", "distance"}) {
       PlannerParams p;
       p.cost = cost;
       p.heuristic = heuristic;
       p.fine_xy_factor = fine;
+      p.soft_inflation = v.soft;
+      p.soft_penalty = 0.5;
       auto planner = makePlanner(p);
       const OccupancyGrid before = fieldGrid();
       planner->setMap(before);
@@ -608,6 +677,12 @@ TEST(PlannerParams, ValidateNamesTheBadField) {
   p.refine_on_exhaustion = 5;
   EXPECT_NE(p.validate().error.find("refine_on_exhaustion"), std::string::npos);
   p = PlannerParams();
+  p.soft_inflation = -0.1;
+  EXPECT_NE(p.validate().error.find("soft_inflation"), std::string::npos);
+  p = PlannerParams();
+  p.soft_penalty = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(p.validate().error.find("soft_penalty"), std::string::npos);
+  p = PlannerParams();
   p.turn_margin = -0.01;
   EXPECT_NE(p.validate().error.find("turn_margin"), std::string::npos);
   p = PlannerParams();
@@ -642,11 +717,15 @@ TEST(PlannerParams, InstalledConfigHoldsTheDefaults) {
   EXPECT_EQ(d.transition_energy_per_hz, 0.0);
   EXPECT_GT(p.start_energy_per_hz, 0.0);  // and the fitted start from a stand
   EXPECT_EQ(d.start_energy_per_hz, 0.0);
-  // The options measured and left off (docs/navigation.md): the paper's distance cost and turns.
+  // The option measured and left off (docs/navigation.md): the paper's distance cost.
   EXPECT_EQ(p.transition_distance_per_hz, d.transition_distance_per_hz);
-  EXPECT_EQ(p.turn_margin, d.turn_margin);
+  EXPECT_GT(p.turn_margin, 0.0);  // the plans' turns leave the tracker room to correct
+  EXPECT_EQ(d.turn_margin, 0.0);
   EXPECT_GT(p.refine_on_exhaustion, 0);  // and the finer searches after an exhausted one
   EXPECT_EQ(d.refine_on_exhaustion, 0);
+  EXPECT_GT(p.soft_inflation, 0.0);  // and the keep-clear zone, off by default
+  EXPECT_GT(p.soft_penalty, 0.0);
+  EXPECT_EQ(d.soft_inflation * d.soft_penalty, 0.0);
   PlannerParams q;
   EXPECT_FALSE(loadPlannerParams("/nonexistent/sbmpo.yaml", &q).ok());
   const std::string file = ::testing::TempDir() + "/sbmpo_bad.yaml";

@@ -62,6 +62,14 @@ struct PlannerParams {
   /// heading, up to this many times (within the same deadline; each search has max_expansions).
   /// 0 is the paper's planner; the shipped configs set 2.
   int refine_on_exhaustion = 0;
+  /// Keep-clear zone (a costmap's inflation cost, in SBMPO's terms): a stride whose footprint,
+  /// inflated by footprint.inflation plus soft_inflation, touches an obstacle (or leaves the map)
+  /// costs soft_penalty times its step cost more. The hard inflation is what a plan may not cross;
+  /// the zone beyond it is what it avoids where room costs little, so that the tracker's error
+  /// (0.1-0.3 m in the simulator, docs/navigation.md) does not take the trunk onto the obstacle.
+  /// Only the cost changes, not the predicted energy or distance. 0 (either) is the paper's planner.
+  double soft_inflation = 0.0;          //!< [m]
+  double soft_penalty = 0.0;            //!< fraction of the step cost
   double goal_tolerance = 0.5;          //!< [m] goal radius used when a request gives none
 
   /// Readable error naming the first bad field, or success.
