@@ -14,4 +14,6 @@ rejoin_heading: 1.2        # [rad] heading error beyond which the robot plans ag
 lookahead_strides: 4       # plan strides ahead of the last position searched for the robot
 stall_strides: 4           # give up after this many strides in a row that each moved less than
 stall_distance: 0.05       # [m] (pushing against an obstacle)
+stand_margin: 0.15         # [m] stand when the predicted pose is this far inside the goal region (a plan
+                           # ends at its edge; the odometry ends the goal when the trunk enters)
 repair: true               # keep an LPA* search so map changes are repaired with replan()

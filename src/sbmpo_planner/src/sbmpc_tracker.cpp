@@ -43,6 +43,7 @@ Status TrackerParams::validate() const {
   if (lookahead_strides < 1 || lookahead_strides > 100) return Status::failure("lookahead_strides must be in [1, 100]");
   if (stall_strides < 1) return Status::failure("stall_strides must be at least 1");
   if (!nonNegative(stall_distance)) return Status::failure("stall_distance must be >= 0");
+  if (!nonNegative(stand_margin)) return Status::failure("stand_margin must be >= 0");
   return Status::success();
 }
 
@@ -60,7 +61,8 @@ Status loadTrackerParams(const std::string& yaml_file, TrackerParams* params) {
       {"heading_weight", &p.heading_weight},         {"along_track_weight", &p.along_track_weight},
       {"cost_weight", &p.cost_weight},               {"turn_change_weight", &p.turn_change_weight},
       {"rejoin_distance", &p.rejoin_distance},
-      {"rejoin_heading", &p.rejoin_heading},         {"stall_distance", &p.stall_distance}};
+      {"rejoin_heading", &p.rejoin_heading},         {"stall_distance", &p.stall_distance},
+      {"stand_margin", &p.stand_margin}};
   const std::map<std::string, int*> ints = {{"horizon", &p.horizon},
                                             {"samples", &p.samples},
                                             {"deep_samples", &p.deep_samples},
@@ -500,7 +502,8 @@ TrackerDecision SbmpcTracker::next(const State& measured, const Control& execute
     d.message = "the robot has not advanced for " + std::to_string(stalled_) + " strides (blocked?)";
     return finish(d);
   }
-  if (goal_.contains(predicted.x, predicted.y) || goal_.contains(measured.x, measured.y)) {
+  const double deep = std::max(goal_.tolerance - params_.stand_margin, 0.5 * goal_.tolerance);
+  if (std::hypot(predicted.x - goal_.x, predicted.y - goal_.y) <= deep || goal_.contains(measured.x, measured.y)) {
     d.action = TrackerAction::kStand;
     d.stand = true;
     d.message = "the goal region is reached";

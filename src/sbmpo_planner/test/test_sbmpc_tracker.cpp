@@ -205,6 +205,34 @@ TEST(SbmpcTracker, RefusesPlansWithoutStrides) {
   EXPECT_FALSE(fx.tracker->start(empty, &first).ok());
 }
 
+TEST(SbmpcTracker, StandsOnAPredictionDeepInsideTheGoalRegionOnly) {
+  // The plan ends at its first stride inside the region, near the edge. With stand_margin 0 the
+  // tracker stands on the prediction of that end; with 0.15 m it lets the robot run on (the loop,
+  // like the odometry, ends the goal when the trunk enters the region), so a robot a little beside
+  // its prediction does not stop outside.
+  Fixture fx;
+  const State end = fx.plan.strides.back().end;
+  const double to_goal = std::hypot(end.x - kGoal.x, end.y - kGoal.y);
+  ASSERT_LT(to_goal, kGoal.tolerance);
+  ASSERT_GT(to_goal, kGoal.tolerance - 0.15) << "the plan ends deep inside: nothing to test";
+  for (const double margin : {0.0, 0.15}) {
+    TrackerParams params = fx.tracker_params;
+    params.stand_margin = margin;
+    std::unique_ptr<SbmpcTracker> tracker;
+    ASSERT_TRUE(SbmpcTracker::create(fx.planner_params, params, fx.model, &tracker).ok());
+    ASSERT_TRUE(tracker->setMap(fx.grid).ok());
+    const test::LoopResult r = test::runTracker(tracker.get(), fx.plan, *fx.model, &fx.grid, 200);
+    EXPECT_TRUE(r.reached_goal) << margin;
+    ASSERT_FALSE(r.decisions.empty());
+    const TrackerDecision& last = r.decisions.back();  // predicts the plan's end
+    EXPECT_NEAR(std::hypot(last.predicted.x - end.x, last.predicted.y - end.y), 0.0, 1e-9) << margin;
+    EXPECT_EQ(last.stand, margin == 0.0) << margin;
+  }
+  TrackerParams bad;
+  bad.stand_margin = -0.1;
+  EXPECT_NE(bad.validate().error.find("stand_margin"), std::string::npos);
+}
+
 TEST(StandWatch, PlansAgainOutsideTheGoalRegionThenGivesUp) {
   StandWatch w(0.3, 3);
   w.reset();

@@ -38,6 +38,11 @@ struct TrackerParams {
   /// row that each moved it less than stall_distance; the tracker then gives up (kFailed).
   int stall_strides = 4;
   double stall_distance = 0.05;      //!< [m]
+  /// [m] the robot stands when its predicted pose lies this far inside the goal region (at most
+  /// half the region's radius), or once it is inside: a plan ends at the region's edge, and a robot
+  /// stood on a prediction at the edge stops beside the region as often as in it (the odometry
+  /// ends the goal the moment the trunk enters, so running on costs nothing then).
+  double stand_margin = 0.15;
   /// Keep an LPA* search of the followed plan, so that a map change that blocks it is repaired with
   /// Planner::replan() (costs one extra solve() at start()); false: re-solve from the robot instead.
   bool repair = true;
