@@ -6,6 +6,7 @@
 #include <rosgraph_msgs/Clock.h>
 #include <sensor_msgs/JointState.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "llama_bullet_sim/ros/conversions.h"
@@ -94,14 +95,18 @@ Status LlamaSimRos::init() {
   s = createSimulation(config, choice, &sim_);
   if (!s.ok()) return s;
 
+  // Queues of a second of sim time at publish_rate: run as fast as possible the simulator publishes
+  // in bursts between stride boundaries, and with queues of 10 the subscribers (the tracker's goal
+  // check, rosbag) lost runs of odometry covering up to 2 s (docs/simulator.md).
+  const int queue = static_cast<int>(std::min(1000.0, std::max(10.0, std::ceil(params_.publish_rate))));
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
-  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
-  power_pub_ = nh_.advertise<llama_msgs::PowerState>("llama/power", 10);
+  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", queue);
+  odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", queue);
+  power_pub_ = nh_.advertise<llama_msgs::PowerState>("llama/power", queue);
   stride_pub_ = nh_.advertise<llama_msgs::StrideReport>("llama/stride", 100);
   map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, true);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("llama/obstacles", 1, true);
-  status_pub_ = nh_.advertise<llama_msgs::SimStatus>("llama/sim_status", 10);
+  status_pub_ = nh_.advertise<llama_msgs::SimStatus>("llama/sim_status", queue);
   command_sub_ = nh_.subscribe("llama/gait_command", 10, &LlamaSimRos::onGaitCommand, this);
   sim_->setStrideCallback([this](const StrideRecord& r) {
     stride_pub_.publish(toStrideReport(r));

@@ -114,9 +114,11 @@ Status SbmpcTrackerRos::init() {
   command_pub_ = nh_.advertise<llama_msgs::GaitCommand>("llama/gait_command", 10);
   path_pub_ = pnh_.advertise<nav_msgs::Path>("executed_path", 1, true);
   goal_pub_ = nh_.advertise<move_base_msgs::MoveBaseActionGoal>("move_base/goal", 1);
-  odom_sub_ = nh_.subscribe("odom", 10, &SbmpcTrackerRos::onOdom, this);
+  // Odometry and totals come in bursts when the simulator runs as fast as it can: queues of 1 s at
+  // 100 Hz, so that the goal check and the executed path see every sample.
+  odom_sub_ = nh_.subscribe("odom", 100, &SbmpcTrackerRos::onOdom, this);
   stride_sub_ = nh_.subscribe("llama/stride", 100, &SbmpcTrackerRos::onStride, this);
-  status_sub_ = nh_.subscribe("llama/sim_status", 10, &SbmpcTrackerRos::onStatus, this);
+  status_sub_ = nh_.subscribe("llama/sim_status", 100, &SbmpcTrackerRos::onStatus, this);
   map_sub_ = nh_.subscribe("map", 1, &SbmpcTrackerRos::onMap, this);
   simple_goal_sub_ = nh_.subscribe("move_base_simple/goal", 1, &SbmpcTrackerRos::onSimpleGoal, this);
   planner_client_ = nh_.serviceClient<llama_msgs::MakeStridePlan>(params_.planner_service);
