@@ -12,6 +12,8 @@
   <arg name="result_file" default="" doc="write the goal's result JSON here; the launch then ends"/>
   <arg name="lockstep" default="true" doc="the simulator waits at each stride boundary for the tracker's command"/>
   <arg name="model_file" default="$(find stride_model)/models/default.json" doc="stride model"/>
+  <arg name="planner_params" default="$(find sbmpo_planner)/config/sbmpo.yaml" doc="planner parameters (PlannerParams YAML)"/>
+  <arg name="tracker_params" default="$(find sbmpo_planner)/config/sbmpc_tracker.yaml" doc="tracker parameters (TrackerParams YAML)"/>
 
   <arg name="scenario_file" value="$(eval arg('scenario') if '/' in arg('scenario') else find('sbmpo_planner') + '/scenarios/' + arg('scenario') + '.yaml')"/>
   <arg name="tracker_required" value="$(eval arg('result_file') != '')"/>
@@ -28,7 +30,7 @@
   </node>
 
   <node pkg="sbmpo_planner" type="sbmpo_planner_node" name="sbmpo_planner" output="screen">
-    <rosparam file="$(find sbmpo_planner)/config/sbmpo.yaml" command="load"/>
+    <rosparam file="$(arg planner_params)" command="load"/>
     <param name="cost" value="$(arg cost)"/>
     <param name="model_file" value="$(arg model_file)"/>
   </node>
@@ -37,8 +39,8 @@
         required="$(arg tracker_required)">
     <param name="cost" value="$(arg cost)"/>
     <param name="model_file" value="$(arg model_file)"/>
-    <param name="params_file" value="$(find sbmpo_planner)/config/sbmpo.yaml"/>
-    <param name="tracker_params_file" value="$(find sbmpo_planner)/config/sbmpc_tracker.yaml"/>
+    <param name="params_file" value="$(arg planner_params)"/>
+    <param name="tracker_params_file" value="$(arg tracker_params)"/>
     <param name="scenario_file" value="$(arg scenario_file)"/>
     <param name="auto_goal" value="$(arg auto_goal)"/>
     <param name="result_file" value="$(arg result_file)"/>
