@@ -260,6 +260,17 @@ bool SbmpcTrackerRos::startGoal() {
     endGoal("aborted", "tracker: " + s.error, odom_time_);
     return false;
   }
+  // A publisher drops what it sends before a subscriber has connected. Launched together with the
+  // simulator, the first plan can be ready before the simulator's subscription is: the commands were
+  // lost and the robot stood until the run timed out (found in a batch of runs on a loaded machine).
+  const ros::WallTime connect_deadline = ros::WallTime::now() + ros::WallDuration(params_.plan_timeout);
+  while (ros::ok() && command_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < connect_deadline) {
+    ros::WallDuration(0.005).sleep();
+  }
+  if (command_pub_.getNumSubscribers() == 0) {
+    endGoal("aborted", "nobody subscribes to " + command_pub_.getTopic() + " (is the simulator running?)", odom_time_);
+    return false;
+  }
   odom_wall_ = ros::WallTime::now();
   const ros::Time now = ros::Time::now();
   command_time_ = now.toSec();

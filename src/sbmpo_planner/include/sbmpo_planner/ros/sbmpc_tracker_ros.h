@@ -38,7 +38,7 @@ struct TrackerRosParams {
   /// ~real_time_factor of the simulator: wall-clock timeouts are divided by it (0: as 1).
   double real_time_factor = 1.0;
   double settle_time = 0.3;         //!< ~settle_time [s of sim time] standing still before planning
-  double plan_timeout = 10.0;       //!< ~plan_timeout [s of wall time] for the planner service
+  double plan_timeout = 10.0;       //!< ~plan_timeout [s of wall time] for the planner service and for a subscriber of the commands
   std::string result_file;          //!< ~result_file: write the goal's result JSON here, then exit
   std::string scenario_file;        //!< ~scenario_file: names the result; with auto_goal its goal is sent
   bool auto_goal = false;           //!< ~auto_goal: send the scenario's goal once everything is up
