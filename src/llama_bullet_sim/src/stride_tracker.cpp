@@ -39,12 +39,20 @@ std::optional<StrideRecord> StrideTracker::update(double time, const Pose2D& pos
     }
     // Index 0 means the controller stands (StartStopController): the stride closes, none opens.
     open_ = stride_index != 0;
-    if (!open_) return finished;
+    if (!open_) {
+      has_previous_ = false;  // a stand: the next start is a change
+      return finished;
+    }
     current_ = StrideRecord();
     current_.index = stride_index;
     current_.startup = startup;
     current_.f = active.f;
     current_.dy = active.dy;
+    const bool same = has_previous_ && active.f == previous_.f && active.dy == previous_.dy;
+    current_.strides_since_change = startup ? 0 : (same ? previous_since_change_ + 1 : 0);
+    has_previous_ = !startup;
+    previous_ = active;
+    previous_since_change_ = current_.strides_since_change;
     current_.start_time = time;
     current_.start_pose = pose;
     yaw_change_ = 0.0;

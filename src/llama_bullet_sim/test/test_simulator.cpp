@@ -169,6 +169,28 @@ TEST(Simulator, StridesFollowTheControllersBoundaries) {
   EXPECT_NEAR(energy, energy_at_last - energy_at_first, 1e-9 * energy);
 }
 
+TEST(StrideTracker, CountsTheStridesSinceTheGaitLastChanged) {
+  // (stride index, command f, start-up): a start-up stride, three at 3 Hz, two at 4 Hz, a stand,
+  // a new start-up, one at 4 Hz.
+  struct Step { int index; double f; bool startup; };
+  const std::vector<Step> steps = {{0, 3, true}, {1, 3, true}, {2, 3, false}, {3, 3, false}, {4, 3, false},
+                                   {5, 4, false}, {6, 4, false}, {0, 4, false}, {1, 4, true}, {2, 4, false},
+                                   {3, 4, false}};
+  StrideTracker tracker;
+  std::vector<StrideRecord> done;
+  double t = 0.0;
+  for (const Step& s : steps) {
+    const auto r = tracker.update(t, Pose2D{t, 0.0, 0.0}, s.index, {s.f, 0.0}, s.startup, 100.0, 0.1);
+    if (r) done.push_back(*r);
+    t += 0.1;
+  }
+  const std::vector<int> expected = {0, 0, 1, 2, 0, 1, 0, 0};  // strides 1-6, then 1-2 after the stand
+  ASSERT_EQ(done.size(), expected.size());
+  for (std::size_t i = 0; i < done.size(); ++i) EXPECT_EQ(done[i].strides_since_change, expected[i]) << "stride " << i;
+  EXPECT_TRUE(done[0].startup);
+  EXPECT_TRUE(done[6].startup);
+}
+
 TEST(Simulator, TrunkDrivenIntoABoxIsACollision) {
   SimConfig c = tableOneConfig();
   Scenario s;

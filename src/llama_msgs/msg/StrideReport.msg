@@ -3,6 +3,9 @@
 std_msgs/Header header             # stamp: end of the stride (sim time); frame_id: odom
 uint32 index                       # stride counter since the controller started
 bool startup                       # true for strides of the start-up transient (excluded from training)
+uint32 strides_since_change        # strides since the gait last changed: 0 for the first stride of a new
+                                   # command and for the first after the start-up, 1 for the next, ...
+                                   # (the settling strides train leaves out, see stride_model docs)
 float64 f                          # commanded frequency during the stride [Hz]
 float64 dy                         # commanded turn gain DY during the stride [-]
 float64 duration                   # measured stride duration [s]

@@ -2,6 +2,9 @@
 train_fraction: 0.70          # random 70/15/15 split of the strides (seeded)
 validation_fraction: 0.15
 seed: 1                       # split and weight initialisation; --seed overrides
+settle_strides: 2             # strides after a change of command (or the start-up) left out: the gait settles
+                              # over about two strides, and the planner prices those as its transition energy
+                              # (fit_transients.py fits the same two strides; docs/stride_model.md)
 max_epochs: 1000
 max_validation_failures: 6    # early stop: validation error not below its best 6 epochs in a row
 mu_initial: 1.0e-3            # Levenberg-Marquardt damping and its factors (MATLAB trainlm's)

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Fits the energy of command changes that the steady-stride model does not see.
 
-    fit_transients.py --bag strides.bag [--bag ...] [--model MODEL.json] [--json]
+    fit_transients.py --bag strides.bag [--bag ...] [--model MODEL.json] [--settling] [--json]
 
 A new (f, DY) takes effect at a stride boundary and the gait needs about two strides to settle:
 those strides spend more (or less) than the model predicts for their control. Over every
@@ -10,7 +10,10 @@ the two strides after the change, E - P_model(f, DY) * t summed, on |df| and |dD
 squares through the origin: no change, no excess), and reports the start-up excess (the flagged
 start-up strides of each run against the model). The planner's transition_energy_per_hz
 (sbmpo_planner config/sbmpo.yaml) is the |df| coefficient. Strides of one run follow each other in
-the bag (collect's order); a run begins where the stride index does not increase.
+the bag (collect's order); a run begins where the stride index does not increase. With --settling
+it also prints how the power of the strides after a change settles: the mean and RMS of
+(measured - model) mean power by StrideReport.strides_since_change (0, 1, ..., 5 and more),
+start-up strides apart; train's settle_strides leaves out the first ones.
 """
 import argparse
 import json
@@ -67,6 +70,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[1])
     ap.add_argument("--bag", action="append", required=True, help="stride bag (repeatable)")
     ap.add_argument("--model", help="stride model (default: the installed default model)")
+    ap.add_argument("--settling", action="store_true", help="power residual by strides since the last change")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
     args = ap.parse_args()
     model_path = args.model or rospkg.RosPack().get_path("stride_model") + "/models/default.json"
@@ -106,6 +110,14 @@ def main():
               "startup_excess_J": float(np.mean(startup)) if startup else None,
               "startup_excess_sd_J": float(np.std(startup)) if startup else None,
               "start_energy_per_hz": start_per_hz, "starts": len(start_f), "model": model_path}
+    if args.settling:
+        buckets = {}
+        for run in runs:
+            for st in run:
+                if not st.startup:
+                    buckets.setdefault(min(st.strides_since_change, 5), []).append(st.mean_power - model.power(st.f, st.dy))
+        result["settling"] = [{"strides_since_change": k, "strides": len(v), "mean_W": float(np.mean(v)),
+                               "rms_W": float(np.sqrt(np.mean(np.square(v))))} for k, v in sorted(buckets.items())]
     if args.json:
         print(json.dumps(result, indent=1))
     else:
@@ -119,6 +131,10 @@ def main():
         if start_f:
             print("fit_transients: the two strides after the start-up ones: %.0f J above the model on average"
                   " (%d starts); per Hz of the first stride's f: %.1f J/Hz" % (np.mean(start_excess), len(start_f), start_per_hz))
+        for b in result.get("settling", []):
+            print("fit_transients: %s strides since a change: %5d strides, power %+7.1f W above the model (RMS %.1f W)"
+                  % ("%d" % b["strides_since_change"] if b["strides_since_change"] < 5 else "5+",
+                     b["strides"], b["mean_W"], b["rms_W"]))
         print("transition_energy_per_hz: %.1f" % per_hz)
         if start_f:
             print("start_energy_per_hz: %.1f" % start_per_hz)

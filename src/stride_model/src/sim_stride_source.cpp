@@ -1,5 +1,6 @@
 #include "stride_model/sim_stride_source.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -15,6 +16,7 @@ StrideSample toSample(const llama_bullet_sim::StrideRecord& r) {
   s.stamp = r.start_time + r.duration;
   s.index = static_cast<std::uint32_t>(r.index);
   s.startup = r.startup;
+  s.strides_since_change = static_cast<std::uint32_t>(std::max(0, r.strides_since_change));
   s.f = r.f;
   s.dy = r.dy;
   s.duration = r.duration;

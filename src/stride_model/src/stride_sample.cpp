@@ -7,13 +7,17 @@
 namespace stride_model {
 
 TrainingData selectTrainingData(const std::vector<StrideSample>& samples, double f_min, double f_max,
-                                double dy_min, double dy_max, SampleFilterReport* report) {
+                                double dy_min, double dy_max, int settle_strides, SampleFilterReport* report) {
   SampleFilterReport r;
   std::vector<const StrideSample*> kept;
   kept.reserve(samples.size());
   for (const StrideSample& s : samples) {
     if (s.startup) {
       ++r.startup;
+      continue;
+    }
+    if (static_cast<long>(s.strides_since_change) < settle_strides) {
+      ++r.settling;
       continue;
     }
     const double v[] = {s.f, s.dy, s.omega, s.vx, s.vy, s.power};

@@ -24,6 +24,8 @@ Status SyntheticStrideSource::run(const RunSpec& spec, const StrideSink& sink) {
   std::uint32_t index = 0;
   Eigen::Vector4d previous = Eigen::Vector4d::Zero();
   bool have_previous = false;
+  std::uint32_t since_change = 0;
+  bool after_startup = true;
   for (const Segment& seg : spec.segments) {
     const Eigen::Vector4d target = rel.steady(seg.f, seg.dy);
     for (int k = 0; k < seg.strides; ++k, ++index) {
@@ -35,6 +37,9 @@ Status SyntheticStrideSource::run(const RunSpec& spec, const StrideSink& sink) {
         mean = 0.5 * (previous + target);
       }
       s.startup = startup;
+      since_change = (startup || k == 0 || after_startup) ? 0 : since_change + 1;
+      after_startup = startup;
+      s.strides_since_change = since_change;
       s.index = index;
       s.f = seg.f;
       s.dy = seg.dy;

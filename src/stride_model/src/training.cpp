@@ -66,6 +66,7 @@ Status TrainingParams::validate() const {
   if (!s.ok()) return s;
   if (train_fraction + validation_fraction > 1.0 + 1e-12)
     return Status::failure("train_fraction + validation_fraction must not exceed 1");
+  if (settle_strides < 0 || settle_strides > 100) return Status::failure("settle_strides must be in [0, 100]");
   s = lm.validate();
   if (!s.ok()) return s;
   return domain.validate();
@@ -77,6 +78,7 @@ Status loadTrainingParams(const std::string& yaml_file, TrainingParams* params) 
   fields.number("train_fraction", &p.train_fraction);
   fields.number("validation_fraction", &p.validation_fraction);
   fields.unsignedInteger("seed", &p.seed);
+  fields.integer("settle_strides", &p.settle_strides);
   fields.integer("max_epochs", &p.lm.max_epochs);
   fields.integer("max_validation_failures", &p.lm.max_validation_failures);
   fields.number("mu_initial", &p.lm.mu_initial);

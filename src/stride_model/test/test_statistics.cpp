@@ -4,6 +4,7 @@
 
 #include "stride_model/statistics.h"
 #include "stride_model/stride_sample.h"
+#include "stride_model/training.h"
 
 namespace stride_model {
 namespace {
@@ -56,7 +57,7 @@ TEST(TrainingData, SelectionExcludesStartupNonFiniteAndOutOfDomain) {
   samples[2].power = std::nan("");
   samples[3].f = 5.0;
   SampleFilterReport r;
-  const TrainingData d = selectTrainingData(samples, 2.5, 4.74, -0.12, 0.12, &r);
+  const TrainingData d = selectTrainingData(samples, 2.5, 4.74, -0.12, 0.12, 0, &r);
   EXPECT_EQ(r.kept, 3u);
   EXPECT_EQ(r.startup, 1u);
   EXPECT_EQ(r.non_finite, 1u);
@@ -65,6 +66,25 @@ TEST(TrainingData, SelectionExcludesStartupNonFiniteAndOutOfDomain) {
   EXPECT_EQ(d.targets(1, 0), 0.0);  // vx of samples 0, 4, 5 in order
   EXPECT_EQ(d.targets(1, 1), 4.0);
   EXPECT_EQ(d.targets(1, 2), 5.0);
+}
+
+TEST(TrainingData, SelectionLeavesOutTheStridesSettlingAfterAChange) {
+  std::vector<StrideSample> samples(6);
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    samples[i].f = 3.0;
+    samples[i].vx = static_cast<double>(i);
+  }
+  const std::uint32_t since[] = {0, 1, 2, 3, 0, 2};
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].strides_since_change = since[i];
+  SampleFilterReport r;
+  const TrainingData d = selectTrainingData(samples, 2.5, 4.74, -0.12, 0.12, 2, &r);
+  EXPECT_EQ(r.settling, 3u);
+  ASSERT_EQ(d.size(), 3u);
+  EXPECT_EQ(d.targets(1, 0), 2.0);
+  EXPECT_EQ(d.targets(1, 1), 3.0);
+  EXPECT_EQ(d.targets(1, 2), 5.0);
+  EXPECT_EQ(selectTrainingData(samples, 2.5, 4.74, -0.12, 0.12, 0, &r).size(), 6u);
+  EXPECT_EQ(r.settling, 0u);
 }
 
 TEST(TrainingData, HashIsFnv1aOfTheSamples) {
@@ -76,6 +96,22 @@ TEST(TrainingData, HashIsFnv1aOfTheSamples) {
   b.targets(3, 2) = std::nextafter(1.5, 2.0);
   EXPECT_NE(datasetHash(a), datasetHash(b));
   EXPECT_EQ(datasetHash(a).size(), 8u + 16u);
+}
+
+}  // namespace
+}  // namespace stride_model
+
+namespace stride_model {
+namespace {
+
+TEST(TrainingParams, SettleStridesMustBeANonNegativeCount) {
+  TrainingParams p;
+  EXPECT_EQ(p.settle_strides, 2);
+  EXPECT_TRUE(p.validate().ok());
+  p.settle_strides = -1;
+  const Status s = p.validate();
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.error.find("settle_strides"), std::string::npos) << s.error;
 }
 
 }  // namespace

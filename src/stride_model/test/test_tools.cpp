@@ -110,7 +110,7 @@ TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {
     std::ofstream os(dir + "/collect.yaml");
     os << "sweep_f: [2.5, 3.5, 4.74]\nsweep_dy_step: 0.06\nsweep_strides: 6\nrandom_runs: 3\nrandom_strides: 8\n";
     std::ofstream ts(dir + "/train.yaml");
-    ts << "max_epochs: 8\n";
+    ts << "max_epochs: 8\nsettle_strides: 0\n";
   }
   const std::string bag = dir + "/strides.bag";
   const Output c = runTool("collect", "--source synthetic --jobs 2 --json --config " + dir + "/collect.yaml --out " + bag);
@@ -128,6 +128,7 @@ TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {
   const nlohmann::json tj = nlohmann::json::parse(t.out);
   EXPECT_EQ(tj.at("samples").get<int>(), 3 * 5 * 6 + 3 * 8);  // start-up strides excluded
   EXPECT_EQ(tj.at("excluded").at("startup").get<int>(), 18 * 3);
+  EXPECT_EQ(tj.at("excluded").at("settling").get<int>(), 0);
   EXPECT_EQ(tj.at("seed").get<int>(), 5);
   EXPECT_EQ(tj.at("source").get<std::string>(), "synthetic-provisional");
   EXPECT_TRUE(tj.at("r2").at("test").contains("power"));
@@ -142,6 +143,20 @@ TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {
   const Output p = runTool("predict", "--json --model " + model + " 3.0 0.0");
   ASSERT_EQ(p.code, 0) << p.err;
   EXPECT_EQ(nlohmann::json::parse(p.out).at("power_W").get<double>(), trained.predict(3.0, 0.0).power);
+
+  // The installed default (settle_strides: 2) also leaves out the two strides after every change:
+  // at least the two after each sweep run's start-up.
+  {
+    std::ofstream ts(dir + "/train2.yaml");
+    ts << "max_epochs: 2\n";
+  }
+  const Output t2 = runTool("train", "--json --config " + dir + "/train2.yaml --bag " + bag + " --out " + dir + "/m2.json");
+  ASSERT_EQ(t2.code, 0) << t2.err;
+  const nlohmann::json t2j = nlohmann::json::parse(t2.out);
+  const int settling = t2j.at("excluded").at("settling").get<int>();
+  EXPECT_GE(settling, 3 * 5 * 2);
+  EXPECT_EQ(t2j.at("samples").get<int>(), 3 * 5 * 6 + 3 * 8 - settling);
+  EXPECT_NE(t2.err.find("settling (fewer than 2 strides since a change)"), std::string::npos) << t2.err;
 
   const Output bad = runTool("train", "--bag /nonexistent.bag --out " + model);
   EXPECT_NE(bad.code, 0);
@@ -170,6 +185,7 @@ TEST(FitTransientsTool, RecoversTheTransitionAndStartEnergiesOfSyntheticRuns) {
       StrideSample s;
       s.index = i + 1;
       s.startup = i == 0;
+      s.strides_since_change = i == 0 ? 0 : (i - 1) % 4;  // every command holds 4 strides
       s.f = i == 0 ? commands[0].first : commands[i - 1].first;
       s.dy = i == 0 ? 0.0 : commands[i - 1].second;
       s.duration = 1.0 / s.f;
@@ -195,6 +211,18 @@ TEST(FitTransientsTool, RecoversTheTransitionAndStartEnergiesOfSyntheticRuns) {
   EXPECT_NEAR(j.at("transition_energy_per_hz").get<double>(), 100.0, 1e-3);
   EXPECT_NEAR(j.at("start_energy_per_hz").get<double>(), 150.0, 1e-3);
   EXPECT_EQ(j.at("starts").get<int>(), 12);
+  EXPECT_FALSE(j.contains("settling"));
+  // By strides since the change: the excess is all in the first two.
+  const Output settling = runTool("fit_transients.py", "--json --settling --bag " + bag);
+  ASSERT_EQ(settling.code, 0) << settling.err;
+  const nlohmann::json sj = nlohmann::json::parse(settling.out).at("settling");
+  ASSERT_EQ(sj.size(), 4u);
+  for (const auto& b : sj) {
+    const int k = b.at("strides_since_change").get<int>();
+    EXPECT_EQ(b.at("strides").get<int>(), 12 * 5) << k;
+    if (k < 2) EXPECT_GT(b.at("mean_W").get<double>(), 50.0) << k;
+    else EXPECT_NEAR(b.at("mean_W").get<double>(), 0.0, 1e-6) << k;
+  }
   const Output bad = runTool("fit_transients.py", "--bag " + dir + "/missing.bag");
   EXPECT_NE(bad.code, 0);
   EXPECT_EQ(lineCount(bad.err), 1) << bad.err;

@@ -13,6 +13,9 @@ struct StrideRecord {
   /// The stride began during or right at the end of the controller's start-up
   /// (for the trot controller: stride 1, its amplitude ramp). Not for training.
   bool startup = false;
+  /// Strides since the gait last changed: 0 for the first stride of a new command and for the first
+  /// after the start-up (start-up strides: 0), then 1, 2, ...
+  int strides_since_change = 0;
   double f = 0.0;           //!< commanded frequency [Hz]
   double dy = 0.0;          //!< commanded turn gain [m]
   double start_time = 0.0;  //!< [s]
@@ -53,6 +56,9 @@ class StrideTracker {
   double yaw_change_ = 0.0;
   double last_yaw_ = 0.0;
   double first_start_ = -1.0;
+  bool has_previous_ = false;  //!< a non-start-up stride ran before this one without a stop
+  llama_controller::StrideCommand previous_;
+  int previous_since_change_ = 0;
 };
 
 /// Angle wrapped into (-pi, pi].

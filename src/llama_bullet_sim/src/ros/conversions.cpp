@@ -10,6 +10,7 @@ llama_msgs::StrideReport toStrideReport(const StrideRecord& r, const std::string
   m.header.frame_id = frame_id;
   m.index = static_cast<uint32_t>(std::max(0, r.index));
   m.startup = r.startup;
+  m.strides_since_change = static_cast<uint32_t>(std::max(0, r.strides_since_change));
   m.f = r.f;
   m.dy = r.dy;
   m.duration = r.duration;

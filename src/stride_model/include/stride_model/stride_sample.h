@@ -20,6 +20,9 @@ struct StrideSample {
   double stamp = 0.0;        //!< end of the stride, sim time [s]
   std::uint32_t index = 0;   //!< stride counter since the controller started
   bool startup = false;      //!< start-up transient, never used for training
+  /// Strides since the gait last changed (llama_msgs/StrideReport): 0 for the first stride of a new
+  /// command and for the first after the start-up.
+  std::uint32_t strides_since_change = 0;
   double f = 0.0;            //!< commanded stride frequency [Hz]
   double dy = 0.0;           //!< commanded turn gain [m]
   double duration = 0.0;     //!< measured stride duration [s]
@@ -36,6 +39,7 @@ struct StrideSample {
 struct SampleFilterReport {
   std::size_t kept = 0;
   std::size_t startup = 0;         //!< flagged start-up strides
+  std::size_t settling = 0;        //!< strides_since_change below the settling count
   std::size_t non_finite = 0;      //!< a control or an output is NaN/inf
   std::size_t out_of_domain = 0;   //!< control outside the model's control domain
 };
@@ -47,10 +51,10 @@ struct TrainingData {
   std::size_t size() const { return static_cast<std::size_t>(inputs.cols()); }
 };
 
-/// Keeps the strides usable for training: not start-up, finite, control inside
-/// [f_min, f_max] x [dy_min, dy_max]. Order is preserved.
+/// Keeps the strides usable for training: not start-up, settled (strides_since_change at least
+/// @p settle_strides), finite, control inside [f_min, f_max] x [dy_min, dy_max]. Order is preserved.
 TrainingData selectTrainingData(const std::vector<StrideSample>& samples, double f_min, double f_max,
-                                double dy_min, double dy_max, SampleFilterReport* report);
+                                double dy_min, double dy_max, int settle_strides, SampleFilterReport* report);
 
 /// FNV-1a (64 bit) over the IEEE-754 bytes, least significant first, of
 /// f, dy, omega, vx, vy, power of every column in order; "fnv1a64:" + 16 hex digits.

@@ -14,12 +14,15 @@ struct TrainingParams {
   double train_fraction = 0.70;       //!< of the samples, randomly drawn with the seed
   double validation_fraction = 0.15;  //!< the rest is the test split
   std::uint64_t seed = 1;             //!< split permutation, then weight initialisation
+  /// Strides after a change of the gait left out of training (StrideSample::strides_since_change
+  /// below this): the planner adds their extra energy as its transition term.
+  int settle_strides = 2;
   LmParams lm;
   ControlDomain domain;               //!< stored in the model; samples outside are excluded
   Status validate() const;
 };
 
-/// Reads a flat YAML map of TrainingParams (keys: train_fraction, validation_fraction, seed,
+/// Reads a flat YAML map of TrainingParams (keys: train_fraction, validation_fraction, seed, settle_strides,
 /// max_epochs, max_validation_failures, mu_initial, mu_decrease, mu_increase, mu_max,
 /// min_gradient, goal_mse, f_min, f_max, dy_min, dy_max). Keys may be omitted (defaults kept);
 /// unknown keys and bad values are errors naming the key. @p params unchanged on failure.

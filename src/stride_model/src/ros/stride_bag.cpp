@@ -51,6 +51,7 @@ llama_msgs::StrideReport toMsg(const StrideSample& s) {
   m.header.frame_id = "odom";
   m.index = s.index;
   m.startup = s.startup;
+  m.strides_since_change = s.strides_since_change;
   m.f = s.f;
   m.dy = s.dy;
   m.duration = s.duration;
@@ -69,6 +70,7 @@ StrideSample fromMsg(const llama_msgs::StrideReport& m) {
   s.stamp = m.header.stamp.toSec();
   s.index = m.index;
   s.startup = m.startup;
+  s.strides_since_change = m.strides_since_change;
   s.f = m.f;
   s.dy = m.dy;
   s.duration = m.duration;

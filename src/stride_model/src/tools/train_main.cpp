@@ -128,9 +128,13 @@ int run(int argc, char** argv) {
   }
   SampleFilterReport filter;
   const ControlDomain& d = params.domain;
-  const TrainingData data = selectTrainingData(contents.samples, d.f_min, d.f_max, d.dy_min, d.dy_max, &filter);
-  std::fprintf(stderr, "train: %zu strides used, excluded %zu start-up, %zu non-finite, %zu out of domain\n",
-               filter.kept, filter.startup, filter.non_finite, filter.out_of_domain);
+  const TrainingData data = selectTrainingData(contents.samples, d.f_min, d.f_max, d.dy_min, d.dy_max,
+                                                params.settle_strides, &filter);
+  std::fprintf(stderr,
+               "train: %zu strides used, excluded %zu start-up, %zu settling (fewer than %d strides since a change), "
+               "%zu non-finite, %zu out of domain\n",
+               filter.kept, filter.startup, filter.settling, params.settle_strides, filter.non_finite,
+               filter.out_of_domain);
   const std::string source = dataSource(sources);
 
   StrideModel model;
@@ -163,7 +167,7 @@ int run(int argc, char** argv) {
     cli::printJson({{"model", out_file},
                     {"source", md.source},
                     {"samples", md.samples},
-                    {"excluded", {{"startup", filter.startup}, {"non_finite", filter.non_finite},
+                    {"excluded", {{"startup", filter.startup}, {"settling", filter.settling}, {"non_finite", filter.non_finite},
                                   {"out_of_domain", filter.out_of_domain}}},
                     {"split_samples", {{"train", md.train_samples}, {"validation", md.validation_samples},
                                        {"test", md.test_samples}}},
