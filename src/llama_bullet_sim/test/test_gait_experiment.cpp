@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 #include "llama_bullet_sim/gait_experiment.h"
@@ -63,6 +65,49 @@ TEST(GaitExperiment, OppositeTurnGainsTurnOppositeWays) {
   }
   EXPECT_GT(yaw_rate[0], 0.1);   // + turns left (CCW)
   EXPECT_LT(yaw_rate[1], -0.1);  // - turns right
+}
+
+/// Standard deviation of vy and of the mean power over the settled strides (2 or more after the start-up).
+std::pair<double, double> strideScatter(const std::string& gait_file, double f) {
+  GaitExperiment e = tableTwo(20.0);
+  e.controller.gait_file = gait_file;
+  e.initial_command = StrideCommand{f, 0.0};
+  std::vector<StrideRecord> strides;
+  e.on_step = [&strides](const Simulator& sim) {
+    for (std::size_t i = strides.size(); i < sim.strides().size(); ++i) strides.push_back(sim.strides()[i]);
+  };
+  GaitRunResult r;
+  EXPECT_TRUE(runGaitExperiment(e, &r).ok());
+  EXPECT_FALSE(r.metrics.fell) << r.metrics.fall_reason;
+  double n = 0, vy = 0, vy2 = 0, p = 0, p2 = 0;
+  for (const StrideRecord& s : strides) {
+    if (s.startup || s.strides_since_change < 2) continue;
+    ++n;
+    vy += s.vy;
+    vy2 += s.vy * s.vy;
+    p += s.mean_power;
+    p2 += s.mean_power * s.mean_power;
+  }
+  EXPECT_GT(n, 40);
+  return {std::sqrt(std::max(0.0, vy2 / n - (vy / n) * (vy / n))), std::sqrt(std::max(0.0, p2 / n - (p / n) * (p / n)))};
+}
+
+TEST(GaitExperiment, TrunkFeedbackMakesTheSlowTrotRepeatStrideByStride) {
+  // At 2.5 Hz the open-loop trot of the paper rocks sideways over about three strides, so single
+  // strides at one command differ; the shipped trunk feedback (gait.yaml) damps that.
+  llama_controller::GaitParams open_loop;
+  llama_controller::GaitBounds bounds;
+  ASSERT_TRUE(llama_controller::loadGaitParams(llama_controller::defaultGaitFile(), &open_loop, &bounds).ok());
+  ASSERT_GT(open_loop.lateral_velocity_gain, 0.0);
+  open_loop.lateral_velocity_gain = open_loop.attitude_gain = open_loop.attitude_damping = 0.0;
+  const std::string open_file = ::testing::TempDir() + "/open_loop_gait.yaml";
+  ASSERT_TRUE(llama_controller::saveGaitParams(open_file, open_loop, bounds).ok());
+  const auto open = strideScatter(open_file, 2.5);
+  const auto closed = strideScatter(llama_controller::defaultGaitFile(), 2.5);
+  EXPECT_GT(open.first, 0.03);   // vy [m/s]
+  EXPECT_GT(open.second, 60.0);  // power [W]
+  EXPECT_LT(closed.first, 0.01);
+  EXPECT_LT(closed.second, 40.0);
 }
 
 TEST(GaitExperiment, TraceStartsAtZeroAndIsEvenlySampled) {

@@ -15,3 +15,9 @@ b_phi:              {value: 13.25, min: 1,     max: 50}       # B_phi [N m s/rad
 b_psi:              {value: 49.8,  min: 1,     max: 50}       # B_psi [N m s/rad]
 dy:                 {value: 0.0,   min: -0.12, max: 0.12}     # DY [-] turn gain, first stride; + turns left
 startup_duration:   {value: 1.0,   min: 0.0,   max: 10.0}     # [s] standing before the first stride
+# Trunk feedback, beyond the paper (its trot is open loop; 0 switches each term off). Without it the
+# trot rocks sideways at low f (per-stride vy +-0.08 m/s at 2.5 Hz) and single strides do not repeat;
+# docs/gait_calibration.md "Trunk feedback".
+lateral_velocity_gain: {value: 0.2, min: 0.0, max: 0.5}       # [s] toes shifted sideways by this x lateral velocity
+attitude_gain:      {value: 0.3,   min: 0.0,   max: 1.0}      # [-] leg length change per hip height error (roll, pitch)
+attitude_damping:   {value: 0.02,  min: 0.0,   max: 0.1}      # [s] the same on the roll and pitch rates

@@ -92,6 +92,9 @@ const std::array<GaitParamInfo, kNumGaitParams>& gaitParamTable() {
       {"b_psi", &GaitParams::b_psi, {1.0, 50.0}, true},
       {"dy", &GaitParams::dy, kControlDomain.dy, false},
       {"startup_duration", &GaitParams::startup_duration, {0.0, 10.0}, false},
+      {"lateral_velocity_gain", &GaitParams::lateral_velocity_gain, {0.0, 0.5}, false},
+      {"attitude_gain", &GaitParams::attitude_gain, {0.0, 1.0}, false},
+      {"attitude_damping", &GaitParams::attitude_damping, {0.0, 0.1}, false},
   }};
   return kTable;
 }

@@ -1,6 +1,7 @@
 #include "llama_controller/trot_controller.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -23,6 +24,27 @@ const GaitParams& validated(const GaitParams& params) {
 constexpr int kWorkspaceSamples = 400;
 
 }  // namespace
+
+TrunkMotion trunkMotion(const RobotState& state) {
+  const Eigen::Matrix3d rot = state.base_orientation.toRotationMatrix();
+  TrunkMotion m;
+  m.roll = std::atan2(rot(2, 1), rot(2, 2));
+  m.pitch = -std::asin(std::clamp(rot(2, 0), -1.0, 1.0));
+  m.angular_velocity = rot.transpose() * state.base_angular_velocity;
+  m.linear_velocity = rot.transpose() * state.base_linear_velocity;
+  return m;
+}
+
+Eigen::Vector3d trunkFeedbackOffset(const TrunkFeedback& gains, const Eigen::Vector3d& hip, const TrunkMotion& m) {
+  // Height of the hip above the trunk's level pose, small angles: y sin(roll) - x sin(pitch).
+  const double height = hip.y() * m.roll - hip.x() * m.pitch;
+  const double height_rate = hip.y() * m.angular_velocity.x() - hip.x() * m.angular_velocity.y();
+  Eigen::Vector3d offset = Eigen::Vector3d::Zero();
+  offset.y() = gains.lateral_velocity_gain * m.linear_velocity.y();
+  // A toe target lower in the hip frame is a longer leg: it lifts a hip that is low.
+  offset.z() = gains.attitude_gain * height + gains.attitude_damping * height_rate;
+  return offset;
+}
 
 TrotController::TrotController(const RobotDescription& description, const GaitParams& params)
     : params_(validated(params)),
@@ -68,6 +90,8 @@ ToeTarget TrotController::legTarget(Leg leg, double leg_phase,
 JointVector TrotController::update(const RobotState& state, double /*dt*/) {
   if (!started_) reset(state);
   schedule_.advance(state.time);
+  const TrunkMotion motion = trunkMotion(state);
+  const TrunkFeedback feedback = params_.feedback();
   JointVector torques;
   for (Leg leg : kAllLegs) {
     const int i = static_cast<int>(leg);
@@ -81,6 +105,7 @@ JointVector TrotController::update(const RobotState& state, double /*dt*/) {
 
     s.phase = legPhase(leg, schedule_.stridePhase(), params_.duty_cycle);
     ToeTarget target = legTarget(leg, s.phase, kinematics);
+    if (!schedule_.inStartup()) target.position += trunkFeedbackOffset(feedback, kinematics.geometry().abad_origin, motion);
     s.stance = target.stance;
     s.clamped = false;
     // Keep the target below the hip by at least the shortest reachable leg, so

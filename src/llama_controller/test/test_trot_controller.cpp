@@ -239,6 +239,70 @@ TEST_F(TrotControllerTest, ConformsToTheControllerInterface) {
   EXPECT_FALSE(c->inStartup());
 }
 
+TEST(TrunkFeedback, LengthensTheLegsUnderALowHipAndPlacesTheFeetAheadOfTheSidewaysMotion) {
+  TrunkFeedback gains{0.2, 0.3, 0.02};
+  const Eigen::Vector3d front_left(0.3, 0.1, 0.0), front_right(0.3, -0.1, 0.0), rear_left(-0.3, 0.1, 0.0);
+  TrunkMotion m;
+  m.roll = 0.1;  // left side up: left toes rise (shorter legs), right toes go down (longer)
+  EXPECT_NEAR(trunkFeedbackOffset(gains, front_left, m).z(), 0.3 * 0.1 * 0.1, 1e-12);
+  EXPECT_NEAR(trunkFeedbackOffset(gains, front_right, m).z(), -0.3 * 0.1 * 0.1, 1e-12);
+  m = TrunkMotion();
+  m.pitch = 0.05;  // nose down: front legs lengthen, rear legs shorten
+  EXPECT_NEAR(trunkFeedbackOffset(gains, front_left, m).z(), -0.3 * 0.3 * 0.05, 1e-12);
+  EXPECT_NEAR(trunkFeedbackOffset(gains, rear_left, m).z(), 0.3 * 0.3 * 0.05, 1e-12);
+  m = TrunkMotion();
+  m.angular_velocity = Eigen::Vector3d(1.0, 0.0, 0.0);  // rolling left side up
+  EXPECT_NEAR(trunkFeedbackOffset(gains, front_left, m).z(), 0.02 * 0.1, 1e-12);
+  m = TrunkMotion();
+  m.linear_velocity = Eigen::Vector3d(1.5, -0.1, 0.0);  // drifting right: every toe steps right
+  for (const Eigen::Vector3d& hip : {front_left, front_right, rear_left}) {
+    const Eigen::Vector3d o = trunkFeedbackOffset(gains, hip, m);
+    EXPECT_NEAR(o.y(), -0.02, 1e-12);
+    EXPECT_EQ(o.x(), 0.0);
+    EXPECT_EQ(o.z(), 0.0);
+  }
+  m.roll = 0.2;
+  m.pitch = -0.1;
+  EXPECT_EQ(trunkFeedbackOffset(TrunkFeedback(), front_left, m), Eigen::Vector3d::Zero());  // the paper's trot
+}
+
+TEST(TrunkFeedback, TrunkMotionIsInTheTrunksFrame) {
+  RobotState s;
+  const double yaw = 1.2, pitch = -0.07, roll = 0.11;
+  s.base_orientation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                       Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
+  s.base_linear_velocity = s.base_orientation * Eigen::Vector3d(1.0, 0.25, -0.1);
+  s.base_angular_velocity = s.base_orientation * Eigen::Vector3d(0.3, -0.2, 0.5);
+  const TrunkMotion m = trunkMotion(s);
+  EXPECT_NEAR(m.roll, roll, 1e-12);
+  EXPECT_NEAR(m.pitch, pitch, 1e-12);
+  EXPECT_LT((m.linear_velocity - Eigen::Vector3d(1.0, 0.25, -0.1)).norm(), 1e-12);
+  EXPECT_LT((m.angular_velocity - Eigen::Vector3d(0.3, -0.2, 0.5)).norm(), 1e-12);
+}
+
+TEST_F(TrotControllerTest, TrunkFeedbackMovesTheToeTargetsAfterTheStartupOnly) {
+  GaitParams open_loop;
+  open_loop.lateral_velocity_gain = open_loop.attitude_gain = open_loop.attitude_damping = 0.0;
+  const GaitParams closed;  // the shipped gains
+  ASSERT_GT(closed.lateral_velocity_gain, 0.0);
+  TrotController a(description_, open_loop), b(description_, closed);
+  a.update(standingState(a, 0.0), kDt);  // the start-up begins at the first update
+  b.update(standingState(b, 0.0), kDt);
+  for (double t : {0.5, 1.3, 1.71, 2.2}) {  // start-up until 1 s
+    RobotState s = standingState(a, t);
+    s.base_orientation = Eigen::AngleAxisd(0.08, Eigen::Vector3d::UnitX());
+    s.base_linear_velocity = Eigen::Vector3d(1.2, 0.1, 0.0);
+    a.update(s, kDt);
+    b.update(s, kDt);
+    for (Leg leg : kAllLegs) {
+      const Eigen::Vector3d expected = t < closed.startup_duration
+          ? Eigen::Vector3d::Zero()
+          : trunkFeedbackOffset(closed.feedback(), b.legKinematics(leg).geometry().abad_origin, trunkMotion(s));
+      EXPECT_LT((b.legStatus(leg).toe_target - a.legStatus(leg).toe_target - expected).norm(), 1e-12) << "t = " << t;
+    }
+  }
+}
+
 TEST_F(TrotControllerTest, GaitAnalysisOfTableII) {
   const GaitParams p;
   const GaitAnalysis a = analyseGait(description_, p, {4.74, 0.0});

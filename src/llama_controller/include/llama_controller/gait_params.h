@@ -17,8 +17,15 @@ struct Bounds {
   bool contains(double value) const { return value >= min && value <= max; }
 };
 
+/// Gains of the trot controller's trunk feedback (trunkFeedbackOffset(), trot_controller.h).
+struct TrunkFeedback {
+  double lateral_velocity_gain = 0.0;  //!< [s]
+  double attitude_gain = 0.0;          //!< [-]
+  double attitude_damping = 0.0;       //!< [s]
+};
+
 /// Gait parameters of the trot controller. Defaults: Table II values, DY = 0,
-/// 1 s standing start-up (Fig. 4 caption).
+/// 1 s standing start-up (Fig. 4 caption), and the trunk feedback of config/gait.yaml.
 struct GaitParams {
   double stroke_length = 0.156;       //!< L_stroke [m]
   double nominal_leg_length = 0.40;   //!< L_nom [m]
@@ -33,16 +40,22 @@ struct GaitParams {
   double b_psi = 49.8;                //!< B_psi [N m s/rad]
   double dy = 0.0;                    //!< DY [-] (turn gain, toe_trajectory.h), command of the first stride
   double startup_duration = 1.0;      //!< [s] standing at L_nom before the first stride
+  // Trunk feedback (beyond the paper, whose trot is open loop; all 0 gives the paper's controller).
+  double lateral_velocity_gain = 0.2; //!< [s] toe targets shifted sideways by this times the trunk's lateral velocity
+  double attitude_gain = 0.3;         //!< [-] leg length changed by this times each hip's height error from roll and pitch
+  double attitude_damping = 0.02;     //!< [s] the same on the roll and pitch rates
 
   /// Every value finite and inside its bound of gaitParamTable().
   Status validate() const;
   StrideCommand initialCommand() const { return {frequency, dy}; }
   VirtualGains gains() const;
   TrajectoryShape shape() const;
+  TrunkFeedback feedback() const { return {lateral_velocity_gain, attitude_gain, attitude_damping}; }
 };
 
 /// The bounds every gait file must respect: Table II for the 11 optimised
-/// parameters, the control domain for dy, and [0, 10] s for the start-up.
+/// parameters, the control domain for dy, [0, 10] s for the start-up and ranges for the trunk
+/// feedback gains (0 switches each off).
 /// A gait file may narrow a bound (e.g. for the optimiser), never widen it.
 struct GaitParamInfo {
   const char* key;              //!< YAML key
@@ -50,7 +63,7 @@ struct GaitParamInfo {
   Bounds bounds;                //!< allowed range
   bool optimised;               //!< one of the 11 Table II parameters
 };
-constexpr int kNumGaitParams = 13;
+constexpr int kNumGaitParams = 16;
 /// All parameters in YAML order (the 11 optimised ones first).
 const std::array<GaitParamInfo, kNumGaitParams>& gaitParamTable();
 

@@ -28,13 +28,30 @@ struct LegStatus {
   VirtualVector force = VirtualVector::Zero();            //!< (F_R [N], tau_phi, tau_psi [N m])
 };
 
+/// Roll, pitch and velocities of the trunk in its own frame (from a RobotState).
+struct TrunkMotion {
+  double roll = 0.0;                                            //!< [rad], + lifts the left side
+  double pitch = 0.0;                                           //!< [rad], + lowers the nose
+  Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  //!< base_link frame [rad/s]
+  Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   //!< base_link frame [m/s]
+};
+TrunkMotion trunkMotion(const RobotState& state);
+
+/// The trunk feedback's change of one leg's toe target (hip frame) [m], beyond the paper: the toe
+/// moves sideways by lateral_velocity_gain x the lateral velocity (a Raibert-style foot placement:
+/// a stance foot ahead of the sideways motion brakes it, a swing foot lands there), and down by
+/// attitude_gain x (the height error of the leg's hip from roll and pitch) plus attitude_damping x
+/// its rate (the leg lengthens under a hip that is low). @p hip: the leg's ab/ad joint in base_link.
+Eigen::Vector3d trunkFeedbackOffset(const TrunkFeedback& gains, const Eigen::Vector3d& hip, const TrunkMotion& motion);
+
 /// The trot controller of Section II-B-2: per leg a virtual RRP leg with PD
 /// on (R, phi, psi) (Table II gains) mapped to joint torques by J^T, tracking
 /// the 3-point toe trajectory of Fig. 3b; diagonal pairs FL+RR and FR+RL half a
 /// cycle apart; a standing start-up at L_nom; (f, DY) commands applied at
 /// stride boundaries. The first trot stride ramps the trajectory amplitude
 /// (stroke, lift and DY) linearly from 0 to 1 so the targets leave the
-/// standing point continuously. update() allocates nothing.
+/// standing point continuously. After the start-up, trunkFeedbackOffset() corrects every toe target
+/// (GaitParams::feedback(); all gains 0 is the paper's open-loop trot). update() allocates nothing.
 class TrotController : public Controller {
  public:
   /// @throws std::invalid_argument when params.validate() fails (message = its error).
