@@ -14,3 +14,7 @@ b_phi: {value: 23.482034959469875, min: 1, max: 50}
 b_psi: {value: 47.45805237497216, min: 1, max: 50}
 dy: {value: 0, min: -0.12, max: 0.12}
 startup_duration: {value: 1, min: 0, max: 10}
+# The optimiser ran on the open-loop trot (before the trunk feedback): these keep it open loop.
+lateral_velocity_gain: {value: 0, min: 0, max: 0.5}
+attitude_gain: {value: 0, min: 0, max: 1}
+attitude_damping: {value: 0, min: 0, max: 0.1}

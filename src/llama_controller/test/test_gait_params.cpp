@@ -70,6 +70,17 @@ TEST(GaitParamsTest, InstalledFileHoldsTableIIValuesAndBounds) {
   }
 }
 
+TEST(GaitParamsTest, TheInstalledEq5OptimumLoadsAsTheOpenLoopTrotItWasFoundWith) {
+  const std::string dir = defaultGaitFile().substr(0, defaultGaitFile().rfind('/'));
+  GaitParams p;
+  const Status s = loadGaitParams(dir + "/gait_eq5_optimum.yaml", &p);
+  ASSERT_TRUE(s.ok()) << s.error;
+  EXPECT_GT(p.frequency, 9.0);
+  EXPECT_EQ(p.lateral_velocity_gain, 0.0);
+  EXPECT_EQ(p.attitude_gain, 0.0);
+  EXPECT_EQ(p.attitude_damping, 0.0);
+}
+
 TEST(GaitParamsTest, ValueOutsideItsBoundIsRejectedNamingTheKey) {
   for (const GaitParamInfo& info : gaitParamTable()) {
     const double span = info.bounds.max - info.bounds.min;
