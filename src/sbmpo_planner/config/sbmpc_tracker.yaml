@@ -9,6 +9,9 @@ deep_samples: 12           # controls per later stride
 refine_samples: 16         # second round around the best first control (0: none)
 cost_weight: 0.002         # [m^2 per nominal stride cost] planner cost (energy/distance) in the tracking cost
 turn_change_weight: 0.01   # [m^2] cost of a full-range DY change between consecutive strides
+frequency_change_weight: 0 # [m^2 per Hz] cost of a change of f between strides whatever the plan's cost; 0 keeps
+                           # the paper's tracking (the plan's cost function prices changes). 0.01 makes the
+                           # distance runs 13 % cheaper (they change f less), docs/navigation.md
 rejoin_distance: 0.75      # [m] farther off the plan: plan again from the robot's pose
 rejoin_heading: 1.2        # [rad] heading error beyond which the robot plans again
 lookahead_strides: 4       # plan strides ahead of the last position searched for the robot

@@ -34,6 +34,7 @@ Status TrackerParams::validate() const {
   if (refine_samples < 0 || refine_samples > 1000) return Status::failure("refine_samples must be in [0, 1000]");
   if (!nonNegative(cost_weight)) return Status::failure("cost_weight must be >= 0");
   if (!nonNegative(turn_change_weight)) return Status::failure("turn_change_weight must be >= 0");
+  if (!nonNegative(frequency_change_weight)) return Status::failure("frequency_change_weight must be >= 0");
   if (!(positive(rejoin_distance) && rejoin_distance > position_tolerance)) {
     return Status::failure("rejoin_distance must exceed position_tolerance");
   }
@@ -60,6 +61,7 @@ Status loadTrackerParams(const std::string& yaml_file, TrackerParams* params) {
       {"position_tolerance", &p.position_tolerance}, {"heading_tolerance", &p.heading_tolerance},
       {"heading_weight", &p.heading_weight},         {"along_track_weight", &p.along_track_weight},
       {"cost_weight", &p.cost_weight},               {"turn_change_weight", &p.turn_change_weight},
+      {"frequency_change_weight", &p.frequency_change_weight},
       {"rejoin_distance", &p.rejoin_distance},
       {"rejoin_heading", &p.rejoin_heading},         {"stall_distance", &p.stall_distance},
       {"stand_margin", &p.stand_margin}};
@@ -253,7 +255,7 @@ double SbmpcTracker::turnChangeCost(double from, double to) const {
 }
 
 double SbmpcTracker::changeCost(const Control& from, const Control& to, int stride) const {
-  return turnChangeCost(from.dy, to.dy) +
+  return turnChangeCost(from.dy, to.dy) + params_.frequency_change_weight * std::abs(to.f - from.f) +
          params_.cost_weight * planner_->transitionCost(from.f, to.f) / plan_costs_[static_cast<size_t>(stride)];
 }
 

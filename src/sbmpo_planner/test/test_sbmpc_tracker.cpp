@@ -39,7 +39,8 @@ struct Fixture {
   Plan plan;
   std::unique_ptr<SbmpcTracker> tracker;
 
-  explicit Fixture(const std::string& cost = "energy") {
+  explicit Fixture(const std::string& cost = "energy", const TrackerParams& tracking = TrackerParams())
+      : tracker_params(tracking) {
     planner_params.cost = cost;
     auto planner = test::makePlanner(planner_params, model);
     EXPECT_TRUE(planner->setMap(grid).ok());
@@ -93,6 +94,32 @@ TEST(SbmpcTracker, BiasedModelIsCorrectedAndStillReachesTheGoal) {
     if (d.cross_track_error > 0.2) ++far;
   }
   EXPECT_LE(far, static_cast<int>(r.decisions.size()) / 10);
+}
+
+double frequencyChanges(const std::vector<Control>& controls) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < controls.size(); ++i) sum += std::abs(controls[i].f - controls[i - 1].f);
+  return sum;
+}
+
+TEST(SbmpcTracker, AFrequencyChangeWeightKeepsCorrectionsFromChangingF) {
+  // The distance cost prices no change of f, so corrections pick whatever f tracks best; each
+  // change costs transition energy the plan never counted. The weight makes them keep f.
+  TrackerParams held_params;
+  held_params.frequency_change_weight = 0.01;
+  Fixture free_f("distance"), held("distance", held_params);
+  const test::BiasedModel plant(free_f.model, 0.92, 0.85, 0.06);
+  const test::LoopResult a = test::runTracker(free_f.tracker.get(), free_f.plan, plant, &free_f.grid, 200);
+  const test::LoopResult b = test::runTracker(held.tracker.get(), held.plan, plant, &held.grid, 200);
+  EXPECT_TRUE(a.reached_goal);
+  EXPECT_TRUE(b.reached_goal);
+  EXPECT_FALSE(b.collided);
+  std::vector<Control> planned;
+  for (const PlannedStride& st : free_f.plan.strides) planned.push_back(st.control);
+  const double plan_df = frequencyChanges(planned), free_df = frequencyChanges(a.executed),
+               held_df = frequencyChanges(b.executed);
+  EXPECT_GT(free_df, plan_df) << "the corrections must change f for this test to mean something";
+  EXPECT_LT(held_df, 0.7 * free_df) << "plan " << plan_df << " Hz, free " << free_df << " Hz, held " << held_df << " Hz";
 }
 
 TEST(SbmpcTracker, CorrectionsAreDeterministic) {
@@ -310,6 +337,10 @@ TEST(TrackerParams, ValidateAndLoad) {
   TrackerParams loaded;
   EXPECT_TRUE(loadTrackerParams(defaultTrackerParamsFile(), &loaded).ok());
   EXPECT_EQ(loaded.samples, TrackerParams().samples);  // the file holds the defaults
+  EXPECT_EQ(loaded.frequency_change_weight, TrackerParams().frequency_change_weight);
+  p = TrackerParams();
+  p.frequency_change_weight = -0.1;
+  EXPECT_NE(p.validate().error.find("frequency_change_weight"), std::string::npos);
   const std::string file = testing::TempDir() + "/tracker_bad.yaml";
   std::ofstream(file) << "horizon: 2\nsamples_per_stride: 3\n";
   const Status s = loadTrackerParams(file, &loaded);

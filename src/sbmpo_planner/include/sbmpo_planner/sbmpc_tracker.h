@@ -31,6 +31,10 @@ struct TrackerParams {
   /// squared fraction of the range): sudden turn reversals are the transients the stride model
   /// captures worst (Section III-B), so corrections prefer gradual changes.
   double turn_change_weight = 0.01;
+  /// [m^2 per Hz] cost of changing f from one stride to the next, whatever the plan's cost function:
+  /// each change spends transition energy the plan did not count (Planner::transitionEnergy()),
+  /// and the distance cost prices none, so without it corrections change f freely.
+  double frequency_change_weight = 0.0;
   double rejoin_distance = 0.75;     //!< [m] farther from the plan than this: plan again from the robot
   double rejoin_heading = 1.2;       //!< [rad] heading error beyond which the robot plans again
   int lookahead_strides = 4;         //!< plan strides ahead of the last position searched for the robot
