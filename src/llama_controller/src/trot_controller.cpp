@@ -35,14 +35,14 @@ TrunkMotion trunkMotion(const RobotState& state) {
   return m;
 }
 
-Eigen::Vector3d trunkFeedbackOffset(const TrunkFeedback& gains, const Eigen::Vector3d& hip, const TrunkMotion& m) {
+Eigen::Vector3d trunkFeedbackOffset(const GaitParams& params, const Eigen::Vector3d& hip, const TrunkMotion& m) {
   // Height of the hip above the trunk's level pose, small angles: y sin(roll) - x sin(pitch).
   const double height = hip.y() * m.roll - hip.x() * m.pitch;
   const double height_rate = hip.y() * m.angular_velocity.x() - hip.x() * m.angular_velocity.y();
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  offset.y() = gains.lateral_velocity_gain * m.linear_velocity.y();
+  offset.y() = params.lateral_velocity_gain * m.linear_velocity.y();
   // A toe target lower in the hip frame is a longer leg: it lifts a hip that is low.
-  offset.z() = gains.attitude_gain * height + gains.attitude_damping * height_rate;
+  offset.z() = params.attitude_gain * height + params.attitude_damping * height_rate;
   return offset;
 }
 
@@ -91,7 +91,6 @@ JointVector TrotController::update(const RobotState& state, double /*dt*/) {
   if (!started_) reset(state);
   schedule_.advance(state.time);
   const TrunkMotion motion = trunkMotion(state);
-  const TrunkFeedback feedback = params_.feedback();
   JointVector torques;
   for (Leg leg : kAllLegs) {
     const int i = static_cast<int>(leg);
@@ -105,7 +104,7 @@ JointVector TrotController::update(const RobotState& state, double /*dt*/) {
 
     s.phase = legPhase(leg, schedule_.stridePhase(), params_.duty_cycle);
     ToeTarget target = legTarget(leg, s.phase, kinematics);
-    if (!schedule_.inStartup()) target.position += trunkFeedbackOffset(feedback, kinematics.geometry().abad_origin, motion);
+    if (!schedule_.inStartup()) target.position += trunkFeedbackOffset(params_, kinematics.geometry().abad_origin, motion);
     s.stance = target.stance;
     s.clamped = false;
     // Keep the target below the hip by at least the shortest reachable leg, so

@@ -240,7 +240,10 @@ TEST_F(TrotControllerTest, ConformsToTheControllerInterface) {
 }
 
 TEST(TrunkFeedback, LengthensTheLegsUnderALowHipAndPlacesTheFeetAheadOfTheSidewaysMotion) {
-  TrunkFeedback gains{0.2, 0.3, 0.02};
+  GaitParams gains;  // only the three feedback gains matter here
+  gains.lateral_velocity_gain = 0.2;
+  gains.attitude_gain = 0.3;
+  gains.attitude_damping = 0.02;
   const Eigen::Vector3d front_left(0.3, 0.1, 0.0), front_right(0.3, -0.1, 0.0), rear_left(-0.3, 0.1, 0.0);
   TrunkMotion m;
   m.roll = 0.1;  // left side up: left toes rise (shorter legs), right toes go down (longer)
@@ -263,7 +266,9 @@ TEST(TrunkFeedback, LengthensTheLegsUnderALowHipAndPlacesTheFeetAheadOfTheSidewa
   }
   m.roll = 0.2;
   m.pitch = -0.1;
-  EXPECT_EQ(trunkFeedbackOffset(TrunkFeedback(), front_left, m), Eigen::Vector3d::Zero());  // the paper's trot
+  GaitParams open_loop;
+  open_loop.lateral_velocity_gain = open_loop.attitude_gain = open_loop.attitude_damping = 0.0;
+  EXPECT_EQ(trunkFeedbackOffset(open_loop, front_left, m), Eigen::Vector3d::Zero());  // the paper's trot
 }
 
 TEST(TrunkFeedback, TrunkMotionIsInTheTrunksFrame) {
@@ -297,7 +302,7 @@ TEST_F(TrotControllerTest, TrunkFeedbackMovesTheToeTargetsAfterTheStartupOnly) {
     for (Leg leg : kAllLegs) {
       const Eigen::Vector3d expected = t < closed.startup_duration
           ? Eigen::Vector3d::Zero()
-          : trunkFeedbackOffset(closed.feedback(), b.legKinematics(leg).geometry().abad_origin, trunkMotion(s));
+          : trunkFeedbackOffset(closed, b.legKinematics(leg).geometry().abad_origin, trunkMotion(s));
       EXPECT_LT((b.legStatus(leg).toe_target - a.legStatus(leg).toe_target - expected).norm(), 1e-12) << "t = " << t;
     }
   }

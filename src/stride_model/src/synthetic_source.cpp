@@ -25,7 +25,7 @@ Status SyntheticStrideSource::run(const RunSpec& spec, const StrideSink& sink) {
   Eigen::Vector4d previous = Eigen::Vector4d::Zero();
   bool have_previous = false;
   std::uint32_t since_change = 0;
-  bool after_startup = true;
+  bool previous_was_startup = true;  // the first stride counts as the first after a start
   for (const Segment& seg : spec.segments) {
     const Eigen::Vector4d target = rel.steady(seg.f, seg.dy);
     for (int k = 0; k < seg.strides; ++k, ++index) {
@@ -37,8 +37,8 @@ Status SyntheticStrideSource::run(const RunSpec& spec, const StrideSink& sink) {
         mean = 0.5 * (previous + target);
       }
       s.startup = startup;
-      since_change = (startup || k == 0 || after_startup) ? 0 : since_change + 1;
-      after_startup = startup;
+      since_change = (startup || k == 0 || previous_was_startup) ? 0 : since_change + 1;
+      previous_was_startup = startup;
       s.strides_since_change = since_change;
       s.index = index;
       s.f = seg.f;

@@ -17,13 +17,6 @@ struct Bounds {
   bool contains(double value) const { return value >= min && value <= max; }
 };
 
-/// Gains of the trot controller's trunk feedback (trunkFeedbackOffset(), trot_controller.h).
-struct TrunkFeedback {
-  double lateral_velocity_gain = 0.0;  //!< [s]
-  double attitude_gain = 0.0;          //!< [-]
-  double attitude_damping = 0.0;       //!< [s]
-};
-
 /// Gait parameters of the trot controller. Defaults: Table II values, DY = 0,
 /// 1 s standing start-up (Fig. 4 caption), and the trunk feedback of config/gait.yaml.
 struct GaitParams {
@@ -40,7 +33,8 @@ struct GaitParams {
   double b_psi = 49.8;                //!< B_psi [N m s/rad]
   double dy = 0.0;                    //!< DY [-] (turn gain, toe_trajectory.h), command of the first stride
   double startup_duration = 1.0;      //!< [s] standing at L_nom before the first stride
-  // Trunk feedback (beyond the paper, whose trot is open loop; all 0 gives the paper's controller).
+  // Trunk feedback (beyond the paper, whose trot is open loop; all 0 gives the paper's controller;
+  // trunkFeedbackOffset(), trot_controller.h).
   double lateral_velocity_gain = 0.2; //!< [s] toe targets shifted sideways by this times the trunk's lateral velocity
   double attitude_gain = 0.3;         //!< [-] leg length changed by this times each hip's height error from roll and pitch
   double attitude_damping = 0.02;     //!< [s] the same on the roll and pitch rates
@@ -50,7 +44,6 @@ struct GaitParams {
   StrideCommand initialCommand() const { return {frequency, dy}; }
   VirtualGains gains() const;
   TrajectoryShape shape() const;
-  TrunkFeedback feedback() const { return {lateral_velocity_gain, attitude_gain, attitude_damping}; }
 };
 
 /// The bounds every gait file must respect: Table II for the 11 optimised

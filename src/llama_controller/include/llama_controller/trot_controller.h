@@ -37,12 +37,12 @@ struct TrunkMotion {
 };
 TrunkMotion trunkMotion(const RobotState& state);
 
-/// The trunk feedback's change of one leg's toe target (hip frame) [m], beyond the paper: the toe
-/// moves sideways by lateral_velocity_gain x the lateral velocity (a Raibert-style foot placement:
+/// The trunk feedback's change of one leg's toe target (hip frame) [m], beyond the paper, with the
+/// gains of @p params: the toe moves sideways by lateral_velocity_gain x the lateral velocity (a Raibert-style foot placement:
 /// a stance foot ahead of the sideways motion brakes it, a swing foot lands there), and down by
 /// attitude_gain x (the height error of the leg's hip from roll and pitch) plus attitude_damping x
 /// its rate (the leg lengthens under a hip that is low). @p hip: the leg's ab/ad joint in base_link.
-Eigen::Vector3d trunkFeedbackOffset(const TrunkFeedback& gains, const Eigen::Vector3d& hip, const TrunkMotion& motion);
+Eigen::Vector3d trunkFeedbackOffset(const GaitParams& params, const Eigen::Vector3d& hip, const TrunkMotion& motion);
 
 /// The trot controller of Section II-B-2: per leg a virtual RRP leg with PD
 /// on (R, phi, psi) (Table II gains) mapped to joint torques by J^T, tracking
@@ -51,7 +51,7 @@ Eigen::Vector3d trunkFeedbackOffset(const TrunkFeedback& gains, const Eigen::Vec
 /// stride boundaries. The first trot stride ramps the trajectory amplitude
 /// (stroke, lift and DY) linearly from 0 to 1 so the targets leave the
 /// standing point continuously. After the start-up, trunkFeedbackOffset() corrects every toe target
-/// (GaitParams::feedback(); all gains 0 is the paper's open-loop trot). update() allocates nothing.
+/// (all three gains 0 is the paper's open-loop trot). update() allocates nothing.
 class TrotController : public Controller {
  public:
   /// @throws std::invalid_argument when params.validate() fails (message = its error).

@@ -218,6 +218,17 @@ bool SbmpcTrackerRos::startGoal() {
                                          << "), taking them as the same frame");
     odom_to_global_ = State();
   }
+  // A publisher drops what it sends before a subscriber has connected. Launched together with the
+  // simulator, a plan can be ready before the simulator's subscription is: the commands were
+  // lost and the robot stood until the run timed out (found in a batch of runs on a loaded machine).
+  const ros::WallTime connect_deadline = ros::WallTime::now() + ros::WallDuration(params_.plan_timeout);
+  while (ros::ok() && command_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < connect_deadline) {
+    ros::WallDuration(0.005).sleep();
+  }
+  if (command_pub_.getNumSubscribers() == 0) {
+    endGoal("aborted", "nobody subscribes to " + command_pub_.getTopic() + " (is the simulator running?)", odom_time_);
+    return false;
+  }
   llama_msgs::MakeStridePlan srv;
   srv.request.start = poseStamped(pose_, params_.global_frame, ros::Time::now());
   srv.request.goal = poseStamped({goal_.x, goal_.y, 0.0}, params_.global_frame, ros::Time::now());
@@ -258,17 +269,6 @@ bool SbmpcTrackerRos::startGoal() {
   if (s.ok()) s = tracker_->start(plan, &first);
   if (!s.ok()) {
     endGoal("aborted", "tracker: " + s.error, odom_time_);
-    return false;
-  }
-  // A publisher drops what it sends before a subscriber has connected. Launched together with the
-  // simulator, the first plan can be ready before the simulator's subscription is: the commands were
-  // lost and the robot stood until the run timed out (found in a batch of runs on a loaded machine).
-  const ros::WallTime connect_deadline = ros::WallTime::now() + ros::WallDuration(params_.plan_timeout);
-  while (ros::ok() && command_pub_.getNumSubscribers() == 0 && ros::WallTime::now() < connect_deadline) {
-    ros::WallDuration(0.005).sleep();
-  }
-  if (command_pub_.getNumSubscribers() == 0) {
-    endGoal("aborted", "nobody subscribes to " + command_pub_.getTopic() + " (is the simulator running?)", odom_time_);
     return false;
   }
   odom_wall_ = ros::WallTime::now();
