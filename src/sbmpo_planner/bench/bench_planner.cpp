@@ -64,6 +64,7 @@ void report(benchmark::State& state, const Plan& plan) {
   state.counters["strides"] = static_cast<double>(plan.strides.size());
   state.counters["energy_J"] = plan.energy;
   state.counters["distance_m"] = plan.distance;
+  state.counters["plan_cost"] = plan.cost;  // with the keep-clear penalties (what BM_Reference compares)
   state.counters["exact"] = plan.status == PlanStatus::kExact ? 1.0 : 0.0;
 }
 
@@ -73,7 +74,9 @@ void BM_Plan(benchmark::State& state, const std::string& scenario, const std::st
   Plan plan = planner->solve(pr.start, pr.goal);  // builds the cached primitives once
   for (auto _ : state) {
     plan = planner->solve(pr.start, pr.goal);
-    benchmark::DoNotOptimize(plan.cost);
+    // (DoNotOptimize(plan.cost) of Debian's Google Benchmark 1.7 overwrote the double with garbage
+    // under GCC 12: the plan's cost counter read 1e+230.)
+    benchmark::DoNotOptimize(plan.expansions);
   }
   report(state, plan);
 }
