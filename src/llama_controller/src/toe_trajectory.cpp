@@ -1,5 +1,6 @@
 #include "llama_controller/toe_trajectory.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace llama_controller {
@@ -54,10 +55,10 @@ TrajectorySample ToeTrajectory::sample(double leg_phase) const {
 }
 
 Eigen::Vector3d ToeTrajectory::point(double u, double h, double dy, double dy_sign,
-                                     double lateral_offset) const {
+                                     double lateral_offset, double stroke_scale) const {
   // DY is a dimensionless turn gain: the toe moves DY metres sideways per metre of
   // fore-aft stroke (docs/gait_calibration.md, "Reading of DY").
-  return {shape_.stroke_length * u, lateral_offset + dy_sign * dy * shape_.stroke_length * u,
+  return {shape_.stroke_length * stroke_scale * u, lateral_offset + dy_sign * dy * shape_.stroke_length * u,
           -shape_.nominal_leg_length + shape_.flight_offset * h};
 }
 
@@ -66,14 +67,23 @@ Eigen::Vector3d ToeTrajectory::standPoint(double lateral_offset) const {
 }
 
 ToeTarget ToeTrajectory::target(double leg_phase, double frequency, double dy, double dy_sign,
-                                double lateral_offset) const {
+                                double lateral_offset, double stroke_scale) const {
   const TrajectorySample s = sample(leg_phase);
   ToeTarget t;
-  t.position = point(s.u, s.h, dy, dy_sign, lateral_offset);
-  t.velocity = frequency * Eigen::Vector3d(shape_.stroke_length * s.du, dy_sign * dy * shape_.stroke_length * s.du,
+  t.position = point(s.u, s.h, dy, dy_sign, lateral_offset, stroke_scale);
+  t.velocity = frequency * Eigen::Vector3d(shape_.stroke_length * stroke_scale * s.du,
+                                           dy_sign * dy * shape_.stroke_length * s.du,
                                            shape_.flight_offset * s.dh);
   t.stance = s.stance;
   return t;
+}
+
+double innerStrokeScale(const TrajectoryShape& shape, double frequency, double dy, double yaw_rate,
+                        double gain, double toe_y, double hip_x) {
+  if (gain == 0.0 || dy == 0.0 || toe_y * dy <= 0.0) return 1.0;  // outer side, or straight
+  const double omega_dy = std::abs(dy) * shape.stroke_length * frequency / (shape.duty_cycle * std::abs(hip_x));
+  const double omega = std::clamp(dy > 0.0 ? yaw_rate : -yaw_rate, 0.0, omega_dy);  // yaw towards DY
+  return 1.0 - gain * 2.0 * omega * std::abs(toe_y) * shape.duty_cycle / (shape.stroke_length * frequency);
 }
 
 double dySign(Leg leg) {

@@ -1,6 +1,7 @@
 // 3-point toe trajectory: the points, continuity, stance timing, DY rule, leg phasing.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "llama_controller/gait_params.h"
@@ -132,6 +133,65 @@ TEST(ToeTrajectoryTest, TurnGainIsLateralDisplacementPerUnitOfStroke) {
       EXPECT_NEAR(d.y(), dySign(leg) * dy * d.x(), 1e-9) << "dy " << dy;
       // The path is the straight stance turned by atan(DY) about the vertical.
       EXPECT_NEAR(std::atan2(std::abs(d.y()), std::abs(d.x())), std::atan(std::abs(dy)), 1e-9);
+    }
+  }
+}
+
+TEST(ToeTrajectoryTest, StrokeScaleOneIsTheTrajectoryAndAScaleShortensTheForeAftExcursionOnly) {
+  const ToeTrajectory t(tableII());
+  for (int i = 0; i < 200; ++i) {
+    const double phase = i / 200.0;
+    const ToeTarget plain = t.target(phase, kF, kDy, -1.0, kOffset);
+    const ToeTarget one = t.target(phase, kF, kDy, -1.0, kOffset, 1.0);
+    EXPECT_EQ(plain.position, one.position);  // bit for bit
+    EXPECT_EQ(plain.velocity, one.velocity);
+    const ToeTarget shorter = t.target(phase, kF, kDy, -1.0, kOffset, 0.8);
+    EXPECT_NEAR(shorter.position.x(), 0.8 * plain.position.x(), 1e-15);
+    EXPECT_NEAR(shorter.velocity.x(), 0.8 * plain.velocity.x(), 1e-12);
+    EXPECT_EQ(shorter.position.y(), plain.position.y());
+    EXPECT_EQ(shorter.position.z(), plain.position.z());
+    EXPECT_EQ(shorter.velocity.tail<2>(), plain.velocity.tail<2>());
+  }
+}
+
+TEST(ToeTrajectoryTest, InnerStrokeIsShorterSoThatTheDiagonalPairDoesNotScrub) {
+  const TrajectoryShape s = tableII();
+  const double toe_y = 0.18, hip_x = 0.30;  // the LLAMA model's left toes and front hips
+  const double omega_dy = 0.12 * s.stroke_length * kF / (s.duty_cycle * hip_x);  // yaw of DY's sweep
+  // Nothing changes straight, on the outer side, or with the gain 0 (the paper's trajectory).
+  for (double yaw : {-1.0, 0.0, 0.3, 1.0}) {
+    EXPECT_EQ(innerStrokeScale(s, kF, 0.0, yaw, 1.0, toe_y, hip_x), 1.0);
+    EXPECT_EQ(innerStrokeScale(s, kF, 0.0, yaw, 1.0, -toe_y, -hip_x), 1.0);
+    EXPECT_EQ(innerStrokeScale(s, kF, -0.12, yaw, 1.0, toe_y, hip_x), 1.0);  // right turn: left is outer
+    EXPECT_EQ(innerStrokeScale(s, kF, 0.12, yaw, 1.0, -toe_y, hip_x), 1.0);
+    EXPECT_EQ(innerStrokeScale(s, kF, 0.12, yaw, 0.0, toe_y, hip_x), 1.0);
+  }
+  // A yaw away from the turn is no reason to shorten; beyond DY's own yaw rate it is capped.
+  EXPECT_EQ(innerStrokeScale(s, kF, 0.12, -0.3, 1.0, toe_y, hip_x), 1.0);
+  EXPECT_DOUBLE_EQ(innerStrokeScale(s, kF, 0.12, 10.0, 1.0, toe_y, hip_x),
+                   innerStrokeScale(s, kF, 0.12, omega_dy, 1.0, toe_y, hip_x));
+  EXPECT_NEAR(innerStrokeScale(s, kF, 0.12, 10.0, 1.0, toe_y, hip_x), 1.0 - 2 * 0.12 * toe_y / hip_x, 1e-12);
+  // Rigid-body consistency: a planted toe at y moves back at v - omega y in the body frame, so the
+  // inner (left, DY > 0) stance toe is slower than the outer one by 2 omega |y|.
+  const ToeTrajectory t(s);
+  for (double dy : {0.12, 0.05, -0.07}) {
+    for (double omega : {0.1, 0.4}) {
+      const double yaw = dy > 0 ? omega : -omega;  // towards the turn
+      const double inner_y = dy > 0 ? toe_y : -toe_y;
+      const double k_inner = innerStrokeScale(s, kF, dy, yaw, 1.0, inner_y, hip_x);
+      const double k_outer = innerStrokeScale(s, kF, dy, yaw, 1.0, -inner_y, -hip_x);
+      EXPECT_LT(k_inner, 1.0);
+      EXPECT_EQ(k_outer, 1.0);
+      const ToeTarget inner = t.target(0.1, kF, dy, 1.0, kOffset, k_inner);
+      const ToeTarget outer = t.target(0.1, kF, dy, 1.0, -kOffset, k_outer);
+      ASSERT_TRUE(inner.stance && outer.stance);
+      EXPECT_NEAR(outer.velocity.x(), -s.stroke_length * kF / s.duty_cycle, 1e-12);  // the outer keeps L_stroke
+      EXPECT_NEAR(inner.velocity.x() - outer.velocity.x(), 2 * std::min(omega, std::abs(dy) * s.stroke_length * kF /
+                                                                                     (s.duty_cycle * hip_x)) * toe_y,
+                  1e-12)
+          << "dy " << dy << " omega " << omega;
+      // The lateral sweep, i.e. DY's reading, is the same for both.
+      EXPECT_EQ(inner.velocity.y(), outer.velocity.y());
     }
   }
 }

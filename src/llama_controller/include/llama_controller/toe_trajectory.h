@@ -50,19 +50,22 @@ struct TrajectoryShape {
 /// (see dySign()). DY is a dimensionless turn gain: the toe moves DY metres
 /// sideways per metre of stroke, i.e. the stance line is turned by atan(DY) in
 /// the horizontal plane (6.8 deg at the control domain's |DY| = 0.12).
+/// A stroke scale k (innerStrokeScale(), 1 by default) shortens the fore-aft
+/// excursion alone: x = k L_stroke u, y and z unchanged; k = 1 is the above.
 class ToeTrajectory {
  public:
   explicit ToeTrajectory(const TrajectoryShape& shape);
 
   /// Normalised sample; @p leg_phase is wrapped into [0, 1).
   TrajectorySample sample(double leg_phase) const;
-  /// Toe position and velocity (velocity = frequency * d/d(phase)).
+  /// Toe position and velocity (velocity = frequency * d/d(phase)); @p stroke_scale: k above.
   ToeTarget target(double leg_phase, double frequency, double dy, double dy_sign,
-                   double lateral_offset) const;
+                   double lateral_offset, double stroke_scale = 1.0) const;
   /// Standing point (u, h) = (0, 0): the toe straight below the hip pitch joint at L_nom.
   Eigen::Vector3d standPoint(double lateral_offset) const;
   /// Hip-frame position of normalised (u, h).
-  Eigen::Vector3d point(double u, double h, double dy, double dy_sign, double lateral_offset) const;
+  Eigen::Vector3d point(double u, double h, double dy, double dy_sign, double lateral_offset,
+                        double stroke_scale = 1.0) const;
 
   /// Leg phases of the three points.
   double touchdownPhase() const { return 0.0; }
@@ -77,6 +80,19 @@ class ToeTrajectory {
 /// +1 for the front legs, -1 for the rear legs: with DY > 0 the front toes
 /// sweep right and the rear toes left during stance, which yaws the body left (CCW).
 double dySign(Leg leg);
+/// Stroke scale k of one leg in a turn (inner_stroke_gain, docs/controller.md "Inner stroke").
+/// A planted toe at lateral position y (base_link) of a body that moves forward at v and
+/// yaws at omega moves backwards in the body frame at v - omega y: in a turn the inner toes
+/// must travel less than the outer ones, or the two toes of a diagonal pair scrub. The outer
+/// toes keep L_stroke; the inner toes (the side DY turns to: left for DY > 0) get
+///   k = 1 - gain * 2 omega_bar |y| DC / (L_stroke f),
+///   omega_bar = clamp(sign(DY) * yaw_rate, 0, omega_dy),  omega_dy = |DY| L_stroke f / (DC |x_hip|),
+/// i.e. the stroke of a toe that moves with the ground while the body yaws at omega_bar
+/// (@p yaw_rate: the trunk's measured one, + = left), at most at the rate omega_dy that the
+/// lateral sweep of DY implies. 1 for the outer legs, for DY = 0 and for gain = 0.
+/// @p toe_y: the toe's signed lateral position (hip y + abad_offset) [m]; @p hip_x: the hip's x [m].
+double innerStrokeScale(const TrajectoryShape& shape, double frequency, double dy, double yaw_rate,
+                        double gain, double toe_y, double hip_x);
 /// True for the diagonal pair FL + RR (pair A); FR + RL is pair B.
 bool inPairA(Leg leg);
 /// Leg phase at stride phase @p stride_phase in [0, 1). A stride starts when
