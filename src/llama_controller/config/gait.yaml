@@ -21,3 +21,9 @@ startup_duration:   {value: 1.0,   min: 0.0,   max: 10.0}     # [s] standing bef
 lateral_velocity_gain: {value: 0.2, min: 0.0, max: 0.5}       # [s] toes shifted sideways by this x lateral velocity
 attitude_gain:      {value: 0.3,   min: 0.0,   max: 1.0}      # [-] leg length change per hip height error (roll, pitch)
 attitude_damping:   {value: 0.02,  min: 0.0,   max: 0.1}      # [s] the same on the roll and pitch rates
+# Turning, beyond the paper's trajectory (every toe travels L_stroke; 0 gives it): in a turn the inner toes'
+# stroke is shortened so that, with the trunk's yaw rate of the last stride (at most the one DY's lateral sweep
+# implies), the planted toes of a diagonal pair move with the ground instead of scrubbing; 1 = that shortening
+# in full. The outer toes keep L_stroke, so forward speed falls as |omega| grows (Fig. 5b); docs/controller.md
+# "Inner stroke". No effect at DY = 0.
+inner_stroke_gain:  {value: 1.0,   min: 0.0,   max: 1.0}      # [-]

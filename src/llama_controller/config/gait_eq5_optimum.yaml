@@ -18,3 +18,5 @@ startup_duration: {value: 1, min: 0, max: 10}
 lateral_velocity_gain: {value: 0, min: 0, max: 0.5}
 attitude_gain: {value: 0, min: 0, max: 1}
 attitude_damping: {value: 0, min: 0, max: 0.1}
+# ... and on the paper's trajectory (every toe's stroke L_stroke in turns as well; the optimum is straight).
+inner_stroke_gain: {value: 0, min: 0, max: 1}

@@ -95,6 +95,7 @@ const std::array<GaitParamInfo, kNumGaitParams>& gaitParamTable() {
       {"lateral_velocity_gain", &GaitParams::lateral_velocity_gain, {0.0, 0.5}, false},
       {"attitude_gain", &GaitParams::attitude_gain, {0.0, 1.0}, false},
       {"attitude_damping", &GaitParams::attitude_damping, {0.0, 0.1}, false},
+      {"inner_stroke_gain", &GaitParams::inner_stroke_gain, {0.0, 1.0}, false},
   }};
   return kTable;
 }

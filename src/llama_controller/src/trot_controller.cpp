@@ -57,6 +57,8 @@ TrotController::TrotController(const RobotDescription& description, const GaitPa
 void TrotController::reset(const RobotState& state) {
   schedule_.reset(state.time);
   status_.fill(LegStatus());
+  yaw_integral_ = yaw_duration_ = stride_yaw_rate_ = 0.0;
+  last_time_ = state.time;
   started_ = true;
 }
 
@@ -76,7 +78,10 @@ ToeTarget TrotController::legTarget(Leg leg, double leg_phase,
   }
   const double stride_phase = schedule_.stridePhase();
   const StrideCommand& command = schedule_.activeCommand();
-  target = trajectory_.target(leg_phase, command.f, command.dy, dySign(leg), offset);
+  const Eigen::Vector3d& hip = kinematics.geometry().abad_origin;
+  const double stroke_scale = innerStrokeScale(trajectory_.shape(), command.f, command.dy, stride_yaw_rate_,
+                                               params_.inner_stroke_gain, hip.y() + offset, hip.x());
+  target = trajectory_.target(leg_phase, command.f, command.dy, dySign(leg), offset, stroke_scale);
   if (schedule_.strideIndex() == 1) {
     // Amplitude ramp a = stride phase over the first stride (da/dt = f).
     const Eigen::Vector3d stand = trajectory_.standPoint(offset);
@@ -89,8 +94,15 @@ ToeTarget TrotController::legTarget(Leg leg, double leg_phase,
 
 JointVector TrotController::update(const RobotState& state, double /*dt*/) {
   if (!started_) reset(state);
-  schedule_.advance(state.time);
   const TrunkMotion motion = trunkMotion(state);
+  // Mean yaw rate per stride, for the inner stroke (rectangle rule on the update steps).
+  yaw_integral_ += motion.angular_velocity.z() * (state.time - last_time_);
+  yaw_duration_ += state.time - last_time_;
+  last_time_ = state.time;
+  if (schedule_.advance(state.time) > 0) {
+    stride_yaw_rate_ = yaw_duration_ > 0.0 ? yaw_integral_ / yaw_duration_ : 0.0;
+    yaw_integral_ = yaw_duration_ = 0.0;
+  }
   JointVector torques;
   for (Leg leg : kAllLegs) {
     const int i = static_cast<int>(leg);
@@ -167,12 +179,18 @@ Status TrotController::checkWorkspace(const RobotDescription& description,
       std::vector<double> phases = {trajectory.touchdownPhase(), trajectory.liftoffPhase(),
                                     trajectory.apexPhase()};
       for (int k = 0; k < kWorkspaceSamples; ++k) phases.push_back(k / double(kWorkspaceSamples));
-      for (double phase : phases) {
-        const ToeTarget t = trajectory.target(phase, params.frequency, dy, dySign(leg), offset);
-        std::ostringstream where;
-        where << "at leg phase " << phase << " with dy " << dy;
-        s = reachable(t.position, where.str());
-        if (!s.ok()) return s;
+      // The outer stroke and the shortest inner one (yaw rate at the bound of innerStrokeScale()).
+      const Eigen::Vector3d& hip = kinematics.geometry().abad_origin;
+      const double shortest = innerStrokeScale(params.shape(), params.frequency, dy, dy > 0.0 ? HUGE_VAL : -HUGE_VAL,
+                                               params.inner_stroke_gain, hip.y() + offset, hip.x());
+      for (double stroke_scale : {1.0, shortest}) {
+        for (double phase : phases) {
+          const ToeTarget t = trajectory.target(phase, params.frequency, dy, dySign(leg), offset, stroke_scale);
+          std::ostringstream where;
+          where << "at leg phase " << phase << " with dy " << dy << " and stroke scale " << stroke_scale;
+          s = reachable(t.position, where.str());
+          if (!s.ok()) return s;
+        }
       }
     }
   }

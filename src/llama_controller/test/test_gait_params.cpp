@@ -79,6 +79,7 @@ TEST(GaitParamsTest, TheInstalledEq5OptimumLoadsAsTheOpenLoopTrotItWasFoundWith)
   EXPECT_EQ(p.lateral_velocity_gain, 0.0);
   EXPECT_EQ(p.attitude_gain, 0.0);
   EXPECT_EQ(p.attitude_damping, 0.0);
+  EXPECT_EQ(p.inner_stroke_gain, 0.0);
 }
 
 TEST(GaitParamsTest, ValueOutsideItsBoundIsRejectedNamingTheKey) {

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
@@ -306,6 +308,75 @@ TEST_F(TrotControllerTest, TrunkFeedbackMovesTheToeTargetsAfterTheStartupOnly) {
       EXPECT_LT((b.legStatus(leg).toe_target - a.legStatus(leg).toe_target - expected).norm(), 1e-12) << "t = " << t;
     }
   }
+}
+
+// Runs @p c from the start-up to @p until with the trunk yawing at @p yaw_rate (everything else standing);
+// returns, per leg, the fore-aft extent (max - min x) of the toe target over the last stride before @p until.
+std::array<double, kNumLegs> runYawing(TrotController* c, const RobotState& standing, double yaw_rate, double until) {
+  std::array<double, kNumLegs> lo, hi;
+  lo.fill(1e9);
+  hi.fill(-1e9);
+  const double stride = 1.0 / c->params().frequency;
+  for (double t = 0.0; t < until; t += kDt) {
+    RobotState s = standing;
+    s.time = t;
+    s.base_angular_velocity = Eigen::Vector3d(0.0, 0.0, yaw_rate);
+    c->update(s, kDt);
+    if (t < until - stride) continue;
+    for (Leg leg : kAllLegs) {
+      const int i = static_cast<int>(leg);
+      lo[i] = std::min(lo[i], c->legStatus(leg).toe_target.x());
+      hi[i] = std::max(hi[i], c->legStatus(leg).toe_target.x());
+    }
+  }
+  std::array<double, kNumLegs> extent;
+  for (int i = 0; i < kNumLegs; ++i) extent[i] = hi[i] - lo[i];
+  return extent;
+}
+
+TEST_F(TrotControllerTest, InnerLegsStrokeShorterInATurnAndNothingChangesStraight) {
+  GaitParams paper;  // every toe's stroke L_stroke
+  paper.inner_stroke_gain = 0.0;
+  GaitParams ours;
+  ASSERT_EQ(ours.inner_stroke_gain, 1.0);
+  ours.lateral_velocity_gain = paper.lateral_velocity_gain = 0.0;  // a yaw rate alone moves nothing else
+  const double until = 2.0;  // start-up 1 s, then 9 strides
+  for (double yaw : {0.0, 0.4, -0.4}) {  // DY = 0: the stroke never depends on the yaw
+    TrotController a(description_, paper), b(description_, ours);
+    const RobotState standing = standingState(a, 0.0);
+    const auto ea = runYawing(&a, standing, yaw, until), eb = runYawing(&b, standing, yaw, until);
+    EXPECT_EQ(ea, eb) << "yaw " << yaw;
+    EXPECT_EQ(a.legStatus(Leg::kFrontLeft).toe_target, b.legStatus(Leg::kFrontLeft).toe_target);
+  }
+  // A left turn (DY > 0) with the trunk yawing left: the left legs' stroke shrinks by 2 omega |y| DC / f.
+  paper.dy = ours.dy = 0.12;
+  const double yaw = 0.4;
+  TrotController a(description_, paper), b(description_, ours);
+  const RobotState standing = standingState(a, 0.0);
+  const auto ea = runYawing(&a, standing, yaw, until), eb = runYawing(&b, standing, yaw, until);
+  EXPECT_NEAR(b.strideYawRate(), yaw, 1e-9);
+  for (Leg leg : kAllLegs) {
+    const int i = static_cast<int>(leg);
+    const auto& g = b.legKinematics(leg).geometry();
+    const double toe_y = g.abad_origin.y() + g.abad_offset;
+    if (toe_y > 0) {  // inner
+      const double expected = 2 * yaw * toe_y * ours.duty_cycle / ours.frequency;
+      EXPECT_NEAR(ea[i] - eb[i], expected * ea[i] / ours.stroke_length, 1e-6) << "leg " << i;
+      EXPECT_LT(eb[i], ea[i] - 0.01);
+    } else {  // outer: as the paper's
+      EXPECT_NEAR(eb[i], ea[i], 1e-12) << "leg " << i;
+    }
+  }
+  // Yawing the wrong way: no shortening.
+  TrotController c(description_, ours), d(description_, paper);
+  EXPECT_EQ(runYawing(&c, standing, -yaw, until), runYawing(&d, standing, -yaw, until));
+}
+
+TEST_F(TrotControllerTest, WorkspaceCheckCoversTheShortestInnerStroke) {
+  GaitParams p;
+  EXPECT_TRUE(TrotController::checkWorkspace(description_, p).ok());
+  p.inner_stroke_gain = 0.0;
+  EXPECT_TRUE(TrotController::checkWorkspace(description_, p).ok());
 }
 
 TEST_F(TrotControllerTest, GaitAnalysisOfTableII) {

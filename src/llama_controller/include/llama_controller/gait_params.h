@@ -38,6 +38,9 @@ struct GaitParams {
   double lateral_velocity_gain = 0.2; //!< [s] toe targets shifted sideways by this times the trunk's lateral velocity
   double attitude_gain = 0.3;         //!< [-] leg length changed by this times each hip's height error from roll and pitch
   double attitude_damping = 0.02;     //!< [s] the same on the roll and pitch rates
+  // Turning, beyond the paper's trajectory (every toe travels L_stroke there; 0 gives it): the inner toes'
+  // stroke shortened by this times the amount that stops the diagonal pairs scrubbing (innerStrokeScale()).
+  double inner_stroke_gain = 1.0;     //!< [-] 1: the inner toes move with the ground at the trunk's yaw rate
 
   /// Every value finite and inside its bound of gaitParamTable().
   Status validate() const;
@@ -56,7 +59,7 @@ struct GaitParamInfo {
   Bounds bounds;                //!< allowed range
   bool optimised;               //!< one of the 11 Table II parameters
 };
-constexpr int kNumGaitParams = 16;
+constexpr int kNumGaitParams = 17;
 /// All parameters in YAML order (the 11 optimised ones first).
 const std::array<GaitParamInfo, kNumGaitParams>& gaitParamTable();
 

@@ -51,7 +51,9 @@ Eigen::Vector3d trunkFeedbackOffset(const GaitParams& params, const Eigen::Vecto
 /// stride boundaries. The first trot stride ramps the trajectory amplitude
 /// (stroke, lift and DY) linearly from 0 to 1 so the targets leave the
 /// standing point continuously. After the start-up, trunkFeedbackOffset() corrects every toe target
-/// (all three gains 0 is the paper's open-loop trot). update() allocates nothing.
+/// (all three gains 0 is the paper's open-loop trot). In a turn the inner legs' fore-aft stroke is
+/// scaled by innerStrokeScale() with the trunk's mean yaw rate over the previous stride
+/// (inner_stroke_gain; 0 is the paper's trajectory). update() allocates nothing.
 class TrotController : public Controller {
  public:
   /// @throws std::invalid_argument when params.validate() fails (message = its error).
@@ -72,6 +74,9 @@ class TrotController : public Controller {
 
   /// What the last setCommand() clamped, empty when nothing.
   const std::string& lastCommandWarning() const { return command_warning_; }
+  /// Mean yaw rate of the trunk (its own z axis) over the previous stride [rad/s], 0 in stride 0 and
+  /// after reset(); the inner stroke of the current stride uses it.
+  double strideYawRate() const { return stride_yaw_rate_; }
   /// Phase of the current stride [0, 1), 0 during start-up.
   double stridePhase() const { return schedule_.stridePhase(); }
   const TrotSchedule& schedule() const { return schedule_; }
@@ -99,6 +104,11 @@ class TrotController : public Controller {
   std::array<LegStatus, llama_description::kNumLegs> status_;
   std::string command_warning_;
   bool started_ = false;
+  // Yaw rate per stride: the integral over the current stride so far, its duration, the last update's time.
+  double yaw_integral_ = 0.0;
+  double yaw_duration_ = 0.0;
+  double last_time_ = 0.0;
+  double stride_yaw_rate_ = 0.0;
 };
 
 }  // namespace llama_controller
