@@ -91,7 +91,8 @@ std::vector<Box2> extractWalls(const CollisionChecker& checker, double min_lengt
   return walls;
 }
 
-GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_metre, const std::vector<Box2>& walls)
+GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_metre, const std::vector<Box2>& walls,
+                                     const Box2& region)
     : goal_(goal), w_(cost_per_metre) {
   // Walls that meet the goal disc would block the last straight piece into its centre.
   for (const Box2& b : walls) {
@@ -104,10 +105,16 @@ GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_met
       if (x > b.x_min && x < b.x_max && y > b.y_min && y < b.y_max) return true;
     return false;
   };
-  for (const Box2& b : walls_) {
-    for (const Eigen::Vector2d& c : {Eigen::Vector2d(b.x_min, b.y_min), Eigen::Vector2d(b.x_max, b.y_min),
-                                    Eigen::Vector2d(b.x_min, b.y_max), Eigen::Vector2d(b.x_max, b.y_max)}) {
-      if (!inside_other(c.x(), c.y())) corners_.push_back(c);
+  std::vector<int> wall_of;
+  std::vector<Eigen::Vector2d> side_of;
+  for (size_t w = 0; w < walls_.size(); ++w) {
+    const Box2& b = walls_[w];
+    for (const Eigen::Vector2d& side : {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(-1, 1), Eigen::Vector2d(1, 1)}) {
+      const Eigen::Vector2d c(side.x() < 0 ? b.x_min : b.x_max, side.y() < 0 ? b.y_min : b.y_max);
+      if (inside_other(c.x(), c.y())) continue;
+      corners_.push_back(c);
+      wall_of.push_back(static_cast<int>(w));
+      side_of.push_back(side);
     }
   }
   // Dijkstra from the goal centre over the visibility graph of the corners (dense, it is small).
@@ -144,9 +151,132 @@ GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_met
     if (!std::isfinite(corner_distance_[i])) continue;  // not reachable from the goal
     corners.push_back(corners_[i]);
     distance.push_back(corner_distance_[i]);
+    corner_wall_.push_back(wall_of[i]);
+    corner_side_.push_back(side_of[i]);
   }
   corners_ = std::move(corners);
   corner_distance_ = std::move(distance);
+  // The cell cache (see the header); at most 16 corners fit its masks.
+  if (!walls_.empty() && !region.empty() && corners_.size() <= 16) {
+    cache_x0_ = region.x_min;
+    cache_y0_ = region.y_min;
+    cache_nx_ = static_cast<int>(std::ceil((region.x_max - region.x_min) / kCacheCell));
+    cache_ny_ = static_cast<int>(std::ceil((region.y_max - region.y_min) / kCacheCell));
+    if (cache_nx_ > 0 && cache_ny_ > 0 && static_cast<long>(cache_nx_) * cache_ny_ <= (1L << 22)) {
+      cells_.assign(static_cast<size_t>(cache_nx_) * cache_ny_, CellClass());
+    } else {
+      cache_nx_ = cache_ny_ = 0;
+    }
+  }
+}
+
+namespace {
+constexpr double kCertifyMargin = 1e-6;  // [m] of separation or of depth inside a wall
+
+/// The part [*lo, *hi] of t in [0, 1] where a + t (b - a) lies in the closed box; false if none.
+bool clipToBox(double ax, double ay, double bx, double by, double x_min, double y_min, double x_max, double y_max,
+               double* lo, double* hi) {
+  double t0 = 0.0, t1 = 1.0;
+  const double p[4] = {-(bx - ax), bx - ax, -(by - ay), by - ay};
+  const double q[4] = {ax - x_min, x_max - ax, ay - y_min, y_max - ay};
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0.0) {
+      if (q[k] < 0.0) return false;
+    } else {
+      const double t = q[k] / p[k];
+      if (p[k] < 0.0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
+    }
+  }
+  *lo = t0;
+  *hi = t1;
+  return t0 <= t1;
+}
+}  // namespace
+
+int GeodesicHeuristic::cellVisibility(double x0, double y0, double x1, double y1, double tx, double ty, int own_wall,
+                                      double sx, double sy) const {
+  const double qx[4] = {x0, x1, x1, x0}, qy[4] = {y0, y0, y1, y1};
+  bool clear_of_all = true;
+  for (size_t w = 0; w < walls_.size(); ++w) {
+    const Box2& b = walls_[w];
+    if (static_cast<int>(w) == own_wall) {
+      // The wall lies where sx x <= sx tx and sy y <= sy ty.
+      const double near_x = sx > 0 ? x0 : -x1, far_x = sx > 0 ? x1 : -x0;  // min / max of sx x over the cell
+      const double near_y = sy > 0 ? y0 : -y1, far_y = sy > 0 ? y1 : -y0;
+      if (far_x < sx * tx - kCertifyMargin && far_y < sy * ty - kCertifyMargin) return 0;  // inside the quadrant
+      if (!(near_x > sx * tx + kCertifyMargin || near_y > sy * ty + kCertifyMargin)) clear_of_all = false;
+      continue;
+    }
+    // Visible from none: the four corners' segments cross the shrunk wall over a common stretch.
+    double lo = 0.0, hi = 1.0;
+    bool through = b.x_max - b.x_min > 2.0 * kCertifyMargin && b.y_max - b.y_min > 2.0 * kCertifyMargin;
+    for (int i = 0; i < 4 && through; ++i) {
+      double l, h;
+      through = clipToBox(qx[i], qy[i], tx, ty, b.x_min + kCertifyMargin, b.y_min + kCertifyMargin,
+                          b.x_max - kCertifyMargin, b.y_max - kCertifyMargin, &l, &h);
+      lo = std::max(lo, l);
+      hi = std::min(hi, h);
+    }
+    if (through && hi - lo > 1e-6) return 0;
+    // Clear of this wall from every point: a separating axis between the hull of Q + T and the wall.
+    if (!clear_of_all) continue;
+    double axes[6][2] = {{1.0, 0.0}, {0.0, 1.0}};
+    for (int i = 0; i < 4; ++i) {
+      axes[2 + i][0] = -(ty - qy[i]);
+      axes[2 + i][1] = tx - qx[i];
+    }
+    const double bxs[4] = {b.x_min, b.x_max, b.x_max, b.x_min}, bys[4] = {b.y_min, b.y_min, b.y_max, b.y_max};
+    bool separated = false;
+    for (int a = 0; a < 6 && !separated; ++a) {
+      const double nx = axes[a][0], ny = axes[a][1];
+      const double norm = std::sqrt(nx * nx + ny * ny);
+      if (norm == 0.0) continue;
+      double p_min = nx * tx + ny * ty, p_max = p_min;
+      for (int i = 0; i < 4; ++i) {
+        const double v = nx * qx[i] + ny * qy[i];
+        p_min = std::min(p_min, v);
+        p_max = std::max(p_max, v);
+      }
+      double b_min = nx * bxs[0] + ny * bys[0], b_max = b_min;
+      for (int i = 1; i < 4; ++i) {
+        const double v = nx * bxs[i] + ny * bys[i];
+        b_min = std::min(b_min, v);
+        b_max = std::max(b_max, v);
+      }
+      const double m = kCertifyMargin * norm;
+      separated = p_max + m < b_min || b_max + m < p_min;
+    }
+    if (!separated) clear_of_all = false;
+  }
+  return clear_of_all ? 1 : -1;
+}
+
+const GeodesicHeuristic::CellClass& GeodesicHeuristic::classify(std::size_t index, int ix, int iy) const {
+  CellClass& c = cells_[index];
+  if (c.kind != CellKind::kUnknown) return c;
+  ++classified_;
+  const double x0 = cache_x0_ + ix * kCacheCell, y0 = cache_y0_ + iy * kCacheCell;
+  const double x1 = x0 + kCacheCell, y1 = y0 + kCacheCell;
+  c.kind = CellKind::kExact;
+  const int goal_visibility = cellVisibility(x0, y0, x1, y1, goal_.x, goal_.y, -1, 0.0, 0.0);
+  if (goal_visibility == 1) {
+    c.kind = CellKind::kDirect;
+  } else if (goal_visibility == 0) {
+    std::uint16_t mask = 0;
+    bool certain = true;
+    for (size_t i = 0; i < corners_.size() && certain; ++i) {
+      const int v = cellVisibility(x0, y0, x1, y1, corners_[i].x(), corners_[i].y(), corner_wall_[i],
+                                   corner_side_[i].x(), corner_side_[i].y());
+      if (v < 0) certain = false;
+      if (v == 1) mask = static_cast<std::uint16_t>(mask | (1u << i));
+    }
+    if (certain) {
+      c.kind = CellKind::kCorners;
+      c.visible_corners = mask;
+    }
+  }
+  if (c.kind != CellKind::kExact) ++certified_;
+  return c;
 }
 
 bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) const {
@@ -177,6 +307,30 @@ bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) cons
 }
 
 double GeodesicHeuristic::distanceToGoal(double x, double y) const {
+  if (cache_nx_ > 0 && x >= cache_x0_ && y >= cache_y0_) {
+    const int ix = static_cast<int>((x - cache_x0_) * (1.0 / kCacheCell));
+    const int iy = static_cast<int>((y - cache_y0_) * (1.0 / kCacheCell));
+    if (ix < cache_nx_ && iy < cache_ny_) {
+      // (Points on a cell's upper edges may land in the next cell up: its classification covers
+      // its closed square, so the answer is the same.)
+      const CellClass& c = classify(static_cast<size_t>(iy) * cache_nx_ + ix, ix, iy);
+      if (c.kind == CellKind::kDirect) return std::sqrt((x - goal_.x) * (x - goal_.x) + (y - goal_.y) * (y - goal_.y));
+      if (c.kind == CellKind::kCorners) {
+        const double inf = std::numeric_limits<double>::infinity();
+        double best = inf;
+        for (std::uint32_t m = c.visible_corners; m != 0; m &= m - 1) {
+          const size_t i = static_cast<size_t>(__builtin_ctz(m));
+          const double dx = x - corners_[i].x(), dy = y - corners_[i].y();
+          best = std::min(best, corner_distance_[i] + std::sqrt(dx * dx + dy * dy));
+        }
+        return best < inf ? best : std::sqrt((x - goal_.x) * (x - goal_.x) + (y - goal_.y) * (y - goal_.y));
+      }
+    }
+  }
+  return distanceToGoalExact(x, y);
+}
+
+double GeodesicHeuristic::distanceToGoalExact(double x, double y) const {
   const double direct = std::sqrt((x - goal_.x) * (x - goal_.x) + (y - goal_.y) * (y - goal_.y));
   if (walls_.empty() || visible(x, y, goal_.x, goal_.y)) return direct;
   // Corners in order of d(corner) + |p - corner|, a lower bound of the path through them: the first

@@ -478,6 +478,48 @@ TEST(PlannerHeuristic, GeodesicBoundGoesAroundWallsAndStaysBelowTheCostToGo) {
   }
 }
 
+TEST(PlannerHeuristic, GeodesicCellCacheAnswersBitForBitTheExactQuery) {
+  // Two walls with a gap (the gap scenario's shape), a U of three walls, and walls that touch.
+  struct Case {
+    std::vector<llama_bullet_sim::Obstacle> obstacles;
+    GoalRegion goal;
+  };
+  const std::vector<Case> cases = {
+      {{box(8.0, -2.8, 0.4, 10.4), box(8.0, 5.8, 0.4, 4.4)}, {16.0, 0.0, 0.5}},
+      {{box(8.0, 0.0, 0.4, 8.0), box(10.0, 3.8, 4.4, 0.4), box(10.0, -3.8, 4.4, 0.4)}, {10.0, 0.0, 0.5}},
+      {{box(6.0, 0.0, 0.5, 6.0), box(8.0, 2.75, 4.5, 0.5)}, {12.0, -4.0, 0.4}},
+  };
+  std::mt19937_64 rng(7);
+  for (const Case& c : cases) {
+    const OccupancyGrid grid = makeGrid(-2.0, 20.0, -8.0, 8.0, 0.05, c.obstacles);
+    CollisionChecker checker;
+    ASSERT_TRUE(checker.setMap(grid).ok());
+    const std::vector<Box2> walls = extractWalls(checker, 2.0, 4);
+    ASSERT_GE(walls.size(), 2u);
+    Box2 region;
+    region.x_min = grid.origin_x;
+    region.y_min = grid.origin_y;
+    region.x_max = grid.origin_x + grid.width * grid.resolution;
+    region.y_max = grid.origin_y + grid.height * grid.resolution;
+    const GeodesicHeuristic cached(c.goal, 1.0, walls, region);
+    std::uniform_real_distribution<double> ux(region.x_min, region.x_max), uy(region.y_min, region.y_max);
+    int around = 0;
+    for (int i = 0; i < 40000; ++i) {
+      // Random points, and points on cell edges and on the walls' edges and corner lines.
+      double x = ux(rng), y = uy(rng);
+      if (i % 4 == 1) x = region.x_min + GeodesicHeuristic::kCacheCell * std::round((x - region.x_min) / GeodesicHeuristic::kCacheCell);
+      if (i % 4 == 2) y = walls[static_cast<size_t>(i) % walls.size()].y_max;
+      if (i % 4 == 3) x = walls[static_cast<size_t>(i) % walls.size()].x_min;
+      const double exact = cached.distanceToGoalExact(x, y);
+      ASSERT_EQ(cached.distanceToGoal(x, y), exact) << "at " << x << ", " << y;
+      around += exact > std::hypot(x - c.goal.x, y - c.goal.y) ? 1 : 0;
+    }
+    EXPECT_GT(around, 1000);  // the walls are in the way of many points
+    // Most cells are certified (the rest fall back to the exact query).
+    EXPECT_GT(cached.cellsCertified(), cached.cellsClassified() * 3 / 4);
+  }
+}
+
 // ---- LPA*: incremental replanning ----
 
 /// Crossing of the plan with the line x = @p x (the y of the first stride end beyond it).

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "sbmpo_planner/collision.h"
@@ -28,19 +29,57 @@ std::vector<Box2> extractWalls(const CollisionChecker& checker, double min_lengt
 /// the constructor; a query tests the visibility of the goal and of each corner.
 class GeodesicHeuristic : public Heuristic {
  public:
-  GeodesicHeuristic(const GoalRegion& goal, double cost_per_metre, const std::vector<Box2>& walls);
+  /// @p region: where queries will come from (the map); empty: no cell cache (every query exact).
+  GeodesicHeuristic(const GoalRegion& goal, double cost_per_metre, const std::vector<Box2>& walls,
+                    const Box2& region = Box2());
   double costToGo(const State& s) const override;
-  /// Shortest distance around the walls from (x, y) to the goal centre [m].
+  /// Shortest distance around the walls from (x, y) to the goal centre [m]. Bit for bit
+  /// distanceToGoalExact(): a query in a cell of the cache whose visibility is certified (below)
+  /// only skips the visibility tests.
   double distanceToGoal(double x, double y) const;
+  /// The same by visibility tests alone (the goal, then the corners in order of their bound).
+  double distanceToGoalExact(double x, double y) const;
   const std::vector<Box2>& walls() const { return walls_; }
+  /// Cells of the cache classified so far, and how many of them were certified.
+  std::size_t cellsClassified() const { return classified_; }
+  std::size_t cellsCertified() const { return certified_; }
+  static constexpr double kCacheCell = 0.25;  //!< [m] side of a cache cell
 
  private:
   bool visible(double ax, double ay, double bx, double by) const;
+  // Cell cache: for a square cell Q and a target T (the goal or a corner), "visible from every
+  // point of Q" holds when the convex hull of Q and T (the union of the segments from Q to T)
+  // is separated from every wall by a margin (separating axes: x, y and the normals of the
+  // segments from Q's corners to T); "visible from no point of Q" holds when, for one wall, the
+  // segments from Q's four corners pass through the wall shrunk by the margin over a common
+  // stretch of their parameter t (every segment from Q is a convex combination of those four at
+  // equal t). A cell where the goal is visible from every point answers "direct"; one where it
+  // is visible from none and every corner is one or the other answers min over the visible
+  // corners of (corner distance + distance to the corner), the value the exact query returns;
+  // any other cell, and any query outside the region, runs the exact query.
+  enum class CellKind : std::uint8_t { kUnknown, kDirect, kCorners, kExact };
+  struct CellClass {
+    CellKind kind = CellKind::kUnknown;
+    std::uint16_t visible_corners = 0;  //!< bit i: corner i visible from the whole cell
+  };
+  /// 1: T visible from every point of the cell, 0: from none, -1: not certified. @p own_wall: the
+  /// wall T is a corner of (-1: none), on its side (@p sx, @p sy) = (+1 for x_max / y_max, -1 for
+  /// x_min / y_min): segments to a wall's own corner avoid its interior exactly when they come
+  /// from outside the quadrant the wall lies in.
+  int cellVisibility(double x0, double y0, double x1, double y1, double tx, double ty, int own_wall, double sx,
+                     double sy) const;
+  const CellClass& classify(std::size_t index, int ix, int iy) const;
   GoalRegion goal_;
   double w_;
   std::vector<Box2> walls_;
   std::vector<Eigen::Vector2d> corners_;
   std::vector<double> corner_distance_;  //!< around the walls to the goal centre [m]
+  std::vector<int> corner_wall_;         //!< the wall each corner belongs to
+  std::vector<Eigen::Vector2d> corner_side_;  //!< (+-1, +-1): x_max / x_min, y_max / y_min
+  double cache_x0_ = 0.0, cache_y0_ = 0.0;
+  int cache_nx_ = 0, cache_ny_ = 0;
+  mutable std::vector<CellClass> cells_;
+  mutable std::size_t classified_ = 0, certified_ = 0;
 };
 
 }  // namespace sbmpo_planner
