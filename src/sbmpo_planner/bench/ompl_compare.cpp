@@ -272,8 +272,12 @@ int main(int argc, char** argv) {
       int found = 0;
       const double t = median(times, &found);
       const char* cost_fmt = cost == "energy" ? "%.0f J" : "%.2f m";
+      // In the OMPL planners' terms (their objective): the steady strides' costs, without the start,
+      // the transitions or the keep-clear penalty that SBMPO's own cost adds (and optimised with).
+      double steady = 0.0;
+      for (const sbmpo_planner::PlannedStride& st : plan.strides) steady += cost == "energy" ? st.energy - st.transition_energy : st.length;
       std::printf("| %s | %s | SBMPO (this package) | %.4f |", scenario.c_str(), cost.c_str(), t);
-      for (double b : budgets) std::printf(" %s |", b >= t && plan.found() ? cell(plan.cost, 1, 1, cost_fmt).c_str() : "none");
+      for (double b : budgets) std::printf(" %s |", b >= t && plan.found() ? cell(steady, 1, 1, cost_fmt).c_str() : "none");
       std::printf("\n");
       std::fflush(stdout);
       for (const std::string name : {"SST", "RRT", "KPIECE1", "PDST"}) {
