@@ -20,9 +20,9 @@ max_expansions: 200000
 time_limit: 1.0             # [s] per solve / replan
 allow_approximate: false    # on a limit, return the path to the node nearest the goal
 goal_tolerance: 0.5         # [m] goal radius when a request gives none
-transition_energy_per_hz: 99.4   # [J/Hz] energy of a change of f between strides, fitted on the data set:
+transition_energy_per_hz: 107.3  # [J/Hz] energy of a change of f between strides, fitted on the data set:
                             # rosrun stride_model fit_transients.py --bag strides.bag (docs/navigation.md)
-start_energy_per_hz: 136.9  # [J/Hz] energy of the start from a stand (times the first stride's f), fitted
+start_energy_per_hz: 132.0  # [J/Hz] energy of the start from a stand (times the first stride's f), fitted
                             # on the main job's navigation bags: fit_transients.py --bag results/runs/<s>_<c>.bag ...
 transition_distance_per_hz: 0  # [m/Hz] a change of f in the distance cost (not in its predicted distance); 0 is the
                             # paper's cost. 0.149 (the transition energy in metres, 111.1 J/Hz / 747 J/m) holds
