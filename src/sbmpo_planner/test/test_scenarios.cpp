@@ -61,9 +61,10 @@ TEST_P(ScenarioPlans, BothCostsGiveExactCollisionFreePlansWithTheExpectedTradeOf
     // The energy plan spends less.
     EXPECT_LT(energy.energy, distance.energy) << GetParam();
     if (!paper) {
-      // Each is best at what it optimises, up to merging: the two take the same route here and
-      // their lengths differ by less than 0.2 % either way (docs/planner.md).
-      EXPECT_LE(distance.distance, 1.002 * energy.distance) << GetParam();
+      // Each is best at what it optimises up to merging, which keeps one state per xy cell: the
+      // distance plan is at most a cell longer than the energy plan (with the inner-stroke model
+      // the gap distance plan is 0.12 m longer, 0.7 %; docs/planner.md).
+      EXPECT_LE(distance.distance, energy.distance + params.xy_resolution) << GetParam();
     } else if (GetParam() == "gap") {
       EXPECT_LE(distance.distance, energy.distance) << GetParam();
     }
