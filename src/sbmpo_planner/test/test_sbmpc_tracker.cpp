@@ -192,6 +192,62 @@ TEST(SbmpcTracker, RobotPushedOffThePlanPlansAgainFromItsPose) {
   EXPECT_FALSE(r.collided);
 }
 
+TEST(SbmpcTracker, PlanUsedUpBesideTheGoalRegionPlansAgain) {
+  // The tracker has followed the plan to its end; the next decision sees the robot 0.5 m beside
+  // the plan's end (away from the goal's centre): its prediction lies past the end, outside the
+  // 0.4 m goal region, but nearer the plan than rejoin_distance. The plan is used up there, so the
+  // tracker plans again from that pose (a loop back, in an open field with room for it) instead of
+  // running on past the goal.
+  const std::shared_ptr<const Model> model = test::analyticModel();
+  const OccupancyGrid open = makeGrid(0.0, 20.0, -6.0, 12.0, 0.05);
+  const GoalRegion goal{8.0, 3.0, 0.4};
+  PlannerParams planner_params;
+  auto planner = test::makePlanner(planner_params, model);
+  ASSERT_TRUE(planner->setMap(open).ok());
+  const Plan plan = planner->solve(kStart, goal);
+  ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
+  std::unique_ptr<SbmpcTracker> tracker;
+  ASSERT_TRUE(SbmpcTracker::create(planner_params, TrackerParams(), model, &tracker).ok());
+  ASSERT_TRUE(tracker->setMap(open).ok());
+  const test::LoopResult plain = test::runTracker(tracker.get(), plan, *model, &open, 200);
+  ASSERT_TRUE(plain.reached_goal);
+  const std::size_t last = plain.decisions.size();  // its prediction is the plan's end
+  const State end = plan.strides.back().end;
+  ASSERT_NEAR(std::hypot(plain.decisions.back().predicted.x - end.x, plain.decisions.back().predicted.y - end.y), 0.0, 1e-9);
+  // Again, the last decision seeing the robot 0.5 m to the side (away from the goal's centre) and
+  // 0.1 m ahead: its prediction lies beyond the plan's end.
+  const double c = std::cos(end.theta), s = std::sin(end.theta);
+  const double side = (goal.x - end.x) * -s + (goal.y - end.y) * c > 0.0 ? -1.0 : 1.0;
+  std::array<Control, 2> first;
+  ASSERT_TRUE(tracker->start(plan, &first).ok());
+  std::size_t calls = 0;
+  std::vector<TrackerDecision> decisions;
+  test::runStrideLoop(
+      *model, plan.start, first,
+      [&](const State& measured, const Control& executed) -> std::optional<Control> {
+        State m = measured;
+        if (++calls == last) {
+          m.x += 0.1 * c - side * 0.5 * s;
+          m.y += 0.1 * s + side * 0.5 * c;
+        }
+        const TrackerDecision d = tracker->next(m, executed);
+        decisions.push_back(d);
+        if (d.stand) return std::nullopt;
+        return d.control;
+      },
+      goal, &open, 200);
+  ASSERT_GE(decisions.size(), last);
+  const TrackerDecision& d = decisions[last - 1];
+  ASSERT_FALSE(goal.contains(d.predicted.x, d.predicted.y));
+  EXPECT_LT(std::hypot(d.predicted.x - end.x, d.predicted.y - end.y), TrackerParams().rejoin_distance);
+  EXPECT_EQ(d.action, TrackerAction::kResolved) << d.message;
+  EXPECT_NE(d.message.find("used up"), std::string::npos) << d.message;
+  EXPECT_EQ(tracker->stats().resolves, 1);
+  // The new plan ends in the goal region.
+  const State& new_end = tracker->plan().strides.back().end;
+  EXPECT_TRUE(goal.contains(new_end.x, new_end.y));
+}
+
 TEST(SbmpcTracker, UnreachableGoalAfterTheMapChangeStands) {
   Fixture fx;
   // A wall around the goal.

@@ -95,7 +95,8 @@ bool PlannerRos::onMakeStridePlan(llama_msgs::MakeStridePlan::Request& req, llam
     return true;
   }
   const State g = stateFromPose(req.goal.pose);
-  const Plan plan = planner_.plan(start, {g.x, g.y, planner_.params().planner.goal_tolerance}, req.cost);
+  const double tolerance = req.tolerance > 0.0f ? req.tolerance : planner_.params().planner.goal_tolerance;
+  const Plan plan = planner_.plan(start, {g.x, g.y, tolerance}, req.cost);
   res.success = plan.found();
   res.message = std::string(toString(plan.status)) + ": " + plan.message;
   res.plan = toStridePlan(plan, planner_.lastCost(), costmap_->frameId(), ros::Time::now());

@@ -1,4 +1,6 @@
 #include <gtest/gtest.h>
+#include <cmath>
+
 #include <llama_msgs/MakeStridePlan.h>
 #include <nav_msgs/GetPlan.h>
 #include <nav_msgs/Path.h>
@@ -107,6 +109,19 @@ TEST_F(PlannerNodeTest, MakeStridePlanHonoursTheCostAndRefusesBadStarts) {
     EXPECT_LE(s.f, 4.74);
     EXPECT_NEAR(s.duration, 1.0 / s.f, 1e-12);
   }
+  // The request's tolerance is the goal radius the plan must end in (0: the planner's goal_tolerance).
+  std::size_t strides_wide = 0, strides_narrow = 0;
+  for (const float tolerance : {0.25f, 1.5f}) {
+    srv.request.tolerance = tolerance;
+    ASSERT_TRUE(ros::service::call("/sbmpo_planner/make_stride_plan", srv));
+    ASSERT_TRUE(srv.response.success) << srv.response.message;
+    ASSERT_FALSE(srv.response.plan.strides.empty());
+    const geometry_msgs::Pose2D& end = srv.response.plan.strides.back().pose;
+    EXPECT_LE(std::hypot(end.x - problem_.goal.x, end.y - problem_.goal.y), tolerance + 1e-6) << tolerance;
+    (tolerance > 1.0f ? strides_wide : strides_narrow) = srv.response.plan.strides.size();
+  }
+  EXPECT_LT(strides_wide, strides_narrow);  // the wider region is reached sooner
+  srv.request.tolerance = 0.0f;
   srv.request.start = poseStamped({8.0, 0.0, 0.0}, "map", ros::Time::now());  // inside the wall
   ASSERT_TRUE(ros::service::call("/sbmpo_planner/make_stride_plan", srv));
   EXPECT_FALSE(srv.response.success);
