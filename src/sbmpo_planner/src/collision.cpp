@@ -241,4 +241,9 @@ Box2 changedRegion(const OccupancyGrid& before, const OccupancyGrid& after) {
   return box;
 }
 
+Box2 gridBounds(const OccupancyGrid& grid) {
+  return {grid.origin_x, grid.origin_y, grid.origin_x + grid.width * grid.resolution,
+          grid.origin_y + grid.height * grid.resolution};
+}
+
 }  // namespace sbmpo_planner

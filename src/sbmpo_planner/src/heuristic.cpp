@@ -173,15 +173,16 @@ GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_met
 namespace {
 constexpr double kCertifyMargin = 1e-6;  // [m] of separation or of depth inside a wall
 
-/// The part [*lo, *hi] of t in [0, 1] where a + t (b - a) lies in the closed box; false if none.
-bool clipToBox(double ax, double ay, double bx, double by, double x_min, double y_min, double x_max, double y_max,
-               double* lo, double* hi) {
+/// Liang-Barsky: the part [*lo, *hi] of t in [0, 1] where a + t (b - a) lies in box @p b (empty
+/// when *lo > *hi). False when the segment runs parallel to a side on or beyond its line (@p open:
+/// the open box, a segment along a side is outside it) or strictly beyond it (closed box).
+bool clipSegment(double ax, double ay, double bx, double by, const Box2& b, bool open, double* lo, double* hi) {
   double t0 = 0.0, t1 = 1.0;
   const double p[4] = {-(bx - ax), bx - ax, -(by - ay), by - ay};
-  const double q[4] = {ax - x_min, x_max - ax, ay - y_min, y_max - ay};
+  const double q[4] = {ax - b.x_min, b.x_max - ax, ay - b.y_min, b.y_max - ay};
   for (int k = 0; k < 4; ++k) {
     if (p[k] == 0.0) {
-      if (q[k] < 0.0) return false;
+      if (open ? q[k] <= 0.0 : q[k] < 0.0) return false;
     } else {
       const double t = q[k] / p[k];
       if (p[k] < 0.0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
@@ -189,7 +190,12 @@ bool clipToBox(double ax, double ay, double bx, double by, double x_min, double 
   }
   *lo = t0;
   *hi = t1;
-  return t0 <= t1;
+  return true;
+}
+
+/// Straight distance from (x, y) to the goal's centre [m].
+double centreDistance(const GoalRegion& goal, double x, double y) {
+  return std::sqrt((x - goal.x) * (x - goal.x) + (y - goal.y) * (y - goal.y));
 }
 }  // namespace
 
@@ -210,10 +216,10 @@ int GeodesicHeuristic::cellVisibility(double x0, double y0, double x1, double y1
     // Visible from none: the four corners' segments cross the shrunk wall over a common stretch.
     double lo = 0.0, hi = 1.0;
     bool through = b.x_max - b.x_min > 2.0 * kCertifyMargin && b.y_max - b.y_min > 2.0 * kCertifyMargin;
+    const Box2 shrunk{b.x_min + kCertifyMargin, b.y_min + kCertifyMargin, b.x_max - kCertifyMargin, b.y_max - kCertifyMargin};
     for (int i = 0; i < 4 && through; ++i) {
-      double l, h;
-      through = clipToBox(qx[i], qy[i], tx, ty, b.x_min + kCertifyMargin, b.y_min + kCertifyMargin,
-                          b.x_max - kCertifyMargin, b.y_max - kCertifyMargin, &l, &h);
+      double l = 0.0, h = 0.0;
+      through = clipSegment(qx[i], qy[i], tx, ty, shrunk, false, &l, &h);
       lo = std::max(lo, l);
       hi = std::min(hi, h);
     }
@@ -286,19 +292,8 @@ bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) cons
   const double sx0 = std::min(ax, bx), sx1 = std::max(ax, bx), sy0 = std::min(ay, by), sy1 = std::max(ay, by);
   for (const Box2& b : walls_) {
     if (sx1 <= b.x_min || sx0 >= b.x_max || sy1 <= b.y_min || sy0 >= b.y_max) continue;  // boxes apart
-    double t0 = 0.0, t1 = 1.0;
-    bool outside = false;
-    const double p[4] = {-dx, dx, -dy, dy};
-    const double q[4] = {ax - b.x_min, b.x_max - ax, ay - b.y_min, b.y_max - ay};
-    for (int k = 0; k < 4 && !outside; ++k) {
-      if (p[k] == 0.0) {
-        if (q[k] <= 0.0) outside = true;  // parallel and on or beyond the boundary line
-      } else {
-        const double t = q[k] / p[k];
-        if (p[k] < 0.0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
-      }
-    }
-    if (outside || t1 - t0 <= 1e-12) continue;
+    double t0, t1;
+    if (!clipSegment(ax, ay, bx, by, b, true, &t0, &t1) || t1 - t0 <= 1e-12) continue;
     // The clipped piece may still run along the boundary: test its midpoint against the interior.
     const double tm = 0.5 * (t0 + t1), mx = ax + tm * dx, my = ay + tm * dy;
     if (mx > b.x_min && mx < b.x_max && my > b.y_min && my < b.y_max) return false;
@@ -314,7 +309,7 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
       // (Points on a cell's upper edges may land in the next cell up: its classification covers
       // its closed square, so the answer is the same.)
       const CellClass& c = classify(static_cast<size_t>(iy) * cache_nx_ + ix, ix, iy);
-      if (c.kind == CellKind::kDirect) return std::sqrt((x - goal_.x) * (x - goal_.x) + (y - goal_.y) * (y - goal_.y));
+      if (c.kind == CellKind::kDirect) return centreDistance(goal_, x, y);
       if (c.kind == CellKind::kCorners) {
         const double inf = std::numeric_limits<double>::infinity();
         double best = inf;
@@ -323,7 +318,7 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
           const double dx = x - corners_[i].x(), dy = y - corners_[i].y();
           best = std::min(best, corner_distance_[i] + std::sqrt(dx * dx + dy * dy));
         }
-        return best < inf ? best : std::sqrt((x - goal_.x) * (x - goal_.x) + (y - goal_.y) * (y - goal_.y));
+        return best < inf ? best : centreDistance(goal_, x, y);
       }
     }
   }
@@ -331,7 +326,7 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
 }
 
 double GeodesicHeuristic::distanceToGoalExact(double x, double y) const {
-  const double direct = std::sqrt((x - goal_.x) * (x - goal_.x) + (y - goal_.y) * (y - goal_.y));
+  const double direct = centreDistance(goal_, x, y);
   if (walls_.empty() || visible(x, y, goal_.x, goal_.y)) return direct;
   // Corners in order of d(corner) + |p - corner|, a lower bound of the path through them: the first
   // visible one is the answer. The order is produced lazily (selection of the next smallest, ties

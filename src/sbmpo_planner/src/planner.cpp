@@ -740,13 +740,7 @@ struct Planner::Impl {
     if (params().heuristic == "none") {
       heuristic = std::make_unique<ZeroHeuristic>();
     } else if (params().heuristic == "geodesic") {
-      const OccupancyGrid& g = checker.grid();
-      Box2 region;
-      region.x_min = g.origin_x;
-      region.y_min = g.origin_y;
-      region.x_max = g.origin_x + g.width * g.resolution;
-      region.y_max = g.origin_y + g.height * g.resolution;
-      heuristic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, search_walls, region);
+      heuristic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, search_walls, gridBounds(checker.grid()));
     } else {
       heuristic = std::make_unique<GoalRegionHeuristic>(goal, cost_per_metre);
     }

@@ -519,13 +519,13 @@ TrackerDecision SbmpcTracker::next(const State& measured, const Control& execute
   const double s = locate(predicted, false, &cross, &heading);
   // The plan used up outside the goal region (the robot passed beside it): plan again from here
   // rather than run on until the error reaches rejoin_distance.
+  const bool off = cross > params_.rejoin_distance || std::abs(heading) > params_.rejoin_heading;
   const bool used_up = s >= arc_.back() - 1e-9 && !goal_.contains(predicted.x, predicted.y);
-  if (cross > params_.rejoin_distance || std::abs(heading) > params_.rejoin_heading || used_up) {
+  if (off || used_up) {
     const std::string why =
-        used_up && cross <= params_.rejoin_distance && std::abs(heading) <= params_.rejoin_heading
-            ? "the plan is used up " + std::to_string(std::hypot(predicted.x - goal_.x, predicted.y - goal_.y)) +
-                  " m from the goal, outside its region"
-            : "the robot is " + std::to_string(cross) + " m and " + std::to_string(heading) + " rad off the plan";
+        off ? "the robot is " + std::to_string(cross) + " m and " + std::to_string(heading) + " rad off the plan"
+            : "the plan is used up " + std::to_string(std::hypot(predicted.x - goal_.x, predicted.y - goal_.y)) +
+                  " m from the goal, outside its region";
     TrackerDecision r = resolve(predicted, why);
     if (r.action != TrackerAction::kFailed) {
       failed_resolves_ = 0;

@@ -496,11 +496,7 @@ TEST(PlannerHeuristic, GeodesicCellCacheAnswersBitForBitTheExactQuery) {
     ASSERT_TRUE(checker.setMap(grid).ok());
     const std::vector<Box2> walls = extractWalls(checker, 2.0, 4);
     ASSERT_GE(walls.size(), 2u);
-    Box2 region;
-    region.x_min = grid.origin_x;
-    region.y_min = grid.origin_y;
-    region.x_max = grid.origin_x + grid.width * grid.resolution;
-    region.y_max = grid.origin_y + grid.height * grid.resolution;
+    const Box2 region = gridBounds(grid);
     const GeodesicHeuristic cached(c.goal, 1.0, walls, region);
     std::uniform_real_distribution<double> ux(region.x_min, region.x_max), uy(region.y_min, region.y_max);
     int around = 0;

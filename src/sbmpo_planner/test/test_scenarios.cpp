@@ -92,7 +92,9 @@ TEST_P(ScenarioPlans, TheFineConfigPlansExactlyAndThreadsTheScatteredField) {
     EXPECT_FALSE(test::planCollides(*p, *defaultModel(), problem.grid, fine.footprint));
   }
   EXPECT_LT(energy.energy, distance.energy) << GetParam();
-  if (GetParam() == "scattered") EXPECT_LT(distance.distance, planWith(problem, "distance", shipped).distance - 1.0);
+  if (GetParam() == "scattered") {
+    EXPECT_LT(distance.distance, planWith(problem, "distance", shipped).distance - 1.0);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioPlans, ::testing::Values("gap", "scattered"));

@@ -127,5 +127,7 @@ bool sameGeometry(const OccupancyGrid& a, const OccupancyGrid& b);
 
 /// World box of the cells whose traversability differs between two grids of the same geometry.
 Box2 changedRegion(const OccupancyGrid& before, const OccupancyGrid& after);
+/// The area the grid covers [m].
+Box2 gridBounds(const OccupancyGrid& grid);
 
 }  // namespace sbmpo_planner
