@@ -34,6 +34,8 @@ turn_margin: 0.02           # [m] the plan's DY this far inside the model's rang
                             # distance plans' cross-track error (docs/navigation.md)
 refine_on_exhaustion: 2     # a search that runs out of graph without reaching the goal (merging lost the way
                             # through) is repeated on cells half and a quarter as large (docs/planner.md)
+shift_on_exhaustion: true   # before that, the same search on cells shifted by half a cell in x and y (where the start
+                            # lies against the cell boundaries decides what merging keeps; docs/planner.md)
 soft_inflation: 0.2         # [m] keep-clear zone beyond the footprint's inflation: a stride whose footprint comes
 soft_penalty: 0.5           # this close to an obstacle costs soft_penalty times its cost more (energy and distance
                             # stay as predicted); keeps 0.3 m of room where it is cheap, against the tracker's

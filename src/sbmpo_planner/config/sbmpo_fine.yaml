@@ -33,5 +33,7 @@ turn_margin: 0              # [m] the plan's DY this far inside the model's rang
                             # or found none (merging); measured in docs/navigation.md
 refine_on_exhaustion: 2     # a search that runs out of graph without reaching the goal (merging lost the way
                             # through) is repeated on cells half and a quarter as large (docs/planner.md)
+shift_on_exhaustion: true   # before that, the same search on cells shifted by half a cell in x and y (where the start
+                            # lies against the cell boundaries decides what merging keeps; docs/planner.md)
 soft_inflation: 0           # [m] keep-clear zone (sbmpo.yaml): off here, the plans compared with the reference
 soft_penalty: 0             # are the closest ones

@@ -93,7 +93,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
                                     {"cost", "sampler", "samples_per_expansion", "seed", "xy_resolution",
                                      "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
                                      "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz", "start_energy_per_hz",
-                                     "transition_distance_per_hz", "turn_margin", "refine_on_exhaustion",
+                                     "transition_distance_per_hz", "turn_margin", "refine_on_exhaustion", "shift_on_exhaustion",
                                      "soft_inflation", "soft_penalty"},
                                     ctx));
   PlannerParams p = *params;
@@ -118,6 +118,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(readKey(root, "transition_distance_per_hz", ctx, &p.transition_distance_per_hz));
   SBMPO_RETURN_IF_ERROR(readKey(root, "turn_margin", ctx, &p.turn_margin));
   SBMPO_RETURN_IF_ERROR(readKey(root, "refine_on_exhaustion", ctx, &p.refine_on_exhaustion));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "shift_on_exhaustion", ctx, &p.shift_on_exhaustion));
   SBMPO_RETURN_IF_ERROR(readKey(root, "soft_inflation", ctx, &p.soft_inflation));
   SBMPO_RETURN_IF_ERROR(readKey(root, "soft_penalty", ctx, &p.soft_penalty));
   if (root["footprint"]) {

@@ -194,6 +194,7 @@ struct Planner::Impl {
   Box2 pending;
   double inv_xy = 1.0, inv_heading = 1.0;
   int heading_cells = 1;                  //!< of the current search (params' or refined)
+  double xy_shift = 0.0;                  //!< [cells] x/y cell boundaries moved by this (shift_on_exhaustion)
   SearchEnd last_end = SearchEnd::kConverged;  //!< how the last computeShortestPath() ended
   /// The cells of refinement level @p level: the params' cells halved @p level times (headings
   /// at most 4096).
@@ -253,9 +254,9 @@ struct Planner::Impl {
     const OccupancyGrid& g = checker.grid();
     const bool fine = inFineRegion(s.x, s.y);
     const double inv = fine ? inv_xy_fine : inv_xy;
-    const std::int64_t ix = floorToInt((s.x - g.origin_x) * inv) + (1 << 20);
+    const std::int64_t ix = floorToInt((s.x - g.origin_x) * inv + xy_shift) + (1 << 20);
     // Fine cells are a key space of their own (bit 54; coarse keys stay below 2^54).
-    const std::int64_t iy = floorToInt((s.y - g.origin_y) * inv) + (1 << 20) + (fine ? kFineFlag : 0);
+    const std::int64_t iy = floorToInt((s.y - g.origin_y) * inv + xy_shift) + (1 << 20) + (fine ? kFineFlag : 0);
     // Heading 0 lies at a cell centre, so straight runs do not straddle two cells.
     std::int64_t it = static_cast<std::int64_t>((s.theta + M_PI) * inv_heading + 0.5);
     if (it >= heading_cells) it -= heading_cells;
@@ -950,15 +951,26 @@ Plan Planner::solve(const State& start_in, const GoalRegion& goal, Clock::time_p
   Impl& m = *impl_;
   stats_ = SearchStats();
   m.setResolution(0);
+  m.xy_shift = 0.0;
   Plan plan = startSearch(start_in, goal, deadline, t0);
-  // Merging lost the way through: the same search on finer cells (refine_on_exhaustion).
   std::size_t expansions = plan.expansions;
+  // Merging lost the way through: the same cells shifted by half a cell (shift_on_exhaustion),
+  // then finer cells (refine_on_exhaustion).
+  if (m.last_end == SearchEnd::kExhausted && params_.shift_on_exhaustion && Clock::now() < deadline) {
+    m.xy_shift = 0.5;
+    stats_.shifted = true;
+    plan = startSearch(start_in, goal, deadline, t0);
+    expansions += plan.expansions;
+    plan.message += " (search 2 on cells shifted by half a cell after an exhausted one; " + std::to_string(expansions) +
+                    " expansions in all)";
+    if (m.last_end == SearchEnd::kExhausted) m.xy_shift = 0.0;
+  }
   while (m.last_end == SearchEnd::kExhausted && stats_.refinements < params_.refine_on_exhaustion &&
          Clock::now() < deadline) {
     m.setResolution(++stats_.refinements);
     plan = startSearch(start_in, goal, deadline, t0);
     expansions += plan.expansions;
-    plan.message += " (search " + std::to_string(stats_.refinements + 1) + " on cells of " +
+    plan.message += " (search " + std::to_string(stats_.refinements + (stats_.shifted ? 2 : 1)) + " on cells of " +
                     std::to_string(1.0 / m.inv_xy) + " m and " + std::to_string(m.heading_cells) +
                     " headings after exhausted coarser ones; " + std::to_string(expansions) + " expansions in all)";
   }

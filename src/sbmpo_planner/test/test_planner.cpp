@@ -391,6 +391,43 @@ TEST(PlannerParams, RefineOnExhaustionSearchesFinerCellsWhenMergingLostTheWay) {
   EXPECT_EQ(again.cost, found.cost);  // deterministic, and the cells were reset first
 }
 
+TEST(PlannerParams, ShiftOnExhaustionFindsTheWayOnHalfShiftedCells) {
+  // Where the start lies against the cell boundaries decides which states merging keeps: from
+  // starts a centimetre apart the field's energy search (turn margin 0.03) runs out of graph or
+  // not (17 of 30 here). With shift_on_exhaustion the exhausted ones search again on cells shifted
+  // by half a cell, at the coarse cells' cost, and most find an exact plan (11 of the 17); a
+  // search that does not exhaust is not repeated.
+  PlannerParams p;
+  p.cost = "energy";
+  p.turn_margin = 0.03;
+  auto plain = makePlanner(p);
+  p.shift_on_exhaustion = true;
+  auto shifted = makePlanner(p);
+  plain->setMap(fieldGrid());
+  shifted->setMap(fieldGrid());
+  int exhausted = 0, recovered = 0;
+  for (int k = 0; k < 30; ++k) {
+    const State start{1.0 + 0.01 * k, 3.0, 0.0};
+    const Plan a = plain->solve(start, kGoal);
+    const Plan b = shifted->solve(start, kGoal);
+    if (a.status == PlanStatus::kExact) {
+      EXPECT_FALSE(shifted->stats().shifted);
+      EXPECT_EQ(a.cost, b.cost);
+      continue;
+    }
+    ASSERT_NE(a.message.find("exhausted"), std::string::npos) << a.message;
+    ++exhausted;
+    EXPECT_TRUE(shifted->stats().shifted);
+    if (b.status != PlanStatus::kExact) continue;
+    ++recovered;
+    EXPECT_NE(b.message.find("shifted by half a cell"), std::string::npos) << b.message;
+    EXPECT_FALSE(test::planCollides(b, shifted->model(), fieldGrid(), p.footprint));
+    EXPECT_TRUE(kGoal.contains(b.strides.back().end.x, b.strides.back().end.y));
+  }
+  EXPECT_GT(exhausted, 0);
+  EXPECT_GT(recovered, exhausted / 2);
+}
+
 // ---- admissibility ----
 
 /// The true cost-to-go's stand-in: Dijkstra (no heuristic) on a finer grid, same sampler and cost.
@@ -761,6 +798,8 @@ TEST(PlannerParams, InstalledConfigHoldsTheDefaults) {
   EXPECT_EQ(d.turn_margin, 0.0);
   EXPECT_GT(p.refine_on_exhaustion, 0);  // and the finer searches after an exhausted one
   EXPECT_EQ(d.refine_on_exhaustion, 0);
+  EXPECT_TRUE(p.shift_on_exhaustion);  // first on half-shifted cells
+  EXPECT_FALSE(d.shift_on_exhaustion);
   EXPECT_GT(p.soft_inflation, 0.0);  // and the keep-clear zone, off by default
   EXPECT_GT(p.soft_penalty, 0.0);
   EXPECT_EQ(d.soft_inflation * d.soft_penalty, 0.0);

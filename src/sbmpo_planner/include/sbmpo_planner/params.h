@@ -62,6 +62,10 @@ struct PlannerParams {
   /// heading, up to this many times (within the same deadline; each search has max_expansions).
   /// 0 is the paper's planner; the shipped configs set 2.
   int refine_on_exhaustion = 0;
+  /// Before the finer searches: search once more on the same cells shifted by half a cell in x and
+  /// y. Where the start lies against the cell boundaries decides which states merging keeps, so
+  /// an exhausted search usually finds its way on the shifted cells, at the coarse cells' cost.
+  bool shift_on_exhaustion = false;
   /// Keep-clear zone (a costmap's inflation cost, in SBMPO's terms): a stride whose footprint,
   /// inflated by footprint.inflation plus soft_inflation, touches an obstacle (or leaves the map)
   /// costs soft_penalty times its step cost more. The hard inflation is what a plan may not cross;

@@ -69,6 +69,7 @@ struct SearchStats {
   std::size_t dropped_controls = 0; //!< sampled controls refused (non-positive cost or speed)
   double heuristic_cost_per_metre = 0.0;  //!< the heuristic's multiplier
   int refinements = 0;              //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
+  bool shifted = false;             //!< the last solve() searched on shifted cells (shift_on_exhaustion)
 };
 
 /// One branch of the search tree (Fig. 1): a propagated stride.

@@ -41,6 +41,7 @@ Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   nh.param("transition_distance_per_hz", q.transition_distance_per_hz, q.transition_distance_per_hz);
   nh.param("turn_margin", q.turn_margin, q.turn_margin);
   nh.param("refine_on_exhaustion", q.refine_on_exhaustion, q.refine_on_exhaustion);
+  nh.param("shift_on_exhaustion", q.shift_on_exhaustion, q.shift_on_exhaustion);
   nh.param("soft_inflation", q.soft_inflation, q.soft_inflation);
   nh.param("soft_penalty", q.soft_penalty, q.soft_penalty);
   nh.param("model_file", p.model_file, p.model_file);
