@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -98,6 +99,51 @@ TEST_P(ScenarioPlans, TheFineConfigPlansExactlyAndThreadsTheScatteredField) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Bundled, ScenarioPlans, ::testing::Values("gap", "scattered"));
+
+/// The top-level "key: value" pairs of a parameter file, comments dropped.
+std::map<std::string, std::string> yamlPairs(const std::string& file) {
+  std::map<std::string, std::string> pairs;
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    line = line.substr(0, line.find('#'));
+    const std::size_t colon = line.find(':');
+    if (line.empty() || line[0] == ' ' || colon == std::string::npos) continue;
+    std::string value = line.substr(colon + 1);
+    value.erase(0, value.find_first_not_of(' '));
+    value.erase(value.find_last_not_of(' ') + 1);
+    pairs[line.substr(0, colon)] = value;
+  }
+  return pairs;
+}
+
+TEST(PaperConfig, IsTheShippedConfigWithoutTheStacksAdditions) {
+  // config/sbmpo_paper.yaml (the paper's cost, for comparing planning times with the paper): the
+  // shipped file with the start and transition energies, the turn margin and the keep-clear
+  // penalty at 0, and nothing else changed; it plans both scenarios exactly, the energy plan
+  // spending less.
+  const std::string dir = defaultParamsFile().substr(0, defaultParamsFile().rfind('/'));
+  std::map<std::string, std::string> shipped = yamlPairs(defaultParamsFile());
+  const std::map<std::string, std::string> paper = yamlPairs(dir + "/sbmpo_paper.yaml");
+  ASSERT_GT(shipped.size(), 20u);
+  for (const char* key : {"transition_energy_per_hz", "start_energy_per_hz", "turn_margin", "soft_penalty"}) {
+    ASSERT_EQ(paper.count(key), 1u) << key;
+    EXPECT_EQ(std::stod(paper.at(key)), 0.0) << key;
+    EXPECT_NE(std::stod(shipped.at(key)), 0.0) << key;
+    shipped[key] = paper.at(key);
+  }
+  EXPECT_EQ(paper, shipped);
+  PlannerParams params;
+  ASSERT_TRUE(loadPlannerParams(dir + "/sbmpo_paper.yaml", &params).ok());
+  for (const char* scenario : {"gap", "scattered"}) {
+    const PlanningProblem problem = loadProblem(scenario);
+    const Plan energy = planWith(problem, "energy", params);
+    const Plan distance = planWith(problem, "distance", params);
+    ASSERT_EQ(energy.status, PlanStatus::kExact) << energy.message;
+    ASSERT_EQ(distance.status, PlanStatus::kExact) << distance.message;
+    EXPECT_LT(energy.energy, distance.energy) << scenario;
+  }
+}
 
 TEST(StrideModelAdapter, PredictsLikeTheLibraryAndBoundsEnergyPerMetre) {
   const auto model = defaultModel();
