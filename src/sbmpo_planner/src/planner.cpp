@@ -1032,6 +1032,10 @@ Plan Planner::replan(Clock::time_point deadline) {
   // The geodesic heuristic's walls changed with the map: every reduced cost and with them the
   // merging change.
   if (!m.searchWallsCurrent()) return from_scratch("the heuristic's walls changed");
+  // The last solve() ended on other cells than the params' (after an exhausted search): a fresh
+  // solve() on the new map starts on the params' cells again, so the repair would answer for
+  // another graph.
+  if (stats_.shifted || stats_.refinements > 0) return from_scratch("the last search ran on shifted or finer cells");
   if (!m.pending_fine.empty()) {
     const Box2 region = m.pending_fine;
     m.pending_fine = Box2();

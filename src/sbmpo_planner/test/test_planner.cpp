@@ -423,6 +423,18 @@ TEST(PlannerParams, ShiftOnExhaustionFindsTheWayOnHalfShiftedCells) {
     EXPECT_NE(b.message.find("shifted by half a cell"), std::string::npos) << b.message;
     EXPECT_FALSE(test::planCollides(b, shifted->model(), fieldGrid(), p.footprint));
     EXPECT_TRUE(kGoal.contains(b.strides.back().end.x, b.strides.back().end.y));
+    if (recovered == 1) {
+      // replan() after it answers like a fresh solve() on the new map, which starts on the
+      // params' cells again: it plans from scratch.
+      const OccupancyGrid changed = fieldGrid({cylinder(2.0, 5.3, 0.2)});
+      ASSERT_TRUE(shifted->updateMap(changed).ok());
+      const Plan repaired = shifted->replan();
+      EXPECT_NE(repaired.message.find("planned from scratch"), std::string::npos) << repaired.message;
+      auto fresh = makePlanner(p);
+      fresh->setMap(changed);
+      EXPECT_EQ(repaired.cost, fresh->solve(start, kGoal).cost);
+      ASSERT_TRUE(shifted->setMap(fieldGrid()).ok());
+    }
   }
   EXPECT_GT(exhausted, 0);
   EXPECT_GT(recovered, exhausted / 2);
