@@ -16,22 +16,16 @@ import argparse
 import os
 import re
 import signal
-import socket
 import subprocess
 import sys
 import time
 
+from llama_description.ros_ports import free_port
 from llama_system_tests import nav_results as nr
 
 # ROS log lines of the launch output worth showing as progress: "[ INFO] [wall, sim]: node: text".
 PROGRESS_LINE = re.compile(r"\]: ((?:sbmpc_tracker|sbmpo_planner|llama_sim)\w*: .*)$")
 ANSI = re.compile(r"\x1b\[[0-9;]*[A-Za-z]|\x1b\][^\x07]*\x07")
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def last_progress_line(log_file):

@@ -9,6 +9,7 @@ import csv
 import json
 import os
 import shutil
+import socket
 import subprocess
 import sys
 import tempfile
@@ -22,6 +23,7 @@ import numpy as np
 import rosbag
 import rospkg
 import rostest
+from llama_description.ros_ports import free_port
 from nav_msgs.msg import OccupancyGrid
 from visualization_msgs.msg import Marker, MarkerArray
 
@@ -258,6 +260,19 @@ class ResultsScripts(unittest.TestCase):
         self.assertGreater(colour_pixels(png, CYAN), 100)  # 33 spheres of ~8 px
         self.assertEqual(colour_pixels(png, RED), 0)
         self.assertGreater(colour_pixels(png, (89, 89, 89), 12), 1000)  # the wall
+
+    def test_free_port_lies_below_the_ephemeral_range_and_is_free(self):
+        # (navigation_run.py and rviz_export.py start their masters on it: a port of the
+        # ephemeral range can be handed to another socket bound to port 0 before the master binds it.)
+        with open("/proc/sys/net/ipv4/ip_local_port_range") as fh:
+            low = int(fh.read().split()[0])
+        ports = {free_port() for _ in range(20)}
+        self.assertGreater(len(ports), 1)  # drawn at random, not the same one every time
+        for port in ports:
+            self.assertGreaterEqual(port, 1024)
+            self.assertLess(port, low)
+            with socket.socket() as s:
+                s.bind(("127.0.0.1", port))
 
 
 if __name__ == "__main__":
