@@ -8,6 +8,7 @@ The inputs are result files of the tracker's format and a run bag with /map and
 import csv
 import json
 import os
+import random
 import shutil
 import socket
 import subprocess
@@ -266,7 +267,8 @@ class ResultsScripts(unittest.TestCase):
         # ephemeral range can be handed to another socket bound to port 0 before the master binds it.)
         with open("/proc/sys/net/ipv4/ip_local_port_range") as fh:
             low = int(fh.read().split()[0])
-        ports = {free_port() for _ in range(20)}
+        rng = random.Random(7)
+        ports = {free_port(rng) for _ in range(20)}
         self.assertGreater(len(ports), 1)  # drawn at random, not the same one every time
         for port in ports:
             self.assertGreaterEqual(port, 1024)

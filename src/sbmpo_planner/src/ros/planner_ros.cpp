@@ -67,6 +67,11 @@ Status PlannerRos::requestStart(const geometry_msgs::PoseStamped& start, bool em
   return Status::success();
 }
 
+GoalRegion PlannerRos::requestGoal(const geometry_msgs::Pose& goal, float tolerance) const {
+  const State g = stateFromPose(goal);
+  return {g.x, g.y, tolerance > 0.0f ? tolerance : planner_.params().planner.goal_tolerance};
+}
+
 bool PlannerRos::onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res) {
   State start;
   Status s = requestStart(req.start, false, &start);
@@ -77,9 +82,7 @@ bool PlannerRos::onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::
     ROS_WARN_STREAM("sbmpo_planner_node: make_plan: " << s.error);
     return true;  // an empty path tells the caller there is no plan
   }
-  const State g = stateFromPose(req.goal.pose);
-  const double tolerance = req.tolerance > 0.0f ? req.tolerance : planner_.params().planner.goal_tolerance;
-  const Plan plan = planner_.plan(start, {g.x, g.y, tolerance});
+  const Plan plan = planner_.plan(start, requestGoal(req.goal.pose, req.tolerance));
   res.plan = toPath(plan, costmap_->frameId(), ros::Time::now());
   if (!plan.found()) ROS_WARN_STREAM("sbmpo_planner_node: " << toString(plan.status) << ": " << plan.message);
   publish(plan, planner_.lastCost());
@@ -94,9 +97,7 @@ bool PlannerRos::onMakeStridePlan(llama_msgs::MakeStridePlan::Request& req, llam
     res.message = s.error;
     return true;
   }
-  const State g = stateFromPose(req.goal.pose);
-  const double tolerance = req.tolerance > 0.0f ? req.tolerance : planner_.params().planner.goal_tolerance;
-  const Plan plan = planner_.plan(start, {g.x, g.y, tolerance}, req.cost);
+  const Plan plan = planner_.plan(start, requestGoal(req.goal.pose, req.tolerance), req.cost);
   res.success = plan.found();
   res.message = std::string(toString(plan.status)) + ": " + plan.message;
   res.plan = toStridePlan(plan, planner_.lastCost(), costmap_->frameId(), ros::Time::now());

@@ -32,6 +32,8 @@ class PlannerRos {
   bool onMakeStridePlan(llama_msgs::MakeStridePlan::Request& req, llama_msgs::MakeStridePlan::Response& res);
   /// Start pose of a request: its own, or the robot's from tf when its frame is empty.
   Status requestStart(const geometry_msgs::PoseStamped& start, bool empty_means_robot, State* out) const;
+  /// The goal disc of a request: its tolerance, or goal_tolerance when it gives none (0).
+  GoalRegion requestGoal(const geometry_msgs::Pose& goal, float tolerance) const;
   void publish(const Plan& plan, const std::string& cost);
 
   ros::NodeHandle nh_, pnh_;
