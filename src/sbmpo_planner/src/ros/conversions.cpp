@@ -1,5 +1,6 @@
 #include "sbmpo_planner/ros/conversions.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 namespace sbmpo_planner {
@@ -71,6 +72,42 @@ nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& grid) {
 
 State stateFromPose(const geometry_msgs::Pose& pose) {
   return {pose.position.x, pose.position.y, quaternionYaw(pose.orientation)};
+}
+
+geometry_msgs::Pose transformPose(const geometry_msgs::Transform& t, const geometry_msgs::Pose& pose) {
+  auto rotation = [](const geometry_msgs::Quaternion& q) {
+    Eigen::Quaterniond e(q.w, q.x, q.y, q.z);
+    return e.norm() > 0.0 ? e.normalized() : Eigen::Quaterniond::Identity();
+  };
+  const Eigen::Quaterniond r = rotation(t.rotation);
+  const Eigen::Vector3d p = r * Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z) +
+                            Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
+  const Eigen::Quaterniond q = r * rotation(pose.orientation);
+  geometry_msgs::Pose out;
+  out.position.x = p.x();
+  out.position.y = p.y();
+  out.position.z = p.z();
+  out.orientation.x = q.x();
+  out.orientation.y = q.y();
+  out.orientation.z = q.z();
+  out.orientation.w = q.w();
+  return out;
+}
+
+Status poseInFrame(const tf2_ros::Buffer& tf, const geometry_msgs::PoseStamped& in, const std::string& frame,
+                   double timeout, geometry_msgs::Pose* out) {
+  if (in.header.frame_id.empty() || in.header.frame_id == frame) {
+    *out = in.pose;
+    return Status::success();
+  }
+  try {
+    const geometry_msgs::TransformStamped t =
+        tf.lookupTransform(frame, in.header.frame_id, ros::Time(0), ros::Duration(timeout));
+    *out = transformPose(t.transform, in.pose);
+    return Status::success();
+  } catch (const tf2::TransformException& e) {
+    return Status::failure("no transform from '" + in.header.frame_id + "' to '" + frame + "': " + e.what());
+  }
 }
 
 geometry_msgs::PoseStamped poseStamped(const State& s, const std::string& frame, const ros::Time& stamp) {

@@ -47,42 +47,41 @@ void PlannerRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 Status PlannerRos::requestStart(const geometry_msgs::PoseStamped& start, bool empty_means_robot, State* out) const {
   const std::string& frame = costmap_->frameId();
   if (start.header.frame_id.empty() && empty_means_robot) {
-    try {
-      const geometry_msgs::TransformStamped t =
-          tf_buffer_.lookupTransform(frame, planner_.params().base_frame, ros::Time(0), ros::Duration(0.5));
-      geometry_msgs::Pose pose;
-      pose.position.x = t.transform.translation.x;
-      pose.position.y = t.transform.translation.y;
-      pose.orientation = t.transform.rotation;
-      *out = stateFromPose(pose);
-      return Status::success();
-    } catch (const tf2::TransformException& e) {
-      return Status::failure(std::string("no robot pose: ") + e.what());
-    }
+    geometry_msgs::PoseStamped robot;  // the origin of the robot's frame
+    robot.header.frame_id = planner_.params().base_frame;
+    robot.pose.orientation.w = 1.0;
+    geometry_msgs::Pose pose;
+    const Status s = poseInFrame(tf_buffer_, robot, frame, kTransformTimeout, &pose);
+    if (!s.ok()) return Status::failure("no robot pose: " + s.error);
+    *out = stateFromPose(pose);
+    return Status::success();
   }
-  if (!start.header.frame_id.empty() && start.header.frame_id != frame) {
-    return Status::failure("start must be in '" + frame + "', got '" + start.header.frame_id + "'");
-  }
-  *out = stateFromPose(start.pose);
+  geometry_msgs::Pose pose;
+  const Status s = poseInFrame(tf_buffer_, start, frame, kTransformTimeout, &pose);
+  if (!s.ok()) return Status::failure("start: " + s.error);
+  *out = stateFromPose(pose);
   return Status::success();
 }
 
-GoalRegion PlannerRos::requestGoal(const geometry_msgs::Pose& goal, float tolerance) const {
-  const State g = stateFromPose(goal);
-  return {g.x, g.y, tolerance > 0.0f ? tolerance : planner_.params().planner.goal_tolerance};
+Status PlannerRos::requestGoal(const geometry_msgs::PoseStamped& goal, float tolerance, GoalRegion* out) const {
+  geometry_msgs::Pose pose;
+  const Status s = poseInFrame(tf_buffer_, goal, costmap_->frameId(), kTransformTimeout, &pose);
+  if (!s.ok()) return Status::failure("goal: " + s.error);
+  const State g = stateFromPose(pose);
+  *out = {g.x, g.y, tolerance > 0.0f ? tolerance : planner_.params().planner.goal_tolerance};
+  return Status::success();
 }
 
 bool PlannerRos::onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res) {
   State start;
+  GoalRegion goal;
   Status s = requestStart(req.start, false, &start);
-  if (s.ok() && !req.goal.header.frame_id.empty() && req.goal.header.frame_id != costmap_->frameId()) {
-    s = Status::failure("goal must be in '" + costmap_->frameId() + "'");
-  }
+  if (s.ok()) s = requestGoal(req.goal, req.tolerance, &goal);
   if (!s.ok()) {
     ROS_WARN_STREAM("sbmpo_planner_node: make_plan: " << s.error);
     return true;  // an empty path tells the caller there is no plan
   }
-  const Plan plan = planner_.plan(start, requestGoal(req.goal.pose, req.tolerance));
+  const Plan plan = planner_.plan(start, goal);
   res.plan = toPath(plan, costmap_->frameId(), ros::Time::now());
   if (!plan.found()) ROS_WARN_STREAM("sbmpo_planner_node: " << toString(plan.status) << ": " << plan.message);
   publish(plan, planner_.lastCost());
@@ -91,13 +90,15 @@ bool PlannerRos::onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::
 
 bool PlannerRos::onMakeStridePlan(llama_msgs::MakeStridePlan::Request& req, llama_msgs::MakeStridePlan::Response& res) {
   State start;
-  const Status s = requestStart(req.start, true, &start);
+  GoalRegion goal;
+  Status s = requestStart(req.start, true, &start);
+  if (s.ok()) s = requestGoal(req.goal, req.tolerance, &goal);
   if (!s.ok()) {
     res.success = false;
     res.message = s.error;
     return true;
   }
-  const Plan plan = planner_.plan(start, requestGoal(req.goal.pose, req.tolerance), req.cost);
+  const Plan plan = planner_.plan(start, goal, req.cost);
   res.success = plan.found();
   res.message = std::string(toString(plan.status)) + ": " + plan.message;
   res.plan = toStridePlan(plan, planner_.lastCost(), costmap_->frameId(), ros::Time::now());

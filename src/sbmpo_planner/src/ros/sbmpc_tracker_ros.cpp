@@ -180,17 +180,20 @@ void SbmpcTrackerRos::onGoal() {
   stand_watch_.reset();
   earlier_replans_ = earlier_corrections_ = 0;
   tracker_.reset();
-  if (!target.header.frame_id.empty() && target.header.frame_id != params_.global_frame) {
+  // A goal in another frame (rviz's fixed frame, odom) is moved into the global frame once, as
+  // move_base does.
+  geometry_msgs::Pose in_global;
+  const Status in_frame = poseInFrame(tf_buffer_, target, params_.global_frame, 0.5, &in_global);
+  if (!in_frame.ok()) {
     phase_ = Phase::kRunning;  // so that endGoal() answers the server
-    endGoal("aborted", "goal frame '" + target.header.frame_id + "' is not '" + params_.global_frame + "'",
-            goal_start_time_);
+    endGoal("aborted", "goal: " + in_frame.error, goal_start_time_);
     return;
   }
   double tolerance = params_.goal_tolerance;
-  if (scenario_goal_ && std::hypot(target.pose.position.x - scenario_goal_->x, target.pose.position.y - scenario_goal_->y) < 1e-6) {
+  if (scenario_goal_ && std::hypot(in_global.position.x - scenario_goal_->x, in_global.position.y - scenario_goal_->y) < 1e-6) {
     tolerance = scenario_goal_->tolerance;
   }
-  goal_ = {target.pose.position.x, target.pose.position.y, tolerance};
+  goal_ = {in_global.position.x, in_global.position.y, tolerance};
   settle_since_ = -1.0;
   phase_ = Phase::kSettling;
   odom_wall_ = ros::WallTime::now();

@@ -5,6 +5,7 @@
 #include <nav_msgs/GetPlan.h>
 #include <nav_msgs/Path.h>
 #include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include "sbmpo_planner/plan_io.h"
@@ -129,6 +130,45 @@ TEST_F(PlannerNodeTest, MakeStridePlanHonoursTheCostAndRefusesBadStarts) {
   nav_msgs::GetPlan bad = request({8.0, 0.0, 0.0}, {problem_.goal.x, problem_.goal.y, 0.0});
   ASSERT_TRUE(ros::service::call("/sbmpo_planner/make_plan", bad));
   EXPECT_TRUE(bad.response.plan.poses.empty());
+}
+
+TEST_F(PlannerNodeTest, TakesRequestPosesInOtherFramesThroughTf) {
+  nav_msgs::GetPlan warmup = request(problem_.start, {problem_.goal.x, problem_.goal.y, 0.0});
+  ASSERT_TRUE(planWhenMapArrived(&warmup));
+  // "site": 2 m east and 1 m south of the map's origin, turned a quarter turn to the left, so a map
+  // point (x, y) is the site point (y + 1, 2 - x) and a map heading h is h - pi/2 there.
+  tf2_ros::StaticTransformBroadcaster broadcaster;
+  geometry_msgs::TransformStamped site;
+  site.header.stamp = ros::Time::now();
+  site.header.frame_id = "map";
+  site.child_frame_id = "site";
+  site.transform.translation.x = 2.0;
+  site.transform.translation.y = -1.0;
+  site.transform.rotation.z = std::sin(M_PI / 4.0);
+  site.transform.rotation.w = std::cos(M_PI / 4.0);
+  broadcaster.sendTransform(site);
+  auto in_site = [](const State& m) { return State{m.y + 1.0, 2.0 - m.x, m.theta - M_PI / 2.0}; };
+  nav_msgs::GetPlan srv = request(problem_.start, {problem_.goal.x, problem_.goal.y, 0.0});
+  srv.request.start = poseStamped(in_site(problem_.start), "site", ros::Time::now());
+  srv.request.goal = poseStamped(in_site({problem_.goal.x, problem_.goal.y, 0.0}), "site", ros::Time::now());
+  // The listener may need a moment for the static transform.
+  ASSERT_TRUE(waitFor([&] { return ros::service::call("/sbmpo_planner/make_plan", srv) && !srv.response.plan.poses.empty(); }, 10.0));
+  const auto& poses = srv.response.plan.poses;
+  EXPECT_EQ(srv.response.plan.header.frame_id, "map");  // plans come in the map's frame
+  EXPECT_NEAR(poses.front().pose.position.x, problem_.start.x, 1e-9);
+  EXPECT_NEAR(poses.front().pose.position.y, problem_.start.y, 1e-9);
+  EXPECT_NEAR(stateFromPose(poses.front().pose).theta, problem_.start.theta, 1e-9);
+  EXPECT_EQ(poses.size(), warmup.response.plan.poses.size());  // the same problem as in the map's frame
+  EXPECT_LT(std::hypot(poses.back().pose.position.x - problem_.goal.x, poses.back().pose.position.y - problem_.goal.y),
+            problem_.goal.tolerance + 1e-9);
+  // A frame tf does not know: no plan (make_stride_plan says why).
+  llama_msgs::MakeStridePlan stride;
+  stride.request.start = poseStamped(problem_.start, "map", ros::Time::now());
+  stride.request.goal = poseStamped({problem_.goal.x, problem_.goal.y, 0.0}, "nowhere", ros::Time::now());
+  ASSERT_TRUE(ros::service::call("/sbmpo_planner/make_stride_plan", stride));
+  EXPECT_FALSE(stride.response.success);
+  EXPECT_NE(stride.response.message.find("goal: no transform from 'nowhere' to 'map'"), std::string::npos)
+      << stride.response.message;
 }
 
 }  // namespace

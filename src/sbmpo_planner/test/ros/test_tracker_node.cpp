@@ -39,9 +39,9 @@ class TrackerNodeTest : public ::testing::Test {
     return done();
   }
 
-  static move_base_msgs::MoveBaseGoal goal(double x, double y) {
+  static move_base_msgs::MoveBaseGoal goal(double x, double y, const std::string& frame = "map") {
     move_base_msgs::MoveBaseGoal g;
-    g.target_pose.header.frame_id = "map";
+    g.target_pose.header.frame_id = frame;
     g.target_pose.header.stamp = ros::Time::now();
     g.target_pose.pose.position.x = x;
     g.target_pose.pose.position.y = y;
@@ -72,15 +72,21 @@ class TrackerNodeTest : public ::testing::Test {
 
 TEST_F(TrackerNodeTest, ImpossibleGoalAbortsGoalsSucceedCancelStops) {
   // 1. A goal inside the cylinder: aborted, the reason names the missing plan; the robot stays.
+  //    So is one in a frame tf does not know, naming it.
   client_.sendGoal(goal(12.0, 2.5));
   ASSERT_TRUE(waitFor([&] { return done(); }, 60.0));
   EXPECT_EQ(client_.getState(), SimpleClientGoalState::ABORTED);
   EXPECT_NE(client_.getState().getText().find("no plan"), std::string::npos) << client_.getState().getText();
+  client_.sendGoal(goal(3.0, 0.0, "nowhere"));
+  ASSERT_TRUE(waitFor([&] { return done(); }, 30.0));
+  EXPECT_EQ(client_.getState(), SimpleClientGoalState::ABORTED);
+  EXPECT_NE(client_.getState().getText().find("'nowhere'"), std::string::npos) << client_.getState().getText();
   EXPECT_TRUE(strides_.empty());
 
-  // 2. A goal 3 m ahead through the action: succeeded, the executed path ends in the goal disc,
-  //    and the goal's end stands the robot (GaitCommand f = 0).
-  client_.sendGoal(goal(3.0, 0.0));
+  // 2. A goal 3 m ahead through the action, given in the robot's own frame (tf moves it into the
+  //    map, as move_base does; the robot stands near the origin facing +x): succeeded, the executed
+  //    path ends in the goal disc, and the goal's end stands the robot (GaitCommand f = 0).
+  client_.sendGoal(goal(3.0, 0.0, "base_link"));
   ASSERT_TRUE(waitFor([&] { return done(); }, 60.0)) << client_.getState().toString();
   EXPECT_EQ(client_.getState(), SimpleClientGoalState::SUCCEEDED) << client_.getState().getText();
   ASSERT_TRUE(waitFor([&] { return !path_.poses.empty(); }, 5.0));

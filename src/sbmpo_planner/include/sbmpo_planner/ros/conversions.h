@@ -5,6 +5,7 @@
 #include <llama_msgs/StridePlan.h>
 #include <nav_msgs/OccupancyGrid.h>
 #include <nav_msgs/Path.h>
+#include <tf2_ros/buffer.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <string>
@@ -22,6 +23,15 @@ nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& grid);
 
 State stateFromPose(const geometry_msgs::Pose& pose);
 geometry_msgs::PoseStamped poseStamped(const State& s, const std::string& frame, const ros::Time& stamp);
+
+/// @p pose, given in a transform's child frame, expressed in its parent frame (a zero quaternion
+/// counts as no rotation, as in stateFromPose()).
+geometry_msgs::Pose transformPose(const geometry_msgs::Transform& t, const geometry_msgs::Pose& pose);
+/// @p in expressed in @p frame: unchanged when its frame is empty or @p frame, else through the
+/// latest transform tf has between the two (waiting up to @p timeout [s]). The error names both
+/// frames and what tf said.
+Status poseInFrame(const tf2_ros::Buffer& tf, const geometry_msgs::PoseStamped& in, const std::string& frame,
+                   double timeout, geometry_msgs::Pose* out);
 
 /// The start pose and every stride's end pose.
 std::vector<geometry_msgs::PoseStamped> planPoses(const Plan& plan, const std::string& frame, const ros::Time& stamp);

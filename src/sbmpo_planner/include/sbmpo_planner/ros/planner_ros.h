@@ -30,10 +30,13 @@ class PlannerRos {
   void onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg);
   bool onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res);
   bool onMakeStridePlan(llama_msgs::MakeStridePlan::Request& req, llama_msgs::MakeStridePlan::Response& res);
-  /// Start pose of a request: its own, or the robot's from tf when its frame is empty.
+  /// Start pose of a request in the map's frame: its own (through tf when it names another frame),
+  /// or the robot's from tf when its frame is empty and @p empty_means_robot.
   Status requestStart(const geometry_msgs::PoseStamped& start, bool empty_means_robot, State* out) const;
-  /// The goal disc of a request: its tolerance, or goal_tolerance when it gives none (0).
-  GoalRegion requestGoal(const geometry_msgs::Pose& goal, float tolerance) const;
+  /// The goal disc of a request in the map's frame (through tf when the goal names another frame):
+  /// its tolerance, or goal_tolerance when it gives none (0).
+  Status requestGoal(const geometry_msgs::PoseStamped& goal, float tolerance, GoalRegion* out) const;
+  static constexpr double kTransformTimeout = 0.5;  //!< [s] tf wait for a request pose in another frame
   void publish(const Plan& plan, const std::string& cost);
 
   ros::NodeHandle nh_, pnh_;
