@@ -1,6 +1,6 @@
 # SBMPO planner parameters for the closest plans: 0.1 m cells near obstacles (clearance-adaptive
-# merging), 128 heading cells, 40 samples per expansion. Within 1.6 % of the 10x/4x reference on
-# the bundled problems at 2.5-12x the planning time (docs/planner.md "Results"). For planning
+# merging), 128 heading cells, 40 samples per expansion. Within 1.3 % of the 10x/4x reference on
+# the bundled problems at 3-18x the planning time (docs/planner.md "Results"). For planning
 # studies; navigate.launch uses sbmpo.yaml. Same keys as sbmpo.yaml.
 cost: energy                # energy (Eq. 1) or distance
 sampler: halton             # halton, grid or random
