@@ -196,7 +196,7 @@ void SbmpcTrackerRos::onGoal() {
   goal_ = {in_global.position.x, in_global.position.y, tolerance};
   settle_since_ = -1.0;
   phase_ = Phase::kSettling;
-  odom_wall_ = ros::WallTime::now();
+  odom_wall_ = goal_wall_ = ros::WallTime::now();
   ROS_INFO_STREAM("sbmpc_tracker: goal (" << goal_.x << ", " << goal_.y << ") within " << goal_.tolerance << " m"
                                           << (was_running ? ", waiting for the robot to stand" : ""));
 }
@@ -411,7 +411,13 @@ void SbmpcTrackerRos::onTimer(const ros::WallTimerEvent& /*event*/) {
       return;
     }
     if (settle_since_ < 0.0) settle_since_ = odom_time_;
-    if (odom_time_ - settle_since_ >= params_.settle_time) startGoal();
+    if (odom_time_ - settle_since_ < params_.settle_time) return;
+    // No map yet: wait for it (a while), then startGoal() aborts naming the topic.
+    if (!map_ && ros::WallTime::now() - goal_wall_ < ros::WallDuration(kMapWait)) {
+      ROS_INFO_STREAM_ONCE("sbmpc_tracker: waiting for the map on " << nh_.resolveName("map"));
+      return;
+    }
+    startGoal();
   }
 }
 

@@ -118,6 +118,10 @@ class SbmpcTrackerRos {
   ros::WallTime odom_wall_;              //!< when it arrived
   double last_stride_end_ = 0.0;         //!< [s] of sim time
   double settle_since_ = -1.0;           //!< [s] robot still since (sim time)
+  ros::WallTime goal_wall_;              //!< when the current goal arrived
+  /// [s] of wall time a goal that arrives before the first map waits for it (the latched map can
+  /// reach a node that starts with the simulator after the first goal; CI's 2 loaded cores).
+  static constexpr double kMapWait = 10.0;
   double goal_start_time_ = 0.0;         //!< sim time the goal was accepted [s]
   double command_time_ = 0.0;            //!< sim time the goal's first commands were sent [s]
   double first_stride_start_ = -1.0;     //!< sim time the goal's first stride began [s]
