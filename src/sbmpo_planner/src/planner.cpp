@@ -2,9 +2,13 @@
 
 #include "sbmpo_planner/heuristic.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <new>
 
 namespace sbmpo_planner {
 namespace {
@@ -15,10 +19,48 @@ constexpr std::uint64_t kGoalKey = ~std::uint64_t{0} - 1;
 constexpr std::int32_t kGoalNode = 0;
 constexpr std::int32_t kStartNode = 1;
 constexpr int kDeadlineCheckPeriod = 32;
+/// Storage for this many expansions is reserved when a planner is made (address space only: pages
+/// come as a search touches them), so that the first search does not grow it by copying.
+constexpr std::size_t kReservedExpansions = 8192;
+
+/// std::allocator for small blocks; blocks of 2 MB and more (a search's strides and nodes) aligned
+/// to 2 MB and offered to the kernel for transparent huge pages, so that a first search takes a few
+/// huge-page faults instead of thousands of 4 kB ones (docs/planner.md, "First solve").
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t kHuge = std::size_t{2} << 20;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kHuge) return std::allocator<T>().allocate(n);
+    void* p = std::aligned_alloc(kHuge, (bytes + kHuge - 1) & ~(kHuge - 1));
+    if (p == nullptr) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+    madvise(p, (bytes + kHuge - 1) & ~(kHuge - 1), MADV_HUGEPAGE);  // a hint: refused is fine
+#endif
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < kHuge) std::allocator<T>().deallocate(p, n); else std::free(p);
+  }
+  template <class U>
+  bool operator==(const HugePageAllocator<U>&) const { return true; }
+  template <class U>
+  bool operator!=(const HugePageAllocator<U>&) const { return false; }
+};
 
 /// Open-addressing hash map from cell key to node index (linear probing, power-of-two capacity).
 class CellIndex {
  public:
+  /// Room for @p n keys before the first growth.
+  void reserve(std::size_t n) {
+    std::size_t capacity = 1024;
+    while (capacity < 2 * n) capacity *= 2;
+    if (capacity > keys_.size()) resize(capacity);
+  }
   void clear() {
     if (keys_.empty()) resize(1024);
     std::fill(keys_.begin(), keys_.end(), kEmptyKey);
@@ -169,8 +211,8 @@ struct Planner::Impl {
   std::vector<Control> controls;
   double model_bound = -1.0;  // lazily computed Model/CostFunction bound
 
-  std::vector<Node> nodes;
-  std::vector<Edge> edges;
+  std::vector<Node, HugePageAllocator<Node>> nodes;
+  std::vector<Edge, HugePageAllocator<Edge>> edges;
   std::vector<HeapEntry> heap;
   CellIndex index;
 
@@ -878,9 +920,10 @@ Planner::Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sa
       impl_(std::make_unique<Impl>(*this)) {
   energy_cost_ = cost_->name() == "energy";
   impl_->setResolution(0);
-  impl_->nodes.reserve(4096);
-  impl_->edges.reserve(4096 * 8);
-  impl_->heap.reserve(4096);
+  impl_->nodes.reserve(kReservedExpansions * 5 / 4);  // 1.2 nodes per expansion on the bundled problems
+  impl_->edges.reserve(kReservedExpansions * static_cast<std::size_t>(sampler_->samplesPerExpansion() + 1));
+  impl_->heap.reserve(kReservedExpansions);
+  impl_->index.reserve(kReservedExpansions * 5 / 4);
 }
 
 Planner::~Planner() = default;
