@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(sbmpo_planner)
 
 find_package(catkin REQUIRED COMPONENTS roscpp llama_description llama_controller llama_msgs llama_bullet_sim stride_model
-  geometry_msgs nav_msgs visualization_msgs pluginlib tf2_ros actionlib move_base_msgs)
+  geometry_msgs nav_msgs visualization_msgs pluginlib tf2_ros tf2_geometry_msgs actionlib move_base_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -13,7 +13,7 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES sbmpo_planner_core sbmpo_planner_ros sbmpc_tracker_ros
   CATKIN_DEPENDS roscpp llama_description llama_controller llama_msgs llama_bullet_sim stride_model geometry_msgs nav_msgs
-    visualization_msgs pluginlib tf2_ros actionlib move_base_msgs
+    visualization_msgs pluginlib tf2_ros tf2_geometry_msgs actionlib move_base_msgs
 )
 
 set(SHARE_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}")

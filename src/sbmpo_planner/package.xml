@@ -17,6 +17,7 @@
   <depend>visualization_msgs</depend>
   <depend>pluginlib</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
   <depend>actionlib</depend>
   <depend>move_base_msgs</depend>
   <depend>eigen</depend>

@@ -36,10 +36,11 @@ struct HugePageAllocator {
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
     if (bytes < kHuge) return std::allocator<T>().allocate(n);
-    void* p = std::aligned_alloc(kHuge, (bytes + kHuge - 1) & ~(kHuge - 1));
+    const std::size_t rounded = (bytes + kHuge - 1) & ~(kHuge - 1);  // aligned_alloc wants a multiple
+    void* p = std::aligned_alloc(kHuge, rounded);
     if (p == nullptr) throw std::bad_alloc();
 #ifdef MADV_HUGEPAGE
-    madvise(p, (bytes + kHuge - 1) & ~(kHuge - 1), MADV_HUGEPAGE);  // a hint: refused is fine
+    madvise(p, rounded, MADV_HUGEPAGE);  // a hint: refused is fine
 #endif
     return static_cast<T*>(p);
   }

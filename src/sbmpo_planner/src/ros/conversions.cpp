@@ -1,6 +1,7 @@
 #include "sbmpo_planner/ros/conversions.h"
 
-#include <Eigen/Geometry>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
 #include <cmath>
 
 namespace sbmpo_planner {
@@ -74,26 +75,6 @@ State stateFromPose(const geometry_msgs::Pose& pose) {
   return {pose.position.x, pose.position.y, quaternionYaw(pose.orientation)};
 }
 
-geometry_msgs::Pose transformPose(const geometry_msgs::Transform& t, const geometry_msgs::Pose& pose) {
-  auto rotation = [](const geometry_msgs::Quaternion& q) {
-    Eigen::Quaterniond e(q.w, q.x, q.y, q.z);
-    return e.norm() > 0.0 ? e.normalized() : Eigen::Quaterniond::Identity();
-  };
-  const Eigen::Quaterniond r = rotation(t.rotation);
-  const Eigen::Vector3d p = r * Eigen::Vector3d(pose.position.x, pose.position.y, pose.position.z) +
-                            Eigen::Vector3d(t.translation.x, t.translation.y, t.translation.z);
-  const Eigen::Quaterniond q = r * rotation(pose.orientation);
-  geometry_msgs::Pose out;
-  out.position.x = p.x();
-  out.position.y = p.y();
-  out.position.z = p.z();
-  out.orientation.x = q.x();
-  out.orientation.y = q.y();
-  out.orientation.z = q.z();
-  out.orientation.w = q.w();
-  return out;
-}
-
 Status poseInFrame(const tf2_ros::Buffer& tf, const geometry_msgs::PoseStamped& in, const std::string& frame,
                    double timeout, geometry_msgs::Pose* out) {
   if (in.header.frame_id.empty() || in.header.frame_id == frame) {
@@ -103,7 +84,10 @@ Status poseInFrame(const tf2_ros::Buffer& tf, const geometry_msgs::PoseStamped& 
   try {
     const geometry_msgs::TransformStamped t =
         tf.lookupTransform(frame, in.header.frame_id, ros::Time(0), ros::Duration(timeout));
-    *out = transformPose(t.transform, in.pose);
+    geometry_msgs::Pose pose = in.pose;
+    const geometry_msgs::Quaternion& q = pose.orientation;
+    if (q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0) pose.orientation.w = 1.0;  // no rotation, as stateFromPose()
+    tf2::doTransform(pose, *out, t);
     return Status::success();
   } catch (const tf2::TransformException& e) {
     return Status::failure("no transform from '" + in.header.frame_id + "' to '" + frame + "': " + e.what());

@@ -51,13 +51,13 @@ Status PlannerRos::requestStart(const geometry_msgs::PoseStamped& start, bool em
     robot.header.frame_id = planner_.params().base_frame;
     robot.pose.orientation.w = 1.0;
     geometry_msgs::Pose pose;
-    const Status s = poseInFrame(tf_buffer_, robot, frame, kTransformTimeout, &pose);
+    const Status s = poseInFrame(tf_buffer_, robot, frame, kPoseTransformTimeout, &pose);
     if (!s.ok()) return Status::failure("no robot pose: " + s.error);
     *out = stateFromPose(pose);
     return Status::success();
   }
   geometry_msgs::Pose pose;
-  const Status s = poseInFrame(tf_buffer_, start, frame, kTransformTimeout, &pose);
+  const Status s = poseInFrame(tf_buffer_, start, frame, kPoseTransformTimeout, &pose);
   if (!s.ok()) return Status::failure("start: " + s.error);
   *out = stateFromPose(pose);
   return Status::success();
@@ -65,7 +65,7 @@ Status PlannerRos::requestStart(const geometry_msgs::PoseStamped& start, bool em
 
 Status PlannerRos::requestGoal(const geometry_msgs::PoseStamped& goal, float tolerance, GoalRegion* out) const {
   geometry_msgs::Pose pose;
-  const Status s = poseInFrame(tf_buffer_, goal, costmap_->frameId(), kTransformTimeout, &pose);
+  const Status s = poseInFrame(tf_buffer_, goal, costmap_->frameId(), kPoseTransformTimeout, &pose);
   if (!s.ok()) return Status::failure("goal: " + s.error);
   const State g = stateFromPose(pose);
   *out = {g.x, g.y, tolerance > 0.0f ? tolerance : planner_.params().planner.goal_tolerance};

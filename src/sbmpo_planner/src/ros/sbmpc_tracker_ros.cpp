@@ -183,7 +183,7 @@ void SbmpcTrackerRos::onGoal() {
   // A goal in another frame (rviz's fixed frame, odom) is moved into the global frame once, as
   // move_base does.
   geometry_msgs::Pose in_global;
-  const Status in_frame = poseInFrame(tf_buffer_, target, params_.global_frame, 0.5, &in_global);
+  const Status in_frame = poseInFrame(tf_buffer_, target, params_.global_frame, kPoseTransformTimeout, &in_global);
   if (!in_frame.ok()) {
     phase_ = Phase::kRunning;  // so that endGoal() answers the server
     endGoal("aborted", "goal: " + in_frame.error, goal_start_time_);

@@ -24,12 +24,11 @@ nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& grid);
 State stateFromPose(const geometry_msgs::Pose& pose);
 geometry_msgs::PoseStamped poseStamped(const State& s, const std::string& frame, const ros::Time& stamp);
 
-/// @p pose, given in a transform's child frame, expressed in its parent frame (a zero quaternion
-/// counts as no rotation, as in stateFromPose()).
-geometry_msgs::Pose transformPose(const geometry_msgs::Transform& t, const geometry_msgs::Pose& pose);
+/// [s] how long the nodes wait for tf to transform a request's or goal's pose.
+constexpr double kPoseTransformTimeout = 0.5;
 /// @p in expressed in @p frame: unchanged when its frame is empty or @p frame, else through the
-/// latest transform tf has between the two (waiting up to @p timeout [s]). The error names both
-/// frames and what tf said.
+/// latest transform tf has between the two (waiting up to @p timeout [s]; a zero quaternion counts
+/// as no rotation, as in stateFromPose()). The error names both frames and what tf said.
 Status poseInFrame(const tf2_ros::Buffer& tf, const geometry_msgs::PoseStamped& in, const std::string& frame,
                    double timeout, geometry_msgs::Pose* out);
 

@@ -36,7 +36,6 @@ class PlannerRos {
   /// The goal disc of a request in the map's frame (through tf when the goal names another frame):
   /// its tolerance, or goal_tolerance when it gives none (0).
   Status requestGoal(const geometry_msgs::PoseStamped& goal, float tolerance, GoalRegion* out) const;
-  static constexpr double kTransformTimeout = 0.5;  //!< [s] tf wait for a request pose in another frame
   void publish(const Plan& plan, const std::string& cost);
 
   ros::NodeHandle nh_, pnh_;
