@@ -1,7 +1,8 @@
 # SBMPO planner parameters (PlannerParams, include/sbmpo_planner/params.h; same defaults).
 cost: energy                # energy (Eq. 1) or distance
-sampler: halton             # halton, grid or random
+sampler: halton             # halton, grid, random or turns (DY values at one frequency)
 samples_per_expansion: 24   # controls (f, DY) propagated per expansion
+turn_frequency: 0           # [Hz] the turns sampler's f; 0: the cheapest per metre (ignored by the others)
 seed: 0                     # Halton skip / random seed
 xy_resolution: 0.3          # implicit grid cell in x and y [m]
 heading_cells: 96           # implicit grid cells over 2 pi of heading

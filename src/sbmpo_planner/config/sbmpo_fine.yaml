@@ -3,8 +3,9 @@
 # the bundled problems at 3-18x the planning time (docs/planner.md "Results"). For planning
 # studies; navigate.launch uses sbmpo.yaml. Same keys as sbmpo.yaml.
 cost: energy                # energy (Eq. 1) or distance
-sampler: halton             # halton, grid or random
+sampler: halton             # halton, grid, random or turns (DY values at one frequency)
 samples_per_expansion: 40   # controls (f, DY) propagated per expansion
+turn_frequency: 0           # [Hz] the turns sampler's f; 0: the cheapest per metre (ignored by the others)
 seed: 0                     # Halton skip / random seed
 xy_resolution: 0.3          # implicit grid cell in x and y [m]
 heading_cells: 128          # implicit grid cells over 2 pi of heading

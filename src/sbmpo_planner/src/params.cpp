@@ -41,8 +41,11 @@ Status unknownKeys(const YAML::Node& node, const std::set<std::string>& known, c
 Status PlannerParams::validate() const {
   std::unique_ptr<CostFunction> c;
   SBMPO_RETURN_IF_ERROR(makeCostFunction(cost, &c));
-  if (sampler != "halton" && sampler != "grid" && sampler != "random") {
-    return Status::failure("sampler must be 'halton', 'grid' or 'random', got '" + sampler + "'");
+  if (sampler != "halton" && sampler != "grid" && sampler != "random" && sampler != "turns") {
+    return Status::failure("sampler must be 'halton', 'grid', 'random' or 'turns', got '" + sampler + "'");
+  }
+  if (!(std::isfinite(turn_frequency) && turn_frequency >= 0.0)) {
+    return Status::failure("turn_frequency must be a non-negative number (0: the cheapest per metre)");
   }
   if (samples_per_expansion < 1 || samples_per_expansion > 10000) {
     return Status::failure("samples_per_expansion must be in [1, 10000]");
@@ -90,7 +93,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   if (!root.IsMap()) return Status::failure(yaml_file + ": expected a map of planner parameters");
   const std::string ctx = yaml_file + ": ";
   SBMPO_RETURN_IF_ERROR(unknownKeys(root,
-                                    {"cost", "sampler", "samples_per_expansion", "seed", "xy_resolution",
+                                    {"cost", "sampler", "samples_per_expansion", "turn_frequency", "seed", "xy_resolution",
                                      "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
                                      "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz", "start_energy_per_hz",
                                      "transition_distance_per_hz", "turn_margin", "refine_on_exhaustion", "shift_on_exhaustion",
@@ -100,6 +103,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(readKey(root, "cost", ctx, &p.cost));
   SBMPO_RETURN_IF_ERROR(readKey(root, "sampler", ctx, &p.sampler));
   SBMPO_RETURN_IF_ERROR(readKey(root, "samples_per_expansion", ctx, &p.samples_per_expansion));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "turn_frequency", ctx, &p.turn_frequency));
   SBMPO_RETURN_IF_ERROR(readKey(root, "seed", ctx, &p.seed));
   SBMPO_RETURN_IF_ERROR(readKey(root, "xy_resolution", ctx, &p.xy_resolution));
   SBMPO_RETURN_IF_ERROR(readKey(root, "heading_cells", ctx, &p.heading_cells));

@@ -929,6 +929,38 @@ Planner::Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sa
 
 Planner::~Planner() = default;
 
+double cheapestStraightFrequency(const Model& model, const CostFunction& cost, const ControlDomain& domain) {
+  constexpr int kSteps = 1000;
+  const double dy = 0.5 * (domain.dy_min + domain.dy_max);
+  double best_f = domain.f_max, best_cost = kInf, best_energy = kInf;
+  for (int i = 0; i <= kSteps; ++i) {
+    const Control u{domain.f_min + (domain.f_max - domain.f_min) * i / kSteps, dy};
+    if (!model.domain().contains(u)) continue;
+    const Stride st = model.propagate(State{}, u);
+    const double chord = std::hypot(st.end.x, st.end.y);
+    if (!(chord > 0.0)) continue;
+    const double c = cost.stepCost(st) / chord, e = st.energy / chord;
+    if (!(std::isfinite(c) && c > 0.0)) continue;
+    // Equal within rounding (the distance cost is 1 per metre for every f): the cheaper in energy.
+    const bool tie = best_cost < kInf && std::abs(c - best_cost) <= 1e-9 * best_cost;
+    if ((c < best_cost && !tie) || (tie && e < best_energy)) {
+      best_f = u.f;
+      best_cost = std::min(c, best_cost);
+      best_energy = e;
+    }
+  }
+  return best_f;
+}
+
+Status makePlannerSampler(const PlannerParams& params, const Model& model, const CostFunction& cost,
+                          const ControlDomain& domain, int n, std::unique_ptr<Sampler>* out) {
+  double f = 0.0;
+  if (params.sampler == "turns") {
+    f = params.turn_frequency > 0.0 ? params.turn_frequency : cheapestStraightFrequency(model, cost, domain);
+  }
+  return makeSampler(params.sampler, domain, n, params.seed, out, f);
+}
+
 Status Planner::create(const PlannerParams& params, std::shared_ptr<const Model> model, std::unique_ptr<Planner>* out) {
   const Status valid = params.validate();
   if (!valid.ok()) return valid;
@@ -947,11 +979,11 @@ Status Planner::create(const PlannerParams& params, std::shared_ptr<const Model>
     return Status::failure("turn_margin " + std::to_string(params.turn_margin) + " leaves no DY of the model's range [" +
                            std::to_string(model->domain().dy_min) + ", " + std::to_string(model->domain().dy_max) + "]");
   }
-  std::unique_ptr<Sampler> sampler;
-  Status s = makeSampler(params.sampler, domain, params.samples_per_expansion, params.seed, &sampler);
-  if (!s.ok()) return s;
   std::unique_ptr<CostFunction> cost;
-  s = makeCostFunction(params.cost, &cost);
+  Status s = makeCostFunction(params.cost, &cost);
+  if (!s.ok()) return s;
+  std::unique_ptr<Sampler> sampler;
+  s = makePlannerSampler(params, *model, *cost, domain, params.samples_per_expansion, &sampler);
   if (!s.ok()) return s;
   *out = std::make_unique<Planner>(std::move(model), std::move(sampler), std::move(cost), params);
   return Status::success();

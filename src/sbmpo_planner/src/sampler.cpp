@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace sbmpo_planner {
 
@@ -41,6 +42,17 @@ GridSampler::GridSampler(const ControlDomain& domain, int n) {
 
 void GridSampler::sample(std::uint64_t /*node_key*/, std::vector<Control>* out) { *out = set_; }
 
+TurnSampler::TurnSampler(const ControlDomain& domain, int n, double frequency) : frequency_(frequency) {
+  const int count = std::max(n, 1);
+  set_.reserve(static_cast<size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    const double b = count == 1 ? 0.5 : static_cast<double>(i) / (count - 1);
+    set_.push_back({frequency, domain.dy_min + b * (domain.dy_max - domain.dy_min)});
+  }
+}
+
+void TurnSampler::sample(std::uint64_t /*node_key*/, std::vector<Control>* out) { *out = set_; }
+
 RandomSampler::RandomSampler(const ControlDomain& domain, int n, std::uint64_t seed)
     : domain_(domain), n_(n), seed_(seed) {}
 
@@ -59,7 +71,7 @@ void RandomSampler::sample(std::uint64_t node_key, std::vector<Control>* out) {
 }
 
 Status makeSampler(const std::string& kind, const ControlDomain& domain, int n, std::uint64_t seed,
-                   std::unique_ptr<Sampler>* out) {
+                   std::unique_ptr<Sampler>* out, double frequency) {
   if (n < 1) return Status::failure("samples_per_expansion must be at least 1");
   if (kind == "halton") {
     *out = std::make_unique<HaltonSampler>(domain, n, seed);
@@ -67,8 +79,16 @@ Status makeSampler(const std::string& kind, const ControlDomain& domain, int n, 
     *out = std::make_unique<GridSampler>(domain, n);
   } else if (kind == "random") {
     *out = std::make_unique<RandomSampler>(domain, n, seed);
+  } else if (kind == "turns") {
+    if (!(frequency >= domain.f_min && frequency <= domain.f_max)) {
+      char text[160];
+      std::snprintf(text, sizeof(text), "turns sampler: frequency %.3g Hz outside the domain's [%.3g, %.3g] Hz", frequency,
+                    domain.f_min, domain.f_max);
+      return Status::failure(text);
+    }
+    *out = std::make_unique<TurnSampler>(domain, n, frequency);
   } else {
-    return Status::failure("sampler must be 'halton', 'grid' or 'random', got '" + kind + "'");
+    return Status::failure("sampler must be 'halton', 'grid', 'random' or 'turns', got '" + kind + "'");
   }
   return Status::success();
 }

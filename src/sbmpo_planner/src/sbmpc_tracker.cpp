@@ -123,7 +123,7 @@ Status SbmpcTracker::create(const PlannerParams& planner_params, const TrackerPa
   s = Planner::create(planner_params, model, &planner);
   if (!s.ok()) return s;
   std::unique_ptr<Sampler> sampler;
-  s = makeSampler(planner_params.sampler, model->domain(), params.samples, planner_params.seed, &sampler);
+  s = makePlannerSampler(planner_params, *model, planner->costFunction(), model->domain(), params.samples, &sampler);
   if (!s.ok()) return s;
   out->reset(new SbmpcTracker(std::move(planner), std::move(sampler), params));
   return Status::success();

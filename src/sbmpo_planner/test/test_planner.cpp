@@ -87,7 +87,7 @@ TEST_P(PlannerContract, SolvesClearsAndSolvesAgainIdentically) {
 }
 
 TEST_P(PlannerContract, DifferentSeedsChangeRandomisedSets) {
-  if (GetParam() == "grid") GTEST_SKIP() << "the grid sampler has no seed";
+  if (GetParam() == "grid" || GetParam() == "turns") GTEST_SKIP() << "the " << GetParam() << " sampler has no seed";
   PlannerParams a = params(), b = params();
   b.seed = 99;
   auto pa = makePlanner(a), pb = makePlanner(b);
@@ -98,7 +98,56 @@ TEST_P(PlannerContract, DifferentSeedsChangeRandomisedSets) {
   EXPECT_NE(x.cost, y.cost);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllSamplers, PlannerContract, ::testing::Values("halton", "grid", "random"));
+INSTANTIATE_TEST_SUITE_P(AllSamplers, PlannerContract, ::testing::Values("halton", "grid", "random", "turns"));
+
+TEST(TurnSampler, RunsAtTheFrequencyWhoseStraightStrideCostsLeastPerMetre) {
+  // The analytic model's straight stride covers a = 0.33 m whatever f, for P / f = (p0 + p1 f^2) / f
+  // of energy: least per metre at f = sqrt(p0 / p1) = 3.651 Hz. Every distance stride costs 1 per
+  // metre, so the distance cost takes the same frequency, the one that spends least energy.
+  const auto model = std::make_shared<AnalyticModel>();
+  const AnalyticModelParams& a = model->params();
+  const double best = std::sqrt(a.p0 / a.p1);
+  const double step = (a.domain.f_max - a.domain.f_min) / 1000.0;
+  for (const std::string cost : {"energy", "distance"}) {
+    std::unique_ptr<CostFunction> c;
+    ASSERT_TRUE(makeCostFunction(cost, &c).ok());
+    EXPECT_NEAR(cheapestStraightFrequency(*model, *c, a.domain), best, step) << cost;
+    PlannerParams p;
+    p.cost = cost;
+    p.sampler = "turns";
+    p.samples_per_expansion = 7;
+    std::unique_ptr<Sampler> sampler;
+    ASSERT_TRUE(makePlannerSampler(p, *model, *c, a.domain, 7, &sampler).ok());
+    std::vector<Control> set;
+    sampler->sample(0, &set);
+    ASSERT_EQ(set.size(), 7u);
+    for (const Control& u : set) EXPECT_NEAR(u.f, best, step);
+    // The planner's strides all run at it.
+    auto planner = makePlanner(p, model);
+    ASSERT_NE(planner, nullptr);
+    planner->setMap(fieldGrid());
+    const Plan plan = planner->solve(kStart, kGoal);
+    ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
+    for (const PlannedStride& st : plan.strides) EXPECT_EQ(st.control.f, set[0].f);
+  }
+  // A frequency set in the parameters is taken as it is, and one outside the domain is refused.
+  PlannerParams p;
+  p.sampler = "turns";
+  p.turn_frequency = 3.0;
+  std::unique_ptr<CostFunction> c;
+  makeCostFunction("energy", &c);
+  std::unique_ptr<Sampler> sampler;
+  ASSERT_TRUE(makePlannerSampler(p, *model, *c, a.domain, 3, &sampler).ok());
+  std::vector<Control> set;
+  sampler->sample(0, &set);
+  for (const Control& u : set) EXPECT_EQ(u.f, 3.0);
+  p.turn_frequency = 6.0;
+  std::unique_ptr<Planner> refused;
+  const Status s = Planner::create(p, model, &refused);
+  EXPECT_NE(s.error.find("frequency 6 Hz"), std::string::npos) << s.error;
+  p.turn_frequency = -1.0;
+  EXPECT_NE(p.validate().error.find("turn_frequency"), std::string::npos);
+}
 
 // ---- optimality against brute force ----
 

@@ -79,12 +79,44 @@ TEST(RandomSampler, SeededPerNodeAndOrderIndependent) {
   EXPECT_FALSE(a.fixedSet());
 }
 
+TEST(TurnSampler, EvenlySpacedTurnsAtOneFrequencyTheSameForEveryNode) {
+  ControlDomain d;
+  d.dy_min = -0.1;
+  d.dy_max = 0.1;
+  TurnSampler t(d, 5, 4.2);
+  std::vector<Control> a, b;
+  t.sample(1, &a);
+  t.sample(77, &b);
+  ASSERT_EQ(a.size(), 5u);
+  const double expected[] = {-0.1, -0.05, 0.0, 0.05, 0.1};
+  for (size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].f, 4.2);
+    EXPECT_NEAR(a[i].dy, expected[i], 1e-15);
+    EXPECT_EQ(a[i].dy, b[i].dy);
+    EXPECT_TRUE(d.contains(a[i]));
+  }
+  EXPECT_EQ(a[2].dy, 0.0);  // odd counts hold the straight stride exactly
+  EXPECT_TRUE(t.fixedSet());
+  EXPECT_EQ(t.samplesPerExpansion(), 5);
+  EXPECT_EQ(t.name(), "turns");
+  TurnSampler one(d, 1, 3.0);
+  one.sample(0, &a);
+  ASSERT_EQ(a.size(), 1u);
+  EXPECT_EQ(a[0].dy, 0.0);
+}
+
 TEST(MakeSampler, RejectsUnknownKindAndEmptySets) {
   std::unique_ptr<Sampler> s;
   EXPECT_FALSE(makeSampler("sobol", ControlDomain(), 10, 0, &s).ok());
   EXPECT_FALSE(makeSampler("halton", ControlDomain(), 0, 0, &s).ok());
   ASSERT_TRUE(makeSampler("random", ControlDomain(), 5, 1, &s).ok());
   EXPECT_EQ(s->name(), "random");
+  // The turns sampler needs a frequency inside the domain.
+  const Status outside = makeSampler("turns", ControlDomain(), 5, 0, &s, 5.0);
+  EXPECT_NE(outside.error.find("frequency 5 Hz"), std::string::npos) << outside.error;
+  EXPECT_FALSE(makeSampler("turns", ControlDomain(), 5, 0, &s).ok());  // none given
+  ASSERT_TRUE(makeSampler("turns", ControlDomain(), 5, 0, &s, 4.0).ok());
+  EXPECT_EQ(s->name(), "turns");
 }
 
 }  // namespace

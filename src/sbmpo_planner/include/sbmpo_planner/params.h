@@ -11,8 +11,11 @@ namespace sbmpo_planner {
 /// Everything the planner is configured with (config/sbmpo.yaml holds the same defaults).
 struct PlannerParams {
   std::string cost = "energy";          //!< "energy" (Eq. 1) or "distance"
-  std::string sampler = "halton";       //!< "halton", "grid" or "random"
+  std::string sampler = "halton";       //!< "halton", "grid", "random" or "turns" (TurnSampler)
   int samples_per_expansion = 24;       //!< controls propagated per expansion
+  /// [Hz] the turns sampler's stride frequency; 0: the one whose straight stride costs least per
+  /// metre under the planner's cost (cheapestStraightFrequency()). Ignored by the other samplers.
+  double turn_frequency = 0.0;
   std::uint64_t seed = 0;               //!< Halton skip / random seed
   double xy_resolution = 0.3;           //!< implicit grid cell size in x and y [m]
   int heading_cells = 96;               //!< implicit grid cells over 2 pi of heading

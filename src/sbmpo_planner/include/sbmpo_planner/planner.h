@@ -79,6 +79,16 @@ struct TreeEdge {
   bool blocked = false;  //!< the stride collides
 };
 
+/// The stride frequency in @p domain's f range whose straight stride (DY at the range's centre,
+/// 0 for LLAMA) costs least per metre of chord under @p cost; among equal costs (the distance
+/// cost's are all 1) the one that spends least energy per metre. Scans 1,001 frequencies.
+double cheapestStraightFrequency(const Model& model, const CostFunction& cost, const ControlDomain& domain);
+
+/// The sampler @p params name, with @p n controls over @p domain; the turns sampler at
+/// params.turn_frequency, or at cheapestStraightFrequency() when that is 0.
+Status makePlannerSampler(const PlannerParams& params, const Model& model, const CostFunction& cost,
+                          const ControlDomain& domain, int n, std::unique_ptr<Sampler>* out);
+
 /// SBMPO (Section II-A): sample controls, propagate them through the model stride by stride,
 /// merge the resulting states on an implicit (x, y, theta) grid, and optimise with LPA*.
 ///

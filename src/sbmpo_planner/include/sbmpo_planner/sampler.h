@@ -55,6 +55,28 @@ class GridSampler : public Sampler {
   std::vector<Control> set_;
 };
 
+/// n controls that differ only in DY, all at one stride frequency: DY evenly spaced over the
+/// domain's range, both ends included (odd n puts one at the centre, DY = 0 in a symmetric
+/// domain; n = 1 is the centre alone), the same for every node. With LLAMA's model a stride's
+/// frequency barely changes where it goes (its length and turn depend on DY) but sets what it
+/// costs, so the Halton set spends most of its samples on strides that land where a cheaper
+/// sibling lands (docs/planner.md, "A turn-rate sampler"). Planner::create() picks the frequency
+/// whose straight stride costs least per metre unless PlannerParams::turn_frequency sets one.
+class TurnSampler : public Sampler {
+ public:
+  /// @pre @p frequency lies in [domain.f_min, domain.f_max], n >= 1.
+  TurnSampler(const ControlDomain& domain, int n, double frequency);
+  void sample(std::uint64_t node_key, std::vector<Control>* out) override;
+  bool fixedSet() const override { return true; }
+  int samplesPerExpansion() const override { return static_cast<int>(set_.size()); }
+  std::string name() const override { return "turns"; }
+  double frequency() const { return frequency_; }
+
+ private:
+  double frequency_;
+  std::vector<Control> set_;
+};
+
 /// n uniform random controls per node from the sampler's own 64-bit Mersenne twister, reseeded
 /// for every node from (seed, node key): fixed seeds give identical searches, and different nodes
 /// get different branches.
@@ -76,8 +98,9 @@ class RandomSampler : public Sampler {
 /// Radical inverse of @p index in @p base (the van der Corput sequence), in [0, 1).
 double radicalInverse(std::uint64_t index, int base);
 
-/// "halton", "grid" or "random"; n >= 1.
+/// "halton", "grid", "random" or "turns"; n >= 1. @p frequency [Hz] is the turns sampler's (inside
+/// the domain's f range; the other kinds ignore it).
 Status makeSampler(const std::string& kind, const ControlDomain& domain, int n, std::uint64_t seed,
-                   std::unique_ptr<Sampler>* out);
+                   std::unique_ptr<Sampler>* out, double frequency = 0.0);
 
 }  // namespace sbmpo_planner

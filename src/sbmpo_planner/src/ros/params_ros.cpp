@@ -17,6 +17,7 @@ Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   nh.param("cost", q.cost, q.cost);
   nh.param("sampler", q.sampler, q.sampler);
   nh.param("samples_per_expansion", q.samples_per_expansion, q.samples_per_expansion);
+  nh.param("turn_frequency", q.turn_frequency, q.turn_frequency);
   int seed = static_cast<int>(q.seed);
   nh.param("seed", seed, seed);
   if (seed < 0) return Status::failure(nh.resolveName("seed") + " must be >= 0");
