@@ -268,13 +268,37 @@ const GeodesicHeuristic::CellClass& GeodesicHeuristic::classify(std::size_t inde
   if (goal_visibility == 1) {
     c.kind = CellKind::kDirect;
   } else if (goal_visibility == 0) {
+    // Corners in order of the least path through them from the cell (d(corner) + the distance from
+    // the square to the corner). Once a corner visible from the whole cell is known, a corner whose
+    // least path exceeds that corner's longest one can be the answer for no point of the cell: it
+    // needs no test, and its visibility cannot leave the cell uncertified. The answer is the same
+    // minimum (the corners left out are strictly dearer everywhere in the cell).
+    const size_t n = corners_.size();
+    std::array<double, 16> lower, upper;
+    std::array<std::uint8_t, 16> order;
+    for (size_t i = 0; i < n; ++i) {
+      const double cx = corners_[i].x(), cy = corners_[i].y();
+      const double nx = std::max(0.0, std::max(x0 - cx, cx - x1)), ny = std::max(0.0, std::max(y0 - cy, cy - y1));
+      const double fx = std::max(std::abs(cx - x0), std::abs(cx - x1)), fy = std::max(std::abs(cy - y0), std::abs(cy - y1));
+      lower[i] = corner_distance_[i] + std::sqrt(nx * nx + ny * ny);
+      upper[i] = corner_distance_[i] + std::sqrt(fx * fx + fy * fy);
+      size_t k = i;  // insertion by lower bound, ties by index
+      for (; k > 0 && lower[order[k - 1]] > lower[i]; --k) order[k] = order[k - 1];
+      order[k] = static_cast<std::uint8_t>(i);
+    }
     std::uint16_t mask = 0;
     bool certain = true;
-    for (size_t i = 0; i < corners_.size() && certain; ++i) {
+    double best_upper = std::numeric_limits<double>::infinity();
+    for (size_t k = 0; k < n && certain; ++k) {
+      const size_t i = order[k];
+      if (lower[i] > best_upper * (1.0 + 1e-12) + 1e-9) break;  // (a margin for the rounding of both bounds)
       const int v = cellVisibility(x0, y0, x1, y1, corners_[i].x(), corners_[i].y(), corner_wall_[i],
                                    corner_side_[i].x(), corner_side_[i].y());
       if (v < 0) certain = false;
-      if (v == 1) mask = static_cast<std::uint16_t>(mask | (1u << i));
+      if (v == 1) {
+        mask = static_cast<std::uint16_t>(mask | (1u << i));
+        best_upper = std::min(best_upper, upper[i]);
+      }
     }
     if (certain) {
       c.kind = CellKind::kCorners;
@@ -302,6 +326,7 @@ bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) cons
 }
 
 double GeodesicHeuristic::distanceToGoal(double x, double y) const {
+  if (walls_.empty()) return centreDistance(goal_, x, y);  // (what the exact query returns without walls)
   if (cache_nx_ > 0 && x >= cache_x0_ && y >= cache_y0_) {
     const int ix = static_cast<int>((x - cache_x0_) * (1.0 / kCacheCell));
     const int iy = static_cast<int>((y - cache_y0_) * (1.0 / kCacheCell));
