@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <random>
 #include <sstream>
 
@@ -117,24 +118,46 @@ std::map<std::string, std::string> yamlPairs(const std::string& file) {
   return pairs;
 }
 
+/// The keys whose values differ between the shipped parameter file and config/@p name (either
+/// side's value, "(none)" where a key is missing), and the file's parameters in @p params.
+std::map<std::string, std::pair<std::string, std::string>> differencesFromShipped(const std::string& name,
+                                                                                  PlannerParams* params) {
+  const std::string file = defaultParamsFile().substr(0, defaultParamsFile().rfind('/')) + "/" + name;
+  const std::map<std::string, std::string> shipped = yamlPairs(defaultParamsFile()), other = yamlPairs(file);
+  EXPECT_GT(shipped.size(), 20u);
+  std::map<std::string, std::pair<std::string, std::string>> diff;
+  for (const auto& kv : shipped) {
+    const auto it = other.find(kv.first);
+    const std::string theirs = it == other.end() ? "(none)" : it->second;
+    if (theirs != kv.second) diff[kv.first] = {kv.second, theirs};
+  }
+  for (const auto& kv : other) {
+    if (!shipped.count(kv.first)) diff[kv.first] = {"(none)", kv.second};
+  }
+  const Status s = loadPlannerParams(file, params);
+  EXPECT_TRUE(s.ok()) << s.error;
+  return diff;
+}
+
+std::set<std::string> keysOf(const std::map<std::string, std::pair<std::string, std::string>>& diff) {
+  std::set<std::string> keys;
+  for (const auto& kv : diff) keys.insert(kv.first);
+  return keys;
+}
+
 TEST(PaperConfig, IsTheShippedConfigWithoutTheStacksAdditions) {
   // config/sbmpo_paper.yaml (the paper's cost, for comparing planning times with the paper): the
   // shipped file with the start and transition energies, the turn margin and the keep-clear
   // penalty at 0, and nothing else changed; it plans both scenarios exactly, the energy plan
   // spending less.
-  const std::string dir = defaultParamsFile().substr(0, defaultParamsFile().rfind('/'));
-  std::map<std::string, std::string> shipped = yamlPairs(defaultParamsFile());
-  const std::map<std::string, std::string> paper = yamlPairs(dir + "/sbmpo_paper.yaml");
-  ASSERT_GT(shipped.size(), 20u);
-  for (const char* key : {"transition_energy_per_hz", "start_energy_per_hz", "turn_margin", "soft_penalty"}) {
-    ASSERT_EQ(paper.count(key), 1u) << key;
-    EXPECT_EQ(std::stod(paper.at(key)), 0.0) << key;
-    EXPECT_NE(std::stod(shipped.at(key)), 0.0) << key;
-    shipped[key] = paper.at(key);
-  }
-  EXPECT_EQ(paper, shipped);
   PlannerParams params;
-  ASSERT_TRUE(loadPlannerParams(dir + "/sbmpo_paper.yaml", &params).ok());
+  const auto diff = differencesFromShipped("sbmpo_paper.yaml", &params);
+  const std::set<std::string> expected = {"transition_energy_per_hz", "start_energy_per_hz", "turn_margin", "soft_penalty"};
+  ASSERT_EQ(keysOf(diff), expected);
+  for (const auto& kv : diff) {
+    EXPECT_NE(std::stod(kv.second.first), 0.0) << kv.first;
+    EXPECT_EQ(std::stod(kv.second.second), 0.0) << kv.first;
+  }
   for (const char* scenario : {"gap", "scattered"}) {
     const PlanningProblem problem = loadProblem(scenario);
     const Plan energy = planWith(problem, "energy", params);
@@ -142,6 +165,31 @@ TEST(PaperConfig, IsTheShippedConfigWithoutTheStacksAdditions) {
     ASSERT_EQ(energy.status, PlanStatus::kExact) << energy.message;
     ASSERT_EQ(distance.status, PlanStatus::kExact) << distance.message;
     EXPECT_LT(energy.energy, distance.energy) << scenario;
+  }
+}
+
+TEST(FastConfig, IsTheShippedConfigWithTheTurnSamplerAndPlansBothScenarios) {
+  // config/sbmpo_fast.yaml (docs/planner.md "A turn-rate sampler"): the shipped file with the turns
+  // sampler, its sample count and cell sizes, and nothing else changed. With LLAMA's model every
+  // stride runs at 4.74 Hz, the domain's top, where straight strides spend least per metre. Exact,
+  // collision-free plans on both scenarios; the energy plan spends less than the distance plan.
+  PlannerParams params;
+  const auto diff = differencesFromShipped("sbmpo_fast.yaml", &params);
+  const std::set<std::string> expected = {"sampler", "samples_per_expansion", "xy_resolution", "heading_cells"};
+  ASSERT_EQ(keysOf(diff), expected);
+  EXPECT_EQ(params.sampler, "turns");
+  for (const char* scenario : {"gap", "scattered"}) {
+    const PlanningProblem problem = loadProblem(scenario);
+    const Plan energy = planWith(problem, "energy", params);
+    const Plan distance = planWith(problem, "distance", params);
+    for (const Plan* p : {&energy, &distance}) {
+      ASSERT_EQ(p->status, PlanStatus::kExact) << p->message;
+      EXPECT_FALSE(test::planCollides(*p, *defaultModel(), problem.grid, params.footprint));
+      EXPECT_LT(test::repropagationError(*p, *defaultModel()), 1e-9);
+      for (const PlannedStride& s : p->strides) EXPECT_NEAR(s.control.f, defaultModel()->domain().f_max, 1e-9);
+    }
+    EXPECT_LT(energy.energy, distance.energy) << scenario;
+    EXPECT_LE(distance.distance, energy.distance + params.xy_resolution) << scenario;
   }
 }
 
