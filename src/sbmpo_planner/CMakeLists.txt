@@ -79,6 +79,7 @@ install(TARGETS sbmpo_planner_core sbmpo_plan sbmpo_planner_ros sbmpo_planner_pl
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/sbmpo_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS scripts/planner_quality.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES sbmpo_planner_plugins.xml sbmpc_follower_plugin.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

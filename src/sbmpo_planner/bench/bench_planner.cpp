@@ -1,13 +1,18 @@
 // Planning time and expansions of SBMPO on the bundled scenarios (Google Benchmark), map
 // preparation, incremental replanning, and the comparison with a reference run with 10x the
 // samples and a 4x finer grid.
-// Run: rosrun sbmpo_planner bench_planner [--params=FILE] [--benchmark_filter=...]
-// --params takes planner parameters other than the installed config/sbmpo.yaml.
+// Run: rosrun sbmpo_planner bench_planner [--params=FILE] [--scenarios=A.yaml,B.yaml] [--benchmark_filter=...]
+// --params takes planner parameters other than the installed config/sbmpo.yaml; --scenarios other
+// problems than the bundled gap and scattered (named by their file stems).
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "sbmpo_planner/plan_io.h"
 #include "sbmpo_planner/planner.h"
@@ -26,12 +31,26 @@ std::shared_ptr<const StrideModelAdapter> model() {
   return m;
 }
 
+/// The problems benchmarked, name -> scenario file: the bundled two, or --scenarios=A.yaml,B.yaml.
+std::vector<std::pair<std::string, std::string>>& scenarioFiles() {
+  static std::vector<std::pair<std::string, std::string>> files = {{"gap", scenariosDir() + "/gap.yaml"},
+                                                                   {"scattered", scenariosDir() + "/scattered.yaml"}};
+  return files;
+}
+
+std::string scenarioFile(const std::string& name) {
+  for (const auto& f : scenarioFiles()) {
+    if (f.first == name) return f.second;
+  }
+  throw std::runtime_error("no scenario named " + name);
+}
+
 const PlanningProblem& problem(const std::string& name) {
   static std::map<std::string, PlanningProblem> cache;
   auto it = cache.find(name);
   if (it == cache.end()) {
     llama_bullet_sim::Scenario sc;
-    const Status s = llama_bullet_sim::loadScenario(scenariosDir() + "/" + name + ".yaml", &sc);
+    const Status s = llama_bullet_sim::loadScenario(scenarioFile(name), &sc);
     if (!s.ok()) throw std::runtime_error(s.error);
     it = cache.emplace(name, problemFromScenario(sc)).first;
   }
@@ -94,7 +113,7 @@ void BM_Replan(benchmark::State& state, const std::string& scenario, const std::
   const Plan original = planner->solve(pr.start, pr.goal);
   const PlannedStride& at = original.strides[2 * original.strides.size() / 3];
   llama_bullet_sim::Scenario sc;
-  llama_bullet_sim::loadScenario(scenariosDir() + "/" + scenario + ".yaml", &sc);
+  llama_bullet_sim::loadScenario(scenarioFile(scenario), &sc);
   llama_bullet_sim::Obstacle box;
   box.x = at.end.x;
   box.y = at.end.y;
@@ -140,7 +159,8 @@ void BM_Reference(benchmark::State& state, const std::string& scenario, const st
 }
 
 void registerAll() {
-  for (const std::string scenario : {"gap", "scattered"}) {
+  for (const auto& file : scenarioFiles()) {
+    const std::string& scenario = file.first;
     for (const std::string cost : {"energy", "distance"}) {
       benchmark::RegisterBenchmark(("BM_Plan/" + scenario + "/" + cost).c_str(), BM_Plan, scenario, cost)
           ->Unit(benchmark::kMillisecond)
@@ -155,7 +175,8 @@ void registerAll() {
           ->Unit(benchmark::kMillisecond);
     }
   }
-  for (const std::string scenario : {"gap", "scattered"}) {
+  for (const auto& file : scenarioFiles()) {
+    const std::string& scenario = file.first;
     for (const std::string cost : {"energy", "distance"}) {
       benchmark::RegisterBenchmark(("BM_Reference/" + scenario + "/" + cost).c_str(), BM_Reference, scenario, cost)
           ->Unit(benchmark::kMillisecond)
@@ -174,12 +195,40 @@ int main(int argc, char** argv) {
     const std::string arg = argv[i];
     if (arg.rfind("--params=", 0) == 0) {
       sbmpo_planner::paramsFile() = arg.substr(9);
+    } else if (arg.rfind("--scenarios=", 0) == 0) {
+      // Comma-separated scenario files instead of the bundled two, named by their file stems.
+      auto& files = sbmpo_planner::scenarioFiles();
+      files.clear();
+      std::string list = arg.substr(12);
+      for (std::size_t pos = 0; pos <= list.size();) {
+        std::size_t end = list.find(',', pos);
+        if (end == std::string::npos) end = list.size();
+        const std::string path = list.substr(pos, end - pos);
+        if (!path.empty()) {
+          std::string stem = path.substr(path.find_last_of('/') + 1);
+          stem = stem.substr(0, stem.rfind(".yaml"));
+          files.emplace_back(stem, path);
+        }
+        pos = end + 1;
+      }
+      if (files.empty()) {
+        std::fprintf(stderr, "bench_planner: --scenarios needs at least one scenario file\n");
+        return 2;
+      }
     } else {
       argv[kept++] = argv[i];
     }
   }
   argc = kept;
   std::fprintf(stderr, "bench_planner: parameters from %s\n", sbmpo_planner::paramsFile().c_str());
+  for (const auto& file : sbmpo_planner::scenarioFiles()) {
+    llama_bullet_sim::Scenario sc;
+    const sbmpo_planner::Status s = llama_bullet_sim::loadScenario(file.second, &sc);
+    if (!s.ok()) {
+      std::fprintf(stderr, "bench_planner: %s\n", s.error.c_str());
+      return 2;
+    }
+  }
   sbmpo_planner::registerAll();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
