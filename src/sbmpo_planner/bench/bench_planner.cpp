@@ -221,13 +221,11 @@ int main(int argc, char** argv) {
   }
   argc = kept;
   std::fprintf(stderr, "bench_planner: parameters from %s\n", sbmpo_planner::paramsFile().c_str());
-  for (const auto& file : sbmpo_planner::scenarioFiles()) {
-    llama_bullet_sim::Scenario sc;
-    const sbmpo_planner::Status s = llama_bullet_sim::loadScenario(file.second, &sc);
-    if (!s.ok()) {
-      std::fprintf(stderr, "bench_planner: %s\n", s.error.c_str());
-      return 2;
-    }
+  try {
+    for (const auto& file : sbmpo_planner::scenarioFiles()) sbmpo_planner::problem(file.first);  // loaded once, here
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_planner: %s\n", e.what());
+    return 2;
   }
   sbmpo_planner::registerAll();
   benchmark::Initialize(&argc, argv);

@@ -122,8 +122,11 @@ Status SbmpcTracker::create(const PlannerParams& planner_params, const TrackerPa
   std::unique_ptr<Planner> planner;
   s = Planner::create(planner_params, model, &planner);
   if (!s.ok()) return s;
+  // The same kind of sampler as the planner's; a turns sampler at the planner's frequency.
+  PlannerParams sampler_params = planner_params;
+  if (const auto* turns = dynamic_cast<const TurnSampler*>(&planner->sampler())) sampler_params.turn_frequency = turns->frequency();
   std::unique_ptr<Sampler> sampler;
-  s = makePlannerSampler(planner_params, *model, planner->costFunction(), model->domain(), params.samples, &sampler);
+  s = makePlannerSampler(sampler_params, *model, planner->costFunction(), model->domain(), params.samples, &sampler);
   if (!s.ok()) return s;
   out->reset(new SbmpcTracker(std::move(planner), std::move(sampler), params));
   return Status::success();
