@@ -98,6 +98,8 @@ void BM_Plan(benchmark::State& state, const std::string& scenario, const std::st
     benchmark::DoNotOptimize(plan.expansions);
   }
   report(state, plan);
+  state.counters["graph_strides"] = static_cast<double>(planner->stats().edges);  // in the graph (blocked ones included)
+  state.counters["checked"] = static_cast<double>(planner->stats().strides_checked);  // for collisions
 }
 
 void BM_SetMap(benchmark::State& state, const std::string& scenario) {

@@ -54,36 +54,38 @@ struct HugePageAllocator {
 };
 
 /// Open-addressing hash map from cell key to node index (linear probing, power-of-two capacity).
+/// A key and its value share a slot, so a probe touches one cache line.
 class CellIndex {
  public:
   /// Room for @p n keys before the first growth.
   void reserve(std::size_t n) {
     std::size_t capacity = 1024;
     while (capacity < 2 * n) capacity *= 2;
-    if (capacity > keys_.size()) resize(capacity);
+    if (capacity > slots_.size()) resize(capacity);
   }
   void clear() {
-    if (keys_.empty()) resize(1024);
-    std::fill(keys_.begin(), keys_.end(), kEmptyKey);
+    if (slots_.empty()) resize(1024);
+    std::fill(slots_.begin(), slots_.end(), Slot{kEmptyKey, -1});
     size_ = 0;
   }
   std::int32_t find(std::uint64_t key) const {
     for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
-      if (keys_[i] == key) return values_[i];
-      if (keys_[i] == kEmptyKey) return -1;
+      if (slots_[i].key == key) return slots_[i].value;
+      if (slots_[i].key == kEmptyKey) return -1;
     }
   }
+  /// Starts loading the slot of @p key (a hint; a later find or insert of it then hits the cache).
+  void prefetch(std::uint64_t key) const { __builtin_prefetch(&slots_[slot(key)]); }
   /// The value stored for @p key, inserting @p value first if the key is new.
   std::int32_t findOrInsert(std::uint64_t key, std::int32_t value, bool* inserted) {
-    if (2 * (size_ + 1) > keys_.size()) resize(2 * keys_.size());
+    if (2 * (size_ + 1) > slots_.size()) resize(2 * slots_.size());
     for (std::size_t i = slot(key);; i = (i + 1) & mask_) {
-      if (keys_[i] == key) {
+      if (slots_[i].key == key) {
         *inserted = false;
-        return values_[i];
+        return slots_[i].value;
       }
-      if (keys_[i] == kEmptyKey) {
-        keys_[i] = key;
-        values_[i] = value;
+      if (slots_[i].key == kEmptyKey) {
+        slots_[i] = {key, value};
         ++size_;
         *inserted = true;
         return value;
@@ -92,24 +94,25 @@ class CellIndex {
   }
 
  private:
+  struct Slot {
+    std::uint64_t key;
+    std::int32_t value;
+  };
   std::size_t slot(std::uint64_t key) const { return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> shift_); }
   void resize(std::size_t capacity) {
-    std::vector<std::uint64_t> old_keys = std::move(keys_);
-    std::vector<std::int32_t> old_values = std::move(values_);
-    keys_.assign(capacity, kEmptyKey);
-    values_.assign(capacity, -1);
+    std::vector<Slot> old = std::move(slots_);
+    slots_.assign(capacity, Slot{kEmptyKey, -1});
     mask_ = capacity - 1;
     shift_ = 64;
     for (std::size_t c = capacity; c > 1; c >>= 1) --shift_;
     size_ = 0;
-    for (std::size_t i = 0; i < old_keys.size(); ++i) {
-      if (old_keys[i] == kEmptyKey) continue;
+    for (const Slot& sl : old) {
+      if (sl.key == kEmptyKey) continue;
       bool inserted;
-      findOrInsert(old_keys[i], old_values[i], &inserted);
+      findOrInsert(sl.key, sl.value, &inserted);
     }
   }
-  std::vector<std::uint64_t> keys_;
-  std::vector<std::int32_t> values_;
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0, size_ = 0;
   int shift_ = 64;
 };
@@ -151,9 +154,10 @@ struct Edge {
   double cost;   //!< reduced cost (see Planner::Impl), NaN until needed
   std::uint64_t end_key;
   std::int32_t from, to, prim, next_in;
-  bool blocked;  //!< the stride collides
+  bool blocked;  //!< the stride collides (false until checked)
   bool alive;    //!< (the flags side by side keep the stride at 72 bytes)
-  bool near;     //!< the stride enters the keep-clear zone (PlannerParams::soft_inflation)
+  bool near;     //!< the stride enters the keep-clear zone (PlannerParams::soft_inflation; false until checked)
+  bool checked;  //!< blocked and near are known (see Planner::Impl::settle())
 };
 
 struct HeapEntry {
@@ -383,6 +387,52 @@ struct Planner::Impl {
     return softZone() ? soft_checker.clearance(from.x, from.y) - soft_checker.cellDiagonal() : kInf;
   }
 
+  /// What checking a node's strides needs once per node: its heading's cosine and sine, and the
+  /// clearances at its state (in open space one lookup clears every stride).
+  struct StrideCheck {
+    std::int32_t node = -1;  //!< the node these belong to (-1: none)
+    double c = 1.0, s = 0.0, clearance = 0.0, soft_clearance = 0.0;
+    static StrideCheck at(const Impl& m, std::int32_t n) {
+      const State& from = m.nodes[n].state;
+      StrideCheck k;
+      k.node = n;
+      k.c = std::cos(from.theta);
+      k.s = std::sin(from.theta);
+      k.clearance = m.checker.clearance(from.x, from.y) - m.checker.cellDiagonal();
+      k.soft_clearance = m.softClearance(from);
+      return k;
+    }
+  };
+  /// The node being expanded (generateOutEdges()); -1 outside an expansion.
+  StrideCheck expansion;
+
+  /// {free, near} of a stride on the current map, from its node's current state.
+  std::pair<bool, bool> strideStatus(const Edge& ed, const StrideCheck& k) const {
+    const Primitive& p = prims[static_cast<size_t>(ed.prim)];
+    const State& from = nodes[ed.from].state;
+    const bool free = p.reach < k.clearance || strideFree(from, k.c, k.s, p);
+    return {free, free && strideNear(from, k.c, k.s, p, k.soft_clearance)};
+  }
+  std::pair<bool, bool> strideStatus(const Edge& ed) const {
+    if (ed.checked) return {!ed.blocked, ed.near};
+    return strideStatus(ed, ed.from == expansion.node ? expansion : StrideCheck::at(*this, ed.from));
+  }
+  /// Checks a stride for collisions (and the keep-clear zone) on first use; true when it is free.
+  /// Strides are linked into their cell unchecked: most end in a cell they cannot improve, and the
+  /// search never needs to know whether those collide (relax() and recomputeRhs() test a lower
+  /// bound of the cost first). The graph is the same as with every stride checked at once.
+  bool settle(std::int32_t e) {
+    Edge& ed = edges[static_cast<size_t>(e)];
+    if (!ed.checked) {
+      const std::pair<bool, bool> st = strideStatus(ed);
+      ed.blocked = !st.first;
+      ed.near = st.second;
+      ed.checked = true;
+      ++self.stats_.strides_checked;
+    }
+    return !ed.blocked;
+  }
+
   double costPerMetre() {
     if (self.sampler_->fixedSet()) {
       // Exact for the search graph: every stride it contains is one of these.
@@ -555,6 +605,7 @@ struct Planner::Impl {
     const double g = nodes[edges[static_cast<size_t>(e)].from].g;
     const std::int32_t to = edges[static_cast<size_t>(e)].to;
     if (!(g + edgeCostLowerBound(edges[static_cast<size_t>(e)]) < nodes[to].rhs)) return;  // cannot improve
+    if (!settle(e)) return;  // collides
     const double cand = g + edgeCost(e);
     const Edge& ed = edges[static_cast<size_t>(e)];
     Node& v = nodes[ed.to];
@@ -586,8 +637,14 @@ struct Planner::Impl {
         continue;
       }
       const double g = nodes[ed.from].g;
+      const bool candidate = g + edgeCostLowerBound(ed) <= best;
+      if (candidate && !settle(e)) {  // checked now: it collides
+        prev = e;
+        e = next;
+        continue;
+      }
+      const double cand = candidate ? g + edgeCost(e) : kInf;
       // On an exact tie keep the state the node already expands from (no needless re-expansion).
-      const double cand = g + edgeCostLowerBound(ed) <= best ? g + edgeCost(e) : kInf;
       if (cand < best || (cand == best && sameState(edges[static_cast<size_t>(e)].end, nodes[v].state))) {
         best = cand;
         best_edge = e;
@@ -635,39 +692,48 @@ struct Planner::Impl {
       pbegin = nodes[u].prim_begin;
       pcount = self.sampler_->samplesPerExpansion();
     }
-    const double c = std::cos(from.theta), s = std::sin(from.theta);
-    // In open space one clearance lookup clears every stride of the expansion.
-    const double clearance = checker.clearance(from.x, from.y) - checker.cellDiagonal();
-    const double soft_clearance = softClearance(from);
+    expansion = StrideCheck::at(*this, u);
     nodes[u].out_begin = static_cast<std::int32_t>(edges.size());
+    // Passes over the new strides, so that the cache misses of one pass overlap across the strides:
+    // end poses and cell keys (prefetching the index slots), the index lookups (prefetching the
+    // nodes), then the links and relaxations. A stride is checked for collisions only when it
+    // could improve its cell (relax()).
+    const double c = expansion.c, s = expansion.s;
+    const std::size_t first = edges.size();
     for (std::int32_t i = pbegin; i < pbegin + pcount; ++i) {
       const Primitive& p = prims[static_cast<size_t>(i)];
       if (!p.valid) continue;
-      Edge ed;
+      // Built in place: a stack copy reloads the fields written one by one in wider moves, which
+      // stalls on store forwarding.
+      edges.emplace_back();
+      Edge& ed = edges.back();
       ed.end.x = from.x + c * p.ex - s * p.ey;
       ed.end.y = from.y + s * p.ex + c * p.ey;
       double th = from.theta + p.dtheta;
       if (th > M_PI) th -= 2.0 * M_PI; else if (th <= -M_PI) th += 2.0 * M_PI;
       ed.end.theta = th;
       ed.end_key = cellKey(ed.end);
+      index.prefetch(ed.end_key);
       ed.from = u;
       ed.to = -1;
       ed.prim = i;
       ed.next_in = -1;
       ed.alive = true;
-      const bool free = p.reach < clearance || strideFree(from, c, s, p);
+      ed.blocked = ed.near = ed.checked = false;
       ed.h_end = std::numeric_limits<double>::quiet_NaN();  // computed on first use
       ed.cost = std::numeric_limits<double>::quiet_NaN();
-      ed.blocked = !free;
-      ed.near = free && strideNear(from, c, s, p, soft_clearance);
-      if (free) ed.to = findOrCreate(ed.end_key);
-      edges.push_back(ed);
-      if (free) {
-        const std::int32_t e = static_cast<std::int32_t>(edges.size() - 1);
-        linkIn(e);
-        relax(e);
-      }
     }
+    const std::size_t last = edges.size();
+    for (std::size_t e = first; e < last; ++e) {
+      const std::int32_t to = findOrCreate(edges[e].end_key);
+      edges[e].to = to;
+      __builtin_prefetch(&nodes[static_cast<size_t>(to)]);
+    }
+    for (std::size_t e = first; e < last; ++e) {
+      linkIn(static_cast<std::int32_t>(e));
+      relax(static_cast<std::int32_t>(e));
+    }
+    expansion.node = -1;
     if (goal.contains(from.x, from.y)) {
       Edge ed;
       ed.end = from;
@@ -675,6 +741,7 @@ struct Planner::Impl {
       ed.cost = reducedCost(0.0, h_from, 0.0);  // 0: the heuristic vanishes in the goal region
       ed.blocked = false;
       ed.near = false;
+      ed.checked = true;
       ed.end_key = kGoalKey;
       ed.from = u;
       ed.to = kGoalNode;
@@ -1126,7 +1193,8 @@ Plan Planner::replan(Clock::time_point deadline) {
     const std::size_t n_edges = m.edges.size();
     for (std::size_t i = 0; i < n_edges; ++i) {
       Edge& ed = m.edges[i];
-      if (!ed.alive || ed.prim < 0) continue;
+      // (An unchecked stride has not been used: it is checked against the new map when it is.)
+      if (!ed.alive || ed.prim < 0 || !ed.checked) continue;
       const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
       const State from = m.nodes[ed.from].state;
       const Box2 swept{from.x - p.reach, from.y - p.reach, from.x + p.reach, from.y + p.reach};
@@ -1221,8 +1289,12 @@ Status Planner::checkInvariants() const {
   };
   std::vector<double> min_in(m.nodes.size(), kInf);
   for (std::size_t i = 0; i < m.edges.size(); ++i) {
-    const Edge& ed = m.edges[i];
-    if (!ed.alive || ed.to < 0 || ed.blocked) continue;
+    if (!m.edges[i].alive || m.edges[i].to < 0) continue;
+    // Strides not checked yet count with their true status: the lazy checks must not change rhs.
+    Edge ed = m.edges[i];
+    const std::pair<bool, bool> status = m.strideStatus(ed);
+    if (!status.first) continue;
+    ed.near = status.second;
     min_in[static_cast<size_t>(ed.to)] = std::min(min_in[static_cast<size_t>(ed.to)], m.nodes[ed.from].g + m.edgeCostNow(ed));
     const Node& from = m.nodes[ed.from];
     if (!from.expanded) return fail(static_cast<size_t>(ed.from), "live stride from an unexpanded node");
@@ -1267,7 +1339,7 @@ std::vector<TreeEdge> Planner::searchTree() const {
   std::vector<TreeEdge> tree;
   for (const Edge& ed : impl_->edges) {
     if (!ed.alive || ed.prim < 0) continue;
-    tree.push_back({impl_->nodes[ed.from].state, ed.end, ed.blocked});
+    tree.push_back({impl_->nodes[ed.from].state, ed.end, !impl_->strideStatus(ed).first});
   }
   return tree;
 }

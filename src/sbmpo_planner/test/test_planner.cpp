@@ -713,6 +713,36 @@ TEST(PlannerReplan, NothingChangedMeansNothingToDo) {
   EXPECT_EQ(fresh->replan().status, PlanStatus::kNoPath);  // no search to repair
 }
 
+TEST(PlannerLazyChecks, StridesAreCheckedOnlyWhenTheyCouldImproveTheirCell) {
+  // Strides enter the graph unchecked and are checked for collisions when a lower bound of their
+  // cost could improve their cell. checkInvariants() counts every stride with its true status, so
+  // it fails if skipping a check changed any rhs.
+  for (const double soft : {0.0, 0.2})
+  for (const std::string cost : {"energy", "distance"}) {
+    PlannerParams p;
+    p.cost = cost;
+    p.soft_inflation = soft;
+    p.soft_penalty = 0.5;
+    auto planner = makePlanner(p);
+    const OccupancyGrid grid = fieldGrid();
+    planner->setMap(grid);
+    const Plan plan = planner->solve(kStart, kGoal);
+    ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
+    EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
+    EXPECT_FALSE(test::planCollides(plan, planner->model(), grid, p.footprint));
+    const SearchStats& st = planner->stats();
+    EXPECT_GT(st.strides_checked, 0u);
+    EXPECT_LT(st.strides_checked, st.edges) << cost << " " << soft;
+    // The search tree reports every stride's true status, checked or not: a free stride ends free.
+    std::size_t blocked = 0;
+    for (const TreeEdge& e : planner->searchTree()) {
+      if (e.blocked) ++blocked;
+      else EXPECT_FALSE(planner->collisionChecker().blocked(e.to.x, e.to.y, e.to.theta));
+    }
+    EXPECT_GT(blocked, 0u);
+  }
+}
+
 // ---- refused requests and limits ----
 
 TEST(PlannerStatus, RefusesBadStartsAndGoals) {

@@ -61,6 +61,8 @@ struct Plan {
 struct SearchStats {
   std::size_t nodes = 0;            //!< grid cells touched (including the virtual goal)
   std::size_t edges = 0;            //!< live strides in the graph (blocked ones included)
+  std::size_t strides_checked = 0;  //!< strides checked for collisions since the last solve(); a stride
+                                    //!< is checked only once it could improve its cell (replan() included)
   std::size_t edges_rechecked = 0;  //!< strides re-checked by the last replan()
   std::size_t edges_rekeyed = 0;    //!< strides moved to another cell by the last replan() (fine region changed)
   std::size_t total_expansions = 0; //!< since the last solve(), replans included
