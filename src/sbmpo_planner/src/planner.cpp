@@ -148,17 +148,19 @@ struct Node {
   bool expanded;
 };
 
+/// A stride of the graph. Kept small (56 bytes): a search writes tens of thousands, and the bytes
+/// written are a good part of its time (72-byte strides padded to 136 bytes took 15 % longer). Its
+/// cost and cell key are recomputed where needed (the cell is nodes[to].key once linked).
 struct Edge {
   State end;
   double h_end;  //!< heuristic of end, NaN until needed
-  double cost;   //!< reduced cost (see Planner::Impl), NaN until needed
-  std::uint64_t end_key;
-  std::int32_t from, to, prim, next_in;
+  std::int32_t from, to, prim, next_in;  //!< prim -1: the goal stride (stays in place, costs nothing)
   bool blocked;  //!< the stride collides (false until checked)
   bool alive;    //!< (the flags side by side keep the stride at 72 bytes)
   bool near;     //!< the stride enters the keep-clear zone (PlannerParams::soft_inflation; false until checked)
   bool checked;  //!< blocked and near are known (see Planner::Impl::settle())
 };
+static_assert(sizeof(Edge) == 56, "the stride's size is measured (see above)");
 
 struct HeapEntry {
   Key key;
@@ -405,6 +407,8 @@ struct Planner::Impl {
   };
   /// The node being expanded (generateOutEdges()); -1 outside an expansion.
   StrideCheck expansion;
+  /// The cell keys of the strides generateOutEdges() is adding.
+  std::vector<std::uint64_t> end_keys;
 
   /// {free, near} of a stride on the current map, from its node's current state.
   std::pair<bool, bool> strideStatus(const Edge& ed, const StrideCheck& k) const {
@@ -558,19 +562,18 @@ struct Planner::Impl {
       Edge& ed = edges[i];
       if (!ed.alive || ed.prim < 0) continue;
       if (ed.end.x < region.x_min || ed.end.x > region.x_max || ed.end.y < region.y_min || ed.end.y > region.y_max) continue;
+      // (A stride unlinked while blocked finds its cell when replan() frees it.)
+      if (ed.to < 0) continue;
       const std::uint64_t key = cellKey(ed.end);
-      if (key == ed.end_key) continue;
+      if (key == nodes[ed.to].key) continue;
       ++moved;
       const std::int32_t e = static_cast<std::int32_t>(i);
       const std::int32_t old_to = ed.to;
-      if (old_to >= 0) {
-        unlinkIn(e);
-        if (nodes[old_to].best_edge == e) {
-          recomputeRhs(old_to);
-          updateVertex(old_to);
-        }
+      unlinkIn(e);
+      if (nodes[old_to].best_edge == e) {
+        recomputeRhs(old_to);
+        updateVertex(old_to);
       }
-      edges[i].end_key = key;
       edges[i].to = -1;
       if (edges[i].blocked) continue;  // linked when replan() frees it
       const std::int32_t v = findOrCreate(key);
@@ -581,23 +584,21 @@ struct Planner::Impl {
     return moved;
   }
 
-  /// The reduced cost of a free stride, computed on first use.
+  /// The reduced cost of a free stride (its end's heuristic computed on first use). Its inputs
+  /// stay fixed while the stride lives (a node whose state moves gets new strides).
   double edgeCost(std::int32_t e) {
     Edge& ed = edges[static_cast<size_t>(e)];
-    if (std::isnan(ed.cost)) {
-      if (std::isnan(ed.h_end)) ed.h_end = pot(ed.end);
-      ed.cost = reducedCost(strideCost(ed), nodes[ed.from].h_state, ed.h_end);
-    }
-    return ed.cost;
+    if (std::isnan(ed.h_end)) ed.h_end = pot(ed.end);
+    return edgeCostNow(ed);
   }
-  /// The same without caching (for const checks).
+  /// The same without caching the heuristic (for const checks).
   double edgeCostNow(const Edge& ed) const {
-    if (!std::isnan(ed.cost)) return ed.cost;
-    return reducedCost(strideCost(ed), nodes[ed.from].h_state, std::isnan(ed.h_end) ? pot(ed.end) : ed.h_end);
+    const double step = ed.prim < 0 ? 0.0 : strideCost(ed);  // the goal stride: 0, and h vanishes
+    return reducedCost(step, nodes[ed.from].h_state, std::isnan(ed.h_end) ? pot(ed.end) : ed.h_end);
   }
   /// A lower bound of edgeCost() that needs no geodesic query (transitions only add).
   double edgeCostLowerBound(const Edge& ed) const {
-    if (!std::isnan(ed.cost)) return ed.cost;
+    if (!std::isnan(ed.h_end)) return edgeCostNow(ed);
     return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state, euclid->GoalRegionHeuristic::costToGo(ed.end));
   }
 
@@ -676,7 +677,6 @@ struct Planner::Impl {
 
   void generateOutEdges(std::int32_t u) {
     const State from = nodes[u].state;
-    const double h_from = nodes[u].h_state;
     std::int32_t pbegin = 0, pcount = static_cast<std::int32_t>(fixed_count);
     if (!self.sampler_->fixedSet()) {
       if (nodes[u].prim_begin < 0) {
@@ -700,6 +700,7 @@ struct Planner::Impl {
     // could improve its cell (relax()).
     const double c = expansion.c, s = expansion.s;
     const std::size_t first = edges.size();
+    end_keys.clear();
     for (std::int32_t i = pbegin; i < pbegin + pcount; ++i) {
       const Primitive& p = prims[static_cast<size_t>(i)];
       if (!p.valid) continue;
@@ -712,8 +713,9 @@ struct Planner::Impl {
       double th = from.theta + p.dtheta;
       if (th > M_PI) th -= 2.0 * M_PI; else if (th <= -M_PI) th += 2.0 * M_PI;
       ed.end.theta = th;
-      ed.end_key = cellKey(ed.end);
-      index.prefetch(ed.end_key);
+      const std::uint64_t key = cellKey(ed.end);
+      index.prefetch(key);
+      end_keys.push_back(key);
       ed.from = u;
       ed.to = -1;
       ed.prim = i;
@@ -721,11 +723,10 @@ struct Planner::Impl {
       ed.alive = true;
       ed.blocked = ed.near = ed.checked = false;
       ed.h_end = std::numeric_limits<double>::quiet_NaN();  // computed on first use
-      ed.cost = std::numeric_limits<double>::quiet_NaN();
     }
     const std::size_t last = edges.size();
     for (std::size_t e = first; e < last; ++e) {
-      const std::int32_t to = findOrCreate(edges[e].end_key);
+      const std::int32_t to = findOrCreate(end_keys[e - first]);
       edges[e].to = to;
       __builtin_prefetch(&nodes[static_cast<size_t>(to)]);
     }
@@ -734,15 +735,17 @@ struct Planner::Impl {
       relax(static_cast<std::int32_t>(e));
     }
     expansion.node = -1;
-    if (goal.contains(from.x, from.y)) {
+    // (The squared distance first: contains() calls hypot(), which costs as much as an expansion's
+    // collision lookups; 1e-9 keeps the prefilter from refusing a state that contains() accepts.)
+    const double gdx = from.x - goal.x, gdy = from.y - goal.y;
+    const double reach = goal.tolerance * (1.0 + 1e-9) + 1e-12;
+    if (gdx * gdx + gdy * gdy <= reach * reach && goal.contains(from.x, from.y)) {
       Edge ed;
       ed.end = from;
-      ed.h_end = 0.0;
-      ed.cost = reducedCost(0.0, h_from, 0.0);  // 0: the heuristic vanishes in the goal region
+      ed.h_end = 0.0;  // the heuristic vanishes in the goal region
       ed.blocked = false;
       ed.near = false;
       ed.checked = true;
-      ed.end_key = kGoalKey;
       ed.from = u;
       ed.to = kGoalNode;
       ed.prim = -1;
@@ -1205,10 +1208,7 @@ Plan Planner::replan(Clock::time_point deadline) {
       const std::int32_t e = static_cast<std::int32_t>(i);
       const bool near = free && m.strideNear(from, c, sn, p, m.softClearance(from));
       const bool cost_changed = near != ed.near;
-      if (cost_changed) {
-        ed.near = near;
-        ed.cost = std::numeric_limits<double>::quiet_NaN();
-      }
+      if (cost_changed) ed.near = near;
       if (cost_changed && free && !ed.blocked) {
         // Still free, another cost: the node it leads to takes its best stride again.
         if (m.nodes[ed.to].best_edge == e) {
@@ -1220,7 +1220,7 @@ Plan Planner::replan(Clock::time_point deadline) {
       } else if (free && ed.blocked) {
         ed.blocked = false;
         if (m.edges[i].to < 0) {
-          const std::int32_t v = m.findOrCreate(m.edges[i].end_key);
+          const std::int32_t v = m.findOrCreate(m.cellKey(m.edges[i].end));
           m.edges[i].to = v;
           m.linkIn(e);
         }
