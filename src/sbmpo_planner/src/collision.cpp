@@ -100,6 +100,9 @@ void CollisionChecker::buildOffsets(double resolution) {
   // res/2 + res/2 and res/2, i.e. centre offsets against one square of half side 1.5 res.
   const double h = 1.5 * resolution;
   reach_ = std::hypot(a, b) + 0.5 * resolution;
+  // A robot cell's mask takes obstacle cells whose centre lies within hypot(a, b) + h sqrt(2) of
+  // the robot cell's centre; a pose lies within resolution / sqrt(2) of that centre.
+  mask_reach_ = std::hypot(a, b) + (h + 0.5 * resolution) * std::sqrt(2.0);
   const int range = static_cast<int>(std::ceil((std::hypot(a, b) + h) / resolution)) + 1;
   for (int dy = -range; dy <= range; ++dy) {
     for (int dx = -range; dx <= range; ++dx) {

@@ -291,12 +291,11 @@ struct Planner::Impl {
   }
   /// Where a change of the map inside @p changed can have changed the fine region. Clearance is
   /// the distance to the nearest cell the footprint can touch an obstacle from (the c-space mask,
-  /// which reaches `reach` beyond the obstacles), so a cell's fineness changes only if the mask
-  /// changed within reach + fine_clearance of it, i.e. within twice the reach plus fine_clearance
-  /// of a changed map cell (plus a cell of rounding either way).
+  /// whose cells change within maskReach() of a changed map cell), so a cell's fineness changes
+  /// only if a mask changed within reach + fine_clearance of it (plus a cell of rounding).
   Box2 fineRegionChange(const Box2& changed) const {
     if (params().fine_xy_factor <= 1) return Box2();
-    return changed.grown(2.0 * checker.reach() + params().fine_clearance + 2.0 * checker.grid().resolution);
+    return changed.grown(checker.maskReach() + checker.reach() + params().fine_clearance + checker.grid().resolution);
   }
   Box2 pending_fine;  // where the fine region may have changed since the last search (updateMap())
   std::uint64_t cellKey(const State& s) const {
@@ -1192,7 +1191,9 @@ Plan Planner::replan(Clock::time_point deadline) {
   if (!m.pending.empty()) {
     // A stride can only change status if its swept footprint reaches a changed cell.
     // (The keep-clear zone reaches farther: a stride can enter or leave it from farther away.)
-    const Box2 region = m.pending.grown(m.softZone() ? m.soft_checker.reach() : m.checker.reach());
+    // (maskReach(), not reach(): with reach() strides 1-2 cells farther out kept the status of the
+    // old map, which checkInvariants() now compares with the checkers.)
+    const Box2 region = m.pending.grown(m.softZone() ? m.soft_checker.maskReach() : m.checker.maskReach());
     const std::size_t n_edges = m.edges.size();
     for (std::size_t i = 0; i < n_edges; ++i) {
       Edge& ed = m.edges[i];
@@ -1293,6 +1294,20 @@ Status Planner::checkInvariants() const {
     // Strides not checked yet count with their true status: the lazy checks must not change rhs.
     Edge ed = m.edges[i];
     const std::pair<bool, bool> status = m.strideStatus(ed);
+    if (ed.prim >= 0) {
+      // The status the search uses (checked on demand, after the clearance shortcut) is what the
+      // checkers answer pose by pose on the current map.
+      const State& from = m.nodes[ed.from].state;
+      const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
+      const double c = std::cos(from.theta), sn = std::sin(from.theta);
+      const bool free = m.strideFree(from, c, sn, p);
+      const bool near = free && m.softZone() && !m.strideFreeOf(m.soft_checker, from, c, sn, p);
+      if (status.first != free || status.second != near) {
+        return fail(static_cast<size_t>(ed.from), "stride " + std::to_string(i) + " is " + (status.first ? "free" : "blocked") +
+                    (status.second ? ", in the zone" : "") + " in the graph but " + (free ? "free" : "blocked") +
+                    (near ? ", in the zone" : "") + " on the map");
+      }
+    }
     if (!status.first) continue;
     ed.near = status.second;
     min_in[static_cast<size_t>(ed.to)] = std::min(min_in[static_cast<size_t>(ed.to)], m.nodes[ed.from].g + m.edgeCostNow(ed));

@@ -103,6 +103,37 @@ TEST(CollisionChecker, RejectsEmptyMapsAndBadFootprints) {
   EXPECT_FALSE(bad.setMap(makeGrid(0.0, 2.0, 0.0, 2.0, 0.05)).ok());
 }
 
+TEST(CollisionChecker, AMapChangeBeyondTheMaskReachLeavesAPoseAlone) {
+  // One obstacle cell appears; every pose whose test changes lies within maskReach() of it. A
+  // repair (Planner::replan) re-checks the strides that come that close to a change. reach() alone
+  // is not enough: poses between the two change too.
+  const double res = 0.05;
+  const OccupancyGrid before = makeGrid(0.0, 3.0, 0.0, 3.0, res);
+  FootprintParams fp;
+  CollisionChecker a(fp), b(fp);
+  ASSERT_TRUE(a.setMap(before).ok());
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 3.0), uth(-M_PI, M_PI);
+  int changed = 0, beyond_reach = 0;
+  for (int trial = 0; trial < 8; ++trial) {
+    OccupancyGrid after = before;
+    const int ox = 25 + trial * 2, oy = 30 - trial;  // away from the border band
+    after.data[static_cast<size_t>(oy) * after.width + ox] = 100;
+    ASSERT_TRUE(b.setMap(after).ok());
+    const double cx = (ox + 0.5) * res, cy = (oy + 0.5) * res;  // the cell's centre
+    for (int i = 0; i < 20000; ++i) {
+      const double x = u(rng), y = u(rng), th = uth(rng);
+      if (a.blocked(x, y, th) == b.blocked(x, y, th)) continue;
+      ++changed;
+      const double d = std::hypot(x - cx, y - cy);
+      ASSERT_LE(d, a.maskReach()) << "pose (" << x << ", " << y << ", " << th << ")";
+      if (d > a.reach()) ++beyond_reach;
+    }
+  }
+  EXPECT_GT(changed, 1000);
+  EXPECT_GT(beyond_reach, 0);
+}
+
 TEST(ChangedRegion, BoundsTheCellsThatChanged) {
   const OccupancyGrid a = makeGrid(0.0, 4.0, 0.0, 4.0, 0.05);
   const OccupancyGrid b = makeGrid(0.0, 4.0, 0.0, 4.0, 0.05, {box(1.0, 3.0, 0.2, 0.2)});

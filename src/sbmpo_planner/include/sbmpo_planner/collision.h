@@ -93,6 +93,10 @@ class CollisionChecker {
   double headingStep() const { return 0.5 * kBinWidth; }
   /// Distance from the trunk centre beyond which the footprint (with its margins) reaches no cell.
   double reach() const { return reach_; }
+  /// Distance from a pose beyond which a changed map cell leaves blocked() at the pose unchanged:
+  /// a cell's mask covers obstacle cells out to reach() plus the grown squares of the mask
+  /// construction, and the pose may lie anywhere in its cell (more than reach()).
+  double maskReach() const { return mask_reach_; }
 
   static int headingBin(double theta) {
     // +192 keeps the argument positive for |theta| < 3 pi so that truncation is floor().
@@ -114,7 +118,7 @@ class CollisionChecker {
   std::vector<float> clearance_;
   std::vector<Offset> offsets_;
   double offsets_resolution_ = 0.0;
-  double origin_x_ = 0.0, origin_y_ = 0.0, inv_res_ = 1.0, reach_ = 0.0, diagonal_ = 0.0;
+  double origin_x_ = 0.0, origin_y_ = 0.0, inv_res_ = 1.0, reach_ = 0.0, mask_reach_ = 0.0, diagonal_ = 0.0;
   int width_ = 0, height_ = 0;
 };
 
