@@ -5,6 +5,7 @@
 #include <sys/mman.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -177,6 +178,25 @@ bool sameState(const State& a, const State& b) { return a.x == b.x && a.y == b.y
 
 enum class SearchEnd { kConverged, kExhausted, kExpansionLimit, kDeadline };
 
+/// The masks of the hard checker and of the keep-clear zone's side by side, so that testing a pose
+/// against both loads one cache line. The same cells and bits as CollisionChecker::blocked().
+struct ZoneMasks {
+  std::vector<std::array<std::uint64_t, 2>> cells;
+  double origin_x = 0.0, origin_y = 0.0, inv_res = 1.0;
+  int width = 0, height = 0;
+  void build(const CollisionChecker& hard, const CollisionChecker& zone) {
+    const OccupancyGrid& g = hard.grid();
+    origin_x = g.origin_x;
+    origin_y = g.origin_y;
+    inv_res = 1.0 / g.resolution;
+    width = g.width;
+    height = g.height;
+    cells.resize(static_cast<size_t>(width) * height);
+    for (int iy = 0; iy < height; ++iy)
+      for (int ix = 0; ix < width; ++ix) cells[static_cast<size_t>(iy) * width + ix] = {hard.cellMask(ix, iy), zone.cellMask(ix, iy)};
+  }
+};
+
 }  // namespace
 
 const char* toString(PlanStatus status) {
@@ -207,6 +227,7 @@ struct Planner::Impl {
   // The keep-clear zone (PlannerParams::soft_inflation): the footprint with the larger inflation.
   // Its masks are built only when the zone costs something (softZone()).
   CollisionChecker soft_checker;
+  ZoneMasks zone_masks;  //!< both checkers' masks, when softZone()
   bool softZone() const { return params().soft_inflation > 0.0 && params().soft_penalty > 0.0; }
   bool has_map = false;
 
@@ -413,6 +434,23 @@ struct Planner::Impl {
   std::pair<bool, bool> strideStatus(const Edge& ed, const StrideCheck& k) const {
     const Primitive& p = prims[static_cast<size_t>(ed.prim)];
     const State& from = nodes[ed.from].state;
+    if (softZone() && p.reach >= k.clearance && p.reach >= k.soft_clearance) {
+      // Both tests needed: one pass over the poses, both masks from one line.
+      const ZoneMasks& z = zone_masks;
+      const PoseSample* smp = samples.data() + p.samples_begin;
+      std::uint64_t near = 0;
+      for (std::int32_t j = 0; j < p.samples_count; ++j) {
+        const double x = from.x + k.c * smp[j].x - k.s * smp[j].y;
+        const double y = from.y + k.s * smp[j].x + k.c * smp[j].y;
+        const double fx = (x - z.origin_x) * z.inv_res, fy = (y - z.origin_y) * z.inv_res;
+        if (!(fx >= 0.0 && fy >= 0.0 && fx < z.width && fy < z.height)) return {false, false};
+        const std::array<std::uint64_t, 2>& m = z.cells[static_cast<size_t>(static_cast<int>(fy)) * z.width + static_cast<int>(fx)];
+        const int bin = CollisionChecker::headingBin(from.theta + smp[j].theta);
+        if ((m[0] >> bin) & 1u) return {false, false};
+        near |= (m[1] >> bin) & 1u;
+      }
+      return {true, near != 0};
+    }
     const bool free = p.reach < k.clearance || strideFree(from, k.c, k.s, p);
     return {free, free && strideNear(from, k.c, k.s, p, k.soft_clearance)};
   }
@@ -1061,6 +1099,7 @@ Status Planner::create(const PlannerParams& params, std::shared_ptr<const Model>
 Status Planner::setMap(const OccupancyGrid& grid) {
   Status s = impl_->checker.setMap(grid);
   if (s.ok() && impl_->softZone()) s = impl_->soft_checker.setMap(grid);
+  if (s.ok() && impl_->softZone()) impl_->zone_masks.build(impl_->checker, impl_->soft_checker);
   impl_->has_map = s.ok();
   impl_->resetSearch();
   if (s.ok()) impl_->updateWalls();
@@ -1072,6 +1111,7 @@ Status Planner::updateMap(const OccupancyGrid& grid) {
   const Box2 changed = changedRegion(impl_->checker.grid(), grid);
   Status s = impl_->checker.setMap(grid);
   if (s.ok() && impl_->softZone()) s = impl_->soft_checker.setMap(grid);
+  if (s.ok() && impl_->softZone()) impl_->zone_masks.build(impl_->checker, impl_->soft_checker);
   if (!s.ok()) {
     impl_->has_map = false;
     impl_->resetSearch();
@@ -1295,8 +1335,8 @@ Status Planner::checkInvariants() const {
     Edge ed = m.edges[i];
     const std::pair<bool, bool> status = m.strideStatus(ed);
     if (ed.prim >= 0) {
-      // The status the search uses (checked on demand, after the clearance shortcut) is what the
-      // checkers answer pose by pose on the current map.
+      // The status the search uses (checked on demand, both masks in one pass) is what the two
+      // checkers answer pose by pose.
       const State& from = m.nodes[ed.from].state;
       const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
       const double c = std::cos(from.theta), sn = std::sin(from.theta);
