@@ -182,6 +182,7 @@ enum class SearchEnd { kConverged, kExhausted, kExpansionLimit, kDeadline };
 /// against both loads one cache line. The same cells and bits as CollisionChecker::blocked().
 struct ZoneMasks {
   std::vector<std::array<std::uint64_t, 2>> cells;
+  std::vector<std::array<float, 2>> clearances;  //!< both checkers' clearance() of each cell
   double origin_x = 0.0, origin_y = 0.0, inv_res = 1.0;
   int width = 0, height = 0;
   void build(const CollisionChecker& hard, const CollisionChecker& zone) {
@@ -194,6 +195,21 @@ struct ZoneMasks {
     cells.resize(static_cast<size_t>(width) * height);
     for (int iy = 0; iy < height; ++iy)
       for (int ix = 0; ix < width; ++ix) cells[static_cast<size_t>(iy) * width + ix] = {hard.cellMask(ix, iy), zone.cellMask(ix, iy)};
+    clearances.resize(cells.size());
+    for (int iy = 0; iy < height; ++iy) {
+      for (int ix = 0; ix < width; ++ix) {
+        const double cx = g.origin_x + (ix + 0.5) * g.resolution, cy = g.origin_y + (iy + 0.5) * g.resolution;
+        clearances[static_cast<size_t>(iy) * width + ix] = {static_cast<float>(hard.clearance(cx, cy)), static_cast<float>(zone.clearance(cx, cy))};
+      }
+    }
+  }
+  /// CollisionChecker::clearance() of both checkers at (x, y) (the same cell and value; 0 outside).
+  std::array<double, 2> clearance(double x, double y) const {
+    const int ix = static_cast<int>(std::floor((x - origin_x) * inv_res));
+    const int iy = static_cast<int>(std::floor((y - origin_y) * inv_res));
+    if (ix < 0 || iy < 0 || ix >= width || iy >= height) return {0.0, 0.0};
+    const std::array<float, 2>& c = clearances[static_cast<size_t>(iy) * width + ix];
+    return {c[0], c[1]};
   }
 };
 
@@ -420,8 +436,14 @@ struct Planner::Impl {
       k.node = n;
       k.c = std::cos(from.theta);
       k.s = std::sin(from.theta);
-      k.clearance = m.checker.clearance(from.x, from.y) - m.checker.cellDiagonal();
-      k.soft_clearance = m.softClearance(from);
+      if (m.softZone()) {  // both from one line
+        const std::array<double, 2> cl = m.zone_masks.clearance(from.x, from.y);
+        k.clearance = cl[0] - m.checker.cellDiagonal();
+        k.soft_clearance = cl[1] - m.soft_checker.cellDiagonal();
+      } else {
+        k.clearance = m.checker.clearance(from.x, from.y) - m.checker.cellDiagonal();
+        k.soft_clearance = m.softClearance(from);
+      }
       return k;
     }
   };
