@@ -192,15 +192,12 @@ struct ZoneMasks {
     inv_res = 1.0 / g.resolution;
     width = g.width;
     height = g.height;
-    cells.resize(static_cast<size_t>(width) * height);
-    for (int iy = 0; iy < height; ++iy)
-      for (int ix = 0; ix < width; ++ix) cells[static_cast<size_t>(iy) * width + ix] = {hard.cellMask(ix, iy), zone.cellMask(ix, iy)};
-    clearances.resize(cells.size());
-    for (int iy = 0; iy < height; ++iy) {
-      for (int ix = 0; ix < width; ++ix) {
-        const double cx = g.origin_x + (ix + 0.5) * g.resolution, cy = g.origin_y + (iy + 0.5) * g.resolution;
-        clearances[static_cast<size_t>(iy) * width + ix] = {static_cast<float>(hard.clearance(cx, cy)), static_cast<float>(zone.clearance(cx, cy))};
-      }
+    const std::size_t n = static_cast<size_t>(width) * height;
+    cells.resize(n);
+    clearances.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      cells[i] = {hard.masks()[i], zone.masks()[i]};
+      clearances[i] = {hard.clearances()[i], zone.clearances()[i]};
     }
   }
   /// CollisionChecker::clearance() of both checkers at (x, y) (the same cell and value; 0 outside).

@@ -72,6 +72,9 @@ class CollisionChecker {
   bool blockedForAllHeadings(double x, double y) const;
   /// The c-space mask of a cell (for visualisation and tests); all ones outside the map.
   std::uint64_t cellMask(int ix, int iy) const;
+  /// Every cell's mask and clearance, row by row (cell (ix, iy) at iy * width + ix).
+  const std::vector<std::uint64_t>& masks() const { return mask_; }
+  const std::vector<float>& clearances() const { return clearance_; }
   /// True when every pose whose position lies within @p radius of (x, y) is free whatever its
   /// heading: the distance from (x, y)'s cell centre to the nearest cell with a non-zero mask
   /// exceeds radius plus a cell diagonal. One lookup; lets strides in open space skip their poses.
