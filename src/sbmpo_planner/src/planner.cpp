@@ -157,7 +157,7 @@ struct Edge {
   double h_end;  //!< heuristic of end, NaN until needed
   std::int32_t from, to, prim, next_in;  //!< prim -1: the goal stride (stays in place, costs nothing)
   bool blocked;  //!< the stride collides (false until checked)
-  bool alive;    //!< (the flags side by side keep the stride at 72 bytes)
+  bool alive;    //!< (the four flags side by side keep the stride at 56 bytes)
   bool near;     //!< the stride enters the keep-clear zone (PlannerParams::soft_inflation; false until checked)
   bool checked;  //!< blocked and near are known (see Planner::Impl::settle())
 };
@@ -179,34 +179,19 @@ bool sameState(const State& a, const State& b) { return a.x == b.x && a.y == b.y
 enum class SearchEnd { kConverged, kExhausted, kExpansionLimit, kDeadline };
 
 /// The masks of the hard checker and of the keep-clear zone's side by side, so that testing a pose
-/// against both loads one cache line. The same cells and bits as CollisionChecker::blocked().
+/// against both loads one cache line, and their clearances likewise; indexed by
+/// CollisionChecker::cellIndex() of either checker (they share the map).
 struct ZoneMasks {
   std::vector<std::array<std::uint64_t, 2>> cells;
-  std::vector<std::array<float, 2>> clearances;  //!< both checkers' clearance() of each cell
-  double origin_x = 0.0, origin_y = 0.0, inv_res = 1.0;
-  int width = 0, height = 0;
+  std::vector<std::array<float, 2>> clearances;
   void build(const CollisionChecker& hard, const CollisionChecker& zone) {
-    const OccupancyGrid& g = hard.grid();
-    origin_x = g.origin_x;
-    origin_y = g.origin_y;
-    inv_res = 1.0 / g.resolution;
-    width = g.width;
-    height = g.height;
-    const std::size_t n = static_cast<size_t>(width) * height;
+    const std::size_t n = hard.masks().size();
     cells.resize(n);
     clearances.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       cells[i] = {hard.masks()[i], zone.masks()[i]};
       clearances[i] = {hard.clearances()[i], zone.clearances()[i]};
     }
-  }
-  /// CollisionChecker::clearance() of both checkers at (x, y) (the same cell and value; 0 outside).
-  std::array<double, 2> clearance(double x, double y) const {
-    const int ix = static_cast<int>(std::floor((x - origin_x) * inv_res));
-    const int iy = static_cast<int>(std::floor((y - origin_y) * inv_res));
-    if (ix < 0 || iy < 0 || ix >= width || iy >= height) return {0.0, 0.0};
-    const std::array<float, 2>& c = clearances[static_cast<size_t>(iy) * width + ix];
-    return {c[0], c[1]};
   }
 };
 
@@ -433,8 +418,9 @@ struct Planner::Impl {
       k.node = n;
       k.c = std::cos(from.theta);
       k.s = std::sin(from.theta);
-      if (m.softZone()) {  // both from one line
-        const std::array<double, 2> cl = m.zone_masks.clearance(from.x, from.y);
+      if (m.softZone()) {  // both from one line (0 outside the map, as clearance())
+        const std::ptrdiff_t i = m.checker.cellIndex(from.x, from.y);
+        const std::array<float, 2> cl = i < 0 ? std::array<float, 2>{0.0f, 0.0f} : m.zone_masks.clearances[static_cast<size_t>(i)];
         k.clearance = cl[0] - m.checker.cellDiagonal();
         k.soft_clearance = cl[1] - m.soft_checker.cellDiagonal();
       } else {
@@ -455,15 +441,14 @@ struct Planner::Impl {
     const State& from = nodes[ed.from].state;
     if (softZone() && p.reach >= k.clearance && p.reach >= k.soft_clearance) {
       // Both tests needed: one pass over the poses, both masks from one line.
-      const ZoneMasks& z = zone_masks;
       const PoseSample* smp = samples.data() + p.samples_begin;
       std::uint64_t near = 0;
       for (std::int32_t j = 0; j < p.samples_count; ++j) {
         const double x = from.x + k.c * smp[j].x - k.s * smp[j].y;
         const double y = from.y + k.s * smp[j].x + k.c * smp[j].y;
-        const double fx = (x - z.origin_x) * z.inv_res, fy = (y - z.origin_y) * z.inv_res;
-        if (!(fx >= 0.0 && fy >= 0.0 && fx < z.width && fy < z.height)) return {false, false};
-        const std::array<std::uint64_t, 2>& m = z.cells[static_cast<size_t>(static_cast<int>(fy)) * z.width + static_cast<int>(fx)];
+        const std::ptrdiff_t i = checker.cellIndex(x, y);
+        if (i < 0) return {false, false};  // outside the map: blocked
+        const std::array<std::uint64_t, 2>& m = zone_masks.cells[static_cast<size_t>(i)];
         const int bin = CollisionChecker::headingBin(from.theta + smp[j].theta);
         if ((m[0] >> bin) & 1u) return {false, false};
         near |= (m[1] >> bin) & 1u;
@@ -791,11 +776,7 @@ struct Planner::Impl {
       relax(static_cast<std::int32_t>(e));
     }
     expansion.node = -1;
-    // (The squared distance first: contains() calls hypot(), which costs as much as an expansion's
-    // collision lookups; 1e-9 keeps the prefilter from refusing a state that contains() accepts.)
-    const double gdx = from.x - goal.x, gdy = from.y - goal.y;
-    const double reach = goal.tolerance * (1.0 + 1e-9) + 1e-12;
-    if (gdx * gdx + gdy * gdy <= reach * reach && goal.contains(from.x, from.y)) {
+    if (goal.contains(from.x, from.y)) {
       Edge ed;
       ed.end = from;
       ed.h_end = 0.0;  // the heuristic vanishes in the goal region

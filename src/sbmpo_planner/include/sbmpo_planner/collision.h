@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -60,13 +61,17 @@ class CollisionChecker {
 
   /// Conservative pose test (see the class comment); outside the map is blocked.
   bool blocked(double x, double y, double theta) const {
+    const std::ptrdiff_t i = cellIndex(x, y);
+    return i < 0 || ((mask_[static_cast<size_t>(i)] >> headingBin(theta)) & 1u);
+  }
+  /// Row-major index (iy * width + ix) of the cell holding (x, y); -1 outside the map.
+  std::ptrdiff_t cellIndex(double x, double y) const {
     // The bounds test on the scaled coordinates equals the one on floor()ed cells (the bounds are
     // integers), and truncation equals floor() once they are known non-negative: the same cell as
     // floor(), without its cost in the innermost loop of the planner (NaN counts as outside).
     const double fx = (x - origin_x_) * inv_res_, fy = (y - origin_y_) * inv_res_;
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < width_ && fy < height_)) return true;
-    const int ix = static_cast<int>(fx), iy = static_cast<int>(fy);
-    return (mask_[static_cast<size_t>(iy) * width_ + ix] >> headingBin(theta)) & 1u;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < width_ && fy < height_)) return -1;
+    return static_cast<std::ptrdiff_t>(static_cast<int>(fy)) * width_ + static_cast<int>(fx);
   }
   /// True when the pose (x, y) is blocked whatever the heading.
   bool blockedForAllHeadings(double x, double y) const;
