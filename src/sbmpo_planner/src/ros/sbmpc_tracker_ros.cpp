@@ -306,12 +306,15 @@ void SbmpcTrackerRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   odom_wall_ = ros::WallTime::now();
   if (phase_ != Phase::kRunning) return;
   const auto& poses = executed_path_.poses;
-  if (poses.empty() || std::hypot(poses.back().pose.position.x - pose_.x, poses.back().pose.position.y - pose_.y) >= 0.05) {
+  const bool reached = goal_.contains(pose_.x, pose_.y);
+  // Every 5 cm, and the pose the goal succeeds at (so that the path ends inside the goal region).
+  if (poses.empty() || reached ||
+      std::hypot(poses.back().pose.position.x - pose_.x, poses.back().pose.position.y - pose_.y) >= 0.05) {
     executed_path_.poses.push_back(poseStamped(pose_, params_.global_frame, msg->header.stamp));
     executed_path_.header.stamp = msg->header.stamp;
     path_pub_.publish(executed_path_);
   }
-  if (goal_.contains(pose_.x, pose_.y)) {
+  if (reached) {
     result_.reached_goal = true;
     endGoal("succeeded", "reached the goal region", odom_time_);
   }
