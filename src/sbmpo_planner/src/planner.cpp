@@ -643,10 +643,21 @@ struct Planner::Impl {
     return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state, euclid->GoalRegionHeuristic::costToGo(ed.end));
   }
 
+  /// g + edgeCostLowerBound(ed) < rhs, or (rarely, by rounding) just above it; for a stride not
+  /// scored yet without the square root of the Euclidean distance.
+  bool mayImprove(const Edge& ed, double g, double rhs) const {
+    if (!std::isnan(ed.h_end)) return g + edgeCostNow(ed) < rhs;
+    // max(0, cost + h_end - h_from) < rhs - g  <=>  rhs - g > 0 and h_end < rhs - g - cost + h_from.
+    const double room = rhs - g;
+    if (!(room > 0.0)) return false;
+    const double t = room - prims[static_cast<size_t>(ed.prim)].cost + nodes[ed.from].h_state;
+    return t > 0.0 && euclid->below(ed.end, t);
+  }
+
   void relax(std::int32_t e) {
     const double g = nodes[edges[static_cast<size_t>(e)].from].g;
     const std::int32_t to = edges[static_cast<size_t>(e)].to;
-    if (!(g + edgeCostLowerBound(edges[static_cast<size_t>(e)]) < nodes[to].rhs)) return;  // cannot improve
+    if (!mayImprove(edges[static_cast<size_t>(e)], g, nodes[to].rhs)) return;  // cannot improve
     if (!settle(e)) return;  // collides
     const double cand = g + edgeCost(e);
     const Edge& ed = edges[static_cast<size_t>(e)];

@@ -63,6 +63,14 @@ class GoalRegionHeuristic : public Heuristic {
     return d > 0.0 ? w_ * d : 0.0;
   }
   double costPerMetre() const { return w_; }
+  /// costToGo(s) < @p t for @p t > 0, without the square root: the distance to the centre against
+  /// radius + t / w, squared. Errs towards true by a relative 1e-12 (callers test the exact value next).
+  bool below(const State& s, double t) const {
+    if (!(w_ > 0.0)) return true;
+    const double dx = s.x - goal_.x, dy = s.y - goal_.y;
+    const double reach = goal_.tolerance + t / w_;
+    return dx * dx + dy * dy < reach * reach * (1.0 + 1e-12);
+  }
 
  private:
   GoalRegion goal_;
