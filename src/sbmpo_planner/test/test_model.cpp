@@ -104,6 +104,30 @@ TEST(GoalRegionHeuristic, DistanceToTheDiscTimesTheBound) {
   EXPECT_DOUBLE_EQ(h.costToGo({3.5, 4.0, 0.0}), 0.0);
 }
 
+TEST(GoalRegionHeuristic, BelowAgreesWithCostToGoAwayFromTies) {
+  // below(s, t) is costToGo(s) < t without the square root; it may say true within a relative 1e-12
+  // of a tie, never false where costToGo(s) < t.
+  for (const double w : {0.0, 1.0, 729.5}) {
+    const GoalRegionHeuristic h({3.0, 4.0, 0.5}, w);
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> pos(-20.0, 20.0), room(0.0, 30.0 * std::max(w, 1.0));
+    int ties = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const State s{pos(rng), pos(rng), 0.0};
+      const double t = i % 2 ? room(rng) : h.costToGo(s) * (1.0 + ((i / 2) % 2 ? 1e-15 : -1e-15)) + 1e-300;
+      const double c = h.costToGo(s);
+      if (c < t) {
+        EXPECT_TRUE(h.below(s, t)) << w << " " << s.x << " " << s.y << " " << t;
+      } else if (c > t * (1.0 + 1e-9)) {
+        EXPECT_FALSE(h.below(s, t)) << w << " " << s.x << " " << s.y << " " << t;
+      } else {
+        ++ties;
+      }
+    }
+    if (w > 0.0) EXPECT_GT(ties, 0);  // the near-ties were exercised
+  }
+}
+
 TEST(ControlDomain, Validates) {
   EXPECT_TRUE(ControlDomain().validate().ok());
   ControlDomain d;
