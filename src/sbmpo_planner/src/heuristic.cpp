@@ -353,15 +353,18 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
 double GeodesicHeuristic::distanceToGoalExact(double x, double y) const {
   const double direct = centreDistance(goal_, x, y);
   if (walls_.empty() || visible(x, y, goal_.x, goal_.y)) return direct;
-  // Corners in order of d(corner) + |p - corner|, a lower bound of the path through them: the first
-  // visible one is the answer. The order is produced lazily (selection of the next smallest, ties
-  // by index): the first or second corner is usually visible, so a full sort is wasted work.
+  // The least d(corner) + |p - corner| over the visible corners. Corners are taken in order of a
+  // lower bound of that sum without a square root (|p - corner| at least the larger coordinate
+  // difference and their sum / sqrt 2, rounded down); a corner is scored, and tested for visibility,
+  // only while its bound is below the best visible sum so far. The order is produced lazily
+  // (selection of the next smallest): the first or second corner is usually the answer.
   constexpr size_t kMaxCorners = 256;
+  constexpr double kOctagon = 0.7071067811865475 * (1.0 - 1e-12);
   std::array<double, kMaxCorners> bound;
   const size_t n = std::min(corners_.size(), kMaxCorners);
   for (size_t i = 0; i < n; ++i) {
-    const double dx = x - corners_[i].x(), dy = y - corners_[i].y();
-    bound[i] = corner_distance_[i] + std::sqrt(dx * dx + dy * dy);
+    const double ax = std::abs(x - corners_[i].x()), ay = std::abs(y - corners_[i].y());
+    bound[i] = corner_distance_[i] + (1.0 - 1e-12) * std::max(std::max(ax, ay), kOctagon * (ax + ay));
   }
   const double inf = std::numeric_limits<double>::infinity();
   double best = inf;
@@ -369,16 +372,15 @@ double GeodesicHeuristic::distanceToGoalExact(double x, double y) const {
     size_t i = 0;
     double bi = bound[0];
     for (size_t j = 1; j < n; ++j) {
-      const bool less = bound[j] < bi;  // strict: ties keep the lower index
+      const bool less = bound[j] < bi;
       i = less ? j : i;
       bi = less ? bound[j] : bi;
     }
-    if (bi == inf) break;  // every corner tested
-    if (visible(x, y, corners_[i].x(), corners_[i].y())) {
-      best = bound[i];
-      break;
-    }
+    if (!(bi < best)) break;  // no corner left can do better (or every corner was taken)
     bound[i] = inf;
+    const double dx = x - corners_[i].x(), dy = y - corners_[i].y();
+    const double through = corner_distance_[i] + std::sqrt(dx * dx + dy * dy);
+    if (through < best && visible(x, y, corners_[i].x(), corners_[i].y())) best = through;
   }
   // Unreachable around the walls (or a point inside one): the Euclidean bound still holds.
   return std::isfinite(best) ? best : direct;
