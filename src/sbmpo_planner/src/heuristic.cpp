@@ -91,6 +91,169 @@ std::vector<Box2> extractWalls(const CollisionChecker& checker, double min_lengt
   return walls;
 }
 
+namespace {
+
+/// A monotone stand-in for the angle of (dx, dy), in [0, 4): the point of |x| + |y| = 1 in that
+/// direction walked counter-clockwise from +x (0) through +y (1), -x (2) and -y (3).
+double pseudoAngle(double dx, double dy) {
+  const double s = std::abs(dx) + std::abs(dy);
+  if (s == 0.0) return 0.0;
+  const double r = dy / s;
+  if (dx >= 0.0) return dy >= 0.0 ? r : 4.0 + r;
+  return 2.0 - r;
+}
+
+/// The direction of pseudo-angle @p p in [0, 4) (|dx| + |dy| = 1).
+Eigen::Vector2d pseudoDirection(double p) {
+  if (p < 1.0) return {1.0 - p, p};
+  if (p < 3.0) return {-(1.0 - std::abs(2.0 - p)), 2.0 - p};
+  return {1.0 - std::abs(p - 4.0), p - 4.0};
+}
+
+}  // namespace
+
+VisibilityFan::VisibilityFan(double tx, double ty, const std::vector<Box2>& walls) : tx_(tx), ty_(ty) {
+  std::vector<double> cuts;
+  auto cut = [&](double x, double y) {
+    if (x != tx || y != ty) cuts.push_back(pseudoAngle(x - tx, y - ty));
+  };
+  for (const Box2& b : walls)
+    for (const double x : {b.x_min, b.x_max})
+      for (const double y : {b.y_min, b.y_max}) cut(x, y);
+  for (const Box2& a : walls)  // a's vertical sides across b's horizontal ones
+    for (const Box2& b : walls)
+      for (const double x : {a.x_min, a.x_max})
+        for (const double y : {b.y_min, b.y_max})
+          if (x >= b.x_min && x <= b.x_max && y >= a.y_min && y <= a.y_max) cut(x, y);
+  std::sort(cuts.begin(), cuts.end());
+  cuts.erase(std::unique(cuts.begin(), cuts.end()), cuts.end());
+  if (cuts.empty()) cuts.push_back(0.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < cuts.size(); ++k) {
+    // The ray through the middle of the sector (the last one runs on past 4 to the first cut).
+    const double next = k + 1 < cuts.size() ? cuts[k + 1] : cuts[0] + 4.0;
+    double mid = 0.5 * (cuts[k] + next);
+    if (mid >= 4.0) mid -= 4.0;
+    const Eigen::Vector2d d = pseudoDirection(mid);
+    Sector sec{cuts[k], 0.0, -1};
+    double nearest = inf;
+    for (const Box2& w : walls) {
+      // Liang-Barsky on t >= 0: the wall's interior holds the ray over (t_in, t_out).
+      double t_in = -inf, t_out = inf, at = 0.0;
+      int axis = -1;
+      bool misses = false;
+      for (int a = 0; a < 2; ++a) {
+        const double o = a == 0 ? tx : ty, v = a == 0 ? d.x() : d.y();
+        const double lo = a == 0 ? w.x_min : w.y_min, hi = a == 0 ? w.x_max : w.y_max;
+        if (v == 0.0) {
+          misses |= !(o > lo && o < hi);
+          continue;
+        }
+        const double enter = v > 0.0 ? lo : hi;
+        const double t0 = (enter - o) / v, t1 = ((v > 0.0 ? hi : lo) - o) / v;
+        if (t0 > t_in) {
+          t_in = t0;
+          axis = a;
+          at = enter;
+        }
+        t_out = std::min(t_out, t1);
+      }
+      if (misses || !(t_out > std::max(t_in, 0.0))) continue;
+      if (t_in <= 0.0) {  // the target is on this wall's boundary and the ray goes inside
+        nearest = 0.0;
+        sec.axis = 2;
+      } else if (t_in < nearest) {
+        nearest = t_in;
+        sec.axis = axis;
+        sec.at = at;
+      }
+    }
+    sectors_.push_back(sec);
+  }
+}
+
+std::size_t VisibilityFan::sectorOf(double p) const {
+  const auto it = std::upper_bound(sectors_.begin(), sectors_.end(), p,
+                                   [](double v, const Sector& s) { return v < s.start; });
+  return it == sectors_.begin() ? sectors_.size() - 1 : static_cast<std::size_t>(it - sectors_.begin()) - 1;
+}
+
+bool VisibilityFan::seesIn(const Sector& k, double x, double y) const {
+  switch (k.axis) {
+    case 0: return (x - k.at) * (tx_ - k.at) >= 0.0;
+    case 1: return (y - k.at) * (ty_ - k.at) >= 0.0;
+    case 2: return false;
+    default: return true;
+  }
+}
+
+bool VisibilityFan::sees(double x, double y) const {
+  const double dx = x - tx_, dy = y - ty_;
+  if (dx == 0.0 && dy == 0.0) return true;
+  return seesIn(sectors_[sectorOf(pseudoAngle(dx, dy))], x, y);
+}
+
+int VisibilityFan::squareVisibility(double x0, double y0, double x1, double y1) const {
+  if (tx_ >= x0 && tx_ <= x1 && ty_ >= y0 && ty_ <= y1) return -1;
+  // The square's directions: an interval of pseudo-angle between its corners' (convex, the target
+  // outside), across 0 when the square meets the ray along +x; widened for the rounding of the
+  // points' own pseudo-angles.
+  const bool wraps = ty_ >= y0 && ty_ <= y1 && x1 > tx_;
+  double lo = 8.0, hi = -8.0;
+  for (const double x : {x0, x1})
+    for (const double y : {y0, y1}) {
+      double p = pseudoAngle(x - tx_, y - ty_);
+      if (wraps && p < 2.0) p += 4.0;  // the corners above the ray continue past 4
+      lo = std::min(lo, p);
+      hi = std::max(hi, p);
+    }
+  lo -= 1e-9;
+  hi += 1e-9;
+  if (lo < 0.0) {
+    lo += 4.0;
+    hi += 4.0;
+  }
+  // The sectors cover [s0, s0 + 4) (the last one runs on to the first cut, 4 later): walk them from
+  // the one holding lo until one ends past hi. The square wholly before a sector's side (or a sector
+  // without one) counts as seen there, wholly beyond it (or a sector blocked at the target) as hidden.
+  const std::size_t n = sectors_.size();
+  const double s0 = sectors_[0].start;
+  if (lo < s0) {
+    lo += 4.0;
+    hi += 4.0;
+  } else if (lo >= s0 + 4.0) {
+    lo -= 4.0;
+    hi -= 4.0;
+  }
+  std::size_t k = sectorOf(lo >= 4.0 ? lo - 4.0 : lo);
+  double turn = 0.0;  // 4 once the walk has passed the last sector
+  bool seen = false, hidden = false;
+  for (std::size_t steps = 0; steps < n; ++steps) {
+    const Sector& sec = sectors_[k];
+    if (sec.axis == -1) {
+      seen = true;
+    } else if (sec.axis == 2) {
+      hidden = true;
+    } else {
+      const double side = (sec.axis == 0 ? tx_ : ty_) - sec.at;
+      const double a = ((sec.axis == 0 ? x0 : y0) - sec.at) * side, b = ((sec.axis == 0 ? x1 : y1) - sec.at) * side;
+      if (a >= 0.0 && b >= 0.0) seen = true;
+      else if (a < 0.0 && b < 0.0) hidden = true;
+      else return -1;
+    }
+    if (seen && hidden) return -1;
+    const double end = (k + 1 < n ? sectors_[k + 1].start : s0 + 4.0) + turn;
+    if (end > hi) break;
+    if (k + 1 == n) {
+      k = 0;
+      turn += 4.0;
+    } else {
+      ++k;
+    }
+  }
+  return seen ? 1 : 0;
+}
+
 GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_metre, const std::vector<Box2>& walls,
                                      const Box2& region)
     : goal_(goal), w_(cost_per_metre) {
@@ -105,17 +268,10 @@ GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_met
       if (x > b.x_min && x < b.x_max && y > b.y_min && y < b.y_max) return true;
     return false;
   };
-  std::vector<int> wall_of;
-  std::vector<Eigen::Vector2d> side_of;
-  for (size_t w = 0; w < walls_.size(); ++w) {
-    const Box2& b = walls_[w];
-    for (const Eigen::Vector2d& side : {Eigen::Vector2d(-1, -1), Eigen::Vector2d(1, -1), Eigen::Vector2d(-1, 1), Eigen::Vector2d(1, 1)}) {
-      const Eigen::Vector2d c(side.x() < 0 ? b.x_min : b.x_max, side.y() < 0 ? b.y_min : b.y_max);
-      if (inside_other(c.x(), c.y())) continue;
-      corners_.push_back(c);
-      wall_of.push_back(static_cast<int>(w));
-      side_of.push_back(side);
-    }
+  for (const Box2& b : walls_) {
+    for (const double y : {b.y_min, b.y_max})
+      for (const double x : {b.x_min, b.x_max})
+        if (!inside_other(x, y)) corners_.emplace_back(x, y);
   }
   // Dijkstra from the goal centre over the visibility graph of the corners (dense, it is small).
   const size_t n = corners_.size();
@@ -151,11 +307,11 @@ GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_met
     if (!std::isfinite(corner_distance_[i])) continue;  // not reachable from the goal
     corners.push_back(corners_[i]);
     distance.push_back(corner_distance_[i]);
-    corner_wall_.push_back(wall_of[i]);
-    corner_side_.push_back(side_of[i]);
   }
   corners_ = std::move(corners);
   corner_distance_ = std::move(distance);
+  fans_.emplace_back(goal.x, goal.y, walls_);
+  for (const Eigen::Vector2d& c : corners_) fans_.emplace_back(c.x(), c.y(), walls_);
   // The cell cache (see the header); at most 16 corners fit its masks.
   if (!walls_.empty() && !region.empty() && corners_.size() <= 16) {
     cache_x0_ = region.x_min;
@@ -171,7 +327,6 @@ GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_met
 }
 
 namespace {
-constexpr double kCertifyMargin = 1e-6;  // [m] of separation or of depth inside a wall
 
 /// Liang-Barsky: the part [*lo, *hi] of t in [0, 1] where a + t (b - a) lies in box @p b (empty
 /// when *lo > *hi). False when the segment runs parallel to a side on or beyond its line (@p open:
@@ -199,64 +354,6 @@ double centreDistance(const GoalRegion& goal, double x, double y) {
 }
 }  // namespace
 
-int GeodesicHeuristic::cellVisibility(double x0, double y0, double x1, double y1, double tx, double ty, int own_wall,
-                                      double sx, double sy) const {
-  const double qx[4] = {x0, x1, x1, x0}, qy[4] = {y0, y0, y1, y1};
-  bool clear_of_all = true;
-  for (size_t w = 0; w < walls_.size(); ++w) {
-    const Box2& b = walls_[w];
-    if (static_cast<int>(w) == own_wall) {
-      // The wall lies where sx x <= sx tx and sy y <= sy ty.
-      const double near_x = sx > 0 ? x0 : -x1, far_x = sx > 0 ? x1 : -x0;  // min / max of sx x over the cell
-      const double near_y = sy > 0 ? y0 : -y1, far_y = sy > 0 ? y1 : -y0;
-      if (far_x < sx * tx - kCertifyMargin && far_y < sy * ty - kCertifyMargin) return 0;  // inside the quadrant
-      if (!(near_x > sx * tx + kCertifyMargin || near_y > sy * ty + kCertifyMargin)) clear_of_all = false;
-      continue;
-    }
-    // Visible from none: the four corners' segments cross the shrunk wall over a common stretch.
-    double lo = 0.0, hi = 1.0;
-    bool through = b.x_max - b.x_min > 2.0 * kCertifyMargin && b.y_max - b.y_min > 2.0 * kCertifyMargin;
-    const Box2 shrunk{b.x_min + kCertifyMargin, b.y_min + kCertifyMargin, b.x_max - kCertifyMargin, b.y_max - kCertifyMargin};
-    for (int i = 0; i < 4 && through; ++i) {
-      double l = 0.0, h = 0.0;
-      through = clipSegment(qx[i], qy[i], tx, ty, shrunk, false, &l, &h);
-      lo = std::max(lo, l);
-      hi = std::min(hi, h);
-    }
-    if (through && hi - lo > 1e-6) return 0;
-    // Clear of this wall from every point: a separating axis between the hull of Q + T and the wall.
-    if (!clear_of_all) continue;
-    double axes[6][2] = {{1.0, 0.0}, {0.0, 1.0}};
-    for (int i = 0; i < 4; ++i) {
-      axes[2 + i][0] = -(ty - qy[i]);
-      axes[2 + i][1] = tx - qx[i];
-    }
-    const double bxs[4] = {b.x_min, b.x_max, b.x_max, b.x_min}, bys[4] = {b.y_min, b.y_min, b.y_max, b.y_max};
-    bool separated = false;
-    for (int a = 0; a < 6 && !separated; ++a) {
-      const double nx = axes[a][0], ny = axes[a][1];
-      const double norm = std::sqrt(nx * nx + ny * ny);
-      if (norm == 0.0) continue;
-      double p_min = nx * tx + ny * ty, p_max = p_min;
-      for (int i = 0; i < 4; ++i) {
-        const double v = nx * qx[i] + ny * qy[i];
-        p_min = std::min(p_min, v);
-        p_max = std::max(p_max, v);
-      }
-      double b_min = nx * bxs[0] + ny * bys[0], b_max = b_min;
-      for (int i = 1; i < 4; ++i) {
-        const double v = nx * bxs[i] + ny * bys[i];
-        b_min = std::min(b_min, v);
-        b_max = std::max(b_max, v);
-      }
-      const double m = kCertifyMargin * norm;
-      separated = p_max + m < b_min || b_max + m < p_min;
-    }
-    if (!separated) clear_of_all = false;
-  }
-  return clear_of_all ? 1 : -1;
-}
-
 const GeodesicHeuristic::CellClass& GeodesicHeuristic::classify(std::size_t index, int ix, int iy) const {
   CellClass& c = cells_[index];
   if (c.kind != CellKind::kUnknown) return c;
@@ -264,7 +361,7 @@ const GeodesicHeuristic::CellClass& GeodesicHeuristic::classify(std::size_t inde
   const double x0 = cache_x0_ + ix * kCacheCell, y0 = cache_y0_ + iy * kCacheCell;
   const double x1 = x0 + kCacheCell, y1 = y0 + kCacheCell;
   c.kind = CellKind::kExact;
-  const int goal_visibility = cellVisibility(x0, y0, x1, y1, goal_.x, goal_.y, -1, 0.0, 0.0);
+  const int goal_visibility = fans_[0].squareVisibility(x0, y0, x1, y1);
   if (goal_visibility == 1) {
     c.kind = CellKind::kDirect;
   } else if (goal_visibility == 0) {
@@ -292,8 +389,7 @@ const GeodesicHeuristic::CellClass& GeodesicHeuristic::classify(std::size_t inde
     for (size_t k = 0; k < n && certain; ++k) {
       const size_t i = order[k];
       if (lower[i] > best_upper * (1.0 + 1e-12) + 1e-9) break;  // (a margin for the rounding of both bounds)
-      const int v = cellVisibility(x0, y0, x1, y1, corners_[i].x(), corners_[i].y(), corner_wall_[i],
-                                   corner_side_[i].x(), corner_side_[i].y());
+      const int v = fans_[1 + i].squareVisibility(x0, y0, x1, y1);
       if (v < 0) certain = false;
       if (v == 1) {
         mask = static_cast<std::uint16_t>(mask | (1u << i));
@@ -352,7 +448,7 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
 
 double GeodesicHeuristic::distanceToGoalExact(double x, double y) const {
   const double direct = centreDistance(goal_, x, y);
-  if (walls_.empty() || visible(x, y, goal_.x, goal_.y)) return direct;
+  if (walls_.empty() || fans_[0].sees(x, y)) return direct;
   // The least d(corner) + |p - corner| over the visible corners. Corners are taken in order of a
   // lower bound of that sum without a square root (|p - corner| at least the larger coordinate
   // difference and their sum / sqrt 2, rounded down); a corner is scored, and tested for visibility,
@@ -380,7 +476,7 @@ double GeodesicHeuristic::distanceToGoalExact(double x, double y) const {
     bound[i] = inf;
     const double dx = x - corners_[i].x(), dy = y - corners_[i].y();
     const double through = corner_distance_[i] + std::sqrt(dx * dx + dy * dy);
-    if (through < best && visible(x, y, corners_[i].x(), corners_[i].y())) best = through;
+    if (through < best && fans_[1 + i].sees(x, y)) best = through;
   }
   // Unreachable around the walls (or a point inside one): the Euclidean bound still holds.
   return std::isfinite(best) ? best : direct;

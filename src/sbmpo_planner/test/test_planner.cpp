@@ -614,6 +614,70 @@ TEST(PlannerHeuristic, GeodesicCellCacheAnswersBitForBitTheExactQuery) {
   }
 }
 
+/// Reference visibility: the segment from (ax, ay) to (bx, by) meets no open wall, by separating
+/// axes (x, y and the segment's normal; strict overlaps only, so touching a wall is seeing past it).
+bool segmentClear(double ax, double ay, double bx, double by, const std::vector<Box2>& walls) {
+  const double nx = -(by - ay), ny = bx - ax, c = nx * ax + ny * ay;
+  for (const Box2& w : walls) {
+    if (!(std::max(ax, bx) > w.x_min && std::min(ax, bx) < w.x_max)) continue;
+    if (!(std::max(ay, by) > w.y_min && std::min(ay, by) < w.y_max)) continue;
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (const double x : {w.x_min, w.x_max})
+      for (const double y : {w.y_min, w.y_max}) {
+        lo = std::min(lo, nx * x + ny * y);
+        hi = std::max(hi, nx * x + ny * y);
+      }
+    if (lo < c && c < hi) return false;
+  }
+  return true;
+}
+
+TEST(VisibilityFan, SeesWhatASegmentTestSeesAndCertifiesSquares) {
+  // Overlapping and touching walls; targets in the open and on wall corners (as the geodesic
+  // heuristic's are), random points and small squares.
+  const std::vector<Box2> walls = {{4.0, -3.0, 4.5, 3.0}, {4.0, 2.5, 9.0, 3.0}, {8.5, -1.0, 9.0, 3.0},
+                                   {6.0, -6.0, 7.0, -2.0}, {6.5, -2.5, 10.0, -2.0}};
+  std::vector<Eigen::Vector2d> targets = {{12.0, 0.0}, {0.0, 0.0}, {6.3, 0.4}, {4.0, -3.0}, {9.0, 3.0}, {7.0, -6.0}, {10.0, -2.5}};
+  // Every corner and every crossing of two walls' sides: half the points fall within 5 cm of one.
+  std::vector<Eigen::Vector2d> spots;
+  for (const Box2& a : walls)
+    for (const Box2& b : walls)
+      for (const double x : {a.x_min, a.x_max})
+        for (const double y : {b.y_min, b.y_max})
+          if (x >= b.x_min && x <= b.x_max && y >= a.y_min && y <= a.y_max) spots.emplace_back(x, y);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> ux(-2.0, 14.0), uy(-8.0, 8.0), side(0.05, 0.6), near(-0.05, 0.05);
+  for (const Eigen::Vector2d& t : targets) {
+    const VisibilityFan fan(t.x(), t.y(), walls);
+    int hidden = 0;
+    for (int i = 0; i < 40000; ++i) {
+      double x = ux(rng), y = uy(rng);
+      if (i % 2) {
+        const Eigen::Vector2d& c = spots[static_cast<std::size_t>(i / 2) % spots.size()];
+        x = c.x() + near(rng);
+        y = c.y() + near(rng);
+      }
+      const bool clear = segmentClear(t.x(), t.y(), x, y, walls);
+      ASSERT_EQ(fan.sees(x, y), clear) << "target " << t.transpose() << ", point " << x << ", " << y;
+      hidden += clear ? 0 : 1;
+    }
+    EXPECT_GT(hidden, 1000) << t.transpose();
+    int certified = 0;
+    for (int i = 0; i < 3000; ++i) {
+      const double x0 = ux(rng), y0 = uy(rng), a = side(rng);
+      const int v = fan.squareVisibility(x0, y0, x0 + a, y0 + a);
+      if (v < 0) continue;
+      ++certified;
+      for (int j = 0; j <= 8; ++j)  // its corners, edges and inside
+        for (int k = 0; k <= 8; ++k) {
+          const double x = j == 8 ? x0 + a : x0 + a * j / 8.0, y = k == 8 ? y0 + a : y0 + a * k / 8.0;
+          ASSERT_EQ(fan.sees(x, y), v == 1) << "square at " << x0 << ", " << y0 << " side " << a << ": " << x << ", " << y;
+        }
+    }
+    EXPECT_GT(certified, 2400) << t.transpose();  // most small squares are certified
+  }
+}
+
 // ---- LPA*: incremental replanning ----
 
 /// Crossing of the plan with the line x = @p x (the y of the first stride end beyond it).

@@ -16,6 +16,36 @@ namespace sbmpo_planner {
 /// of it are kept, at most @p max_count (duplicates dropped).
 std::vector<Box2> extractWalls(const CollisionChecker& checker, double min_length, int max_count);
 
+/// What a point target sees among open axis-aligned rectangles (walls), in O(log n) a query. The
+/// directions from the target are cut into sectors at every wall corner and at every crossing of
+/// two walls' sides; within a sector a ray from the target first enters the same wall through the
+/// same side (or none), so a point is hidden exactly when it lies strictly beyond that side's line.
+/// Agrees with a segment test against the open rectangles except for points whose direction from
+/// the target runs through a sector boundary (a corner or a crossing), where the segment grazes it.
+class VisibilityFan {
+ public:
+  VisibilityFan(double tx, double ty, const std::vector<Box2>& walls);
+  /// The segment from the target to (x, y) stays out of every wall's interior.
+  bool sees(double x, double y) const;
+  /// 1: sees() holds for every point of the closed square [x0, x1] x [y0, y1]; 0: for none; -1:
+  /// either way (or the target lies in the square).
+  int squareVisibility(double x0, double y0, double x1, double y1) const;
+  std::size_t sectors() const { return sectors_.size(); }
+
+ private:
+  struct Sector {
+    double start;  //!< pseudo-angle where the sector begins, in [0, 4)
+    double at;     //!< the blocking side's line: x = at (axis 0) or y = at (axis 1)
+    int axis;      //!< 0, 1; 2: the ray enters a wall at the target; -1: it meets none
+  };
+  /// The sector of pseudo-angle @p p (below the first start: the last one, which wraps around).
+  std::size_t sectorOf(double p) const;
+  /// sees() for a point of sector @p k.
+  bool seesIn(const Sector& k, double x, double y) const;
+  double tx_, ty_;
+  std::vector<Sector> sectors_;  //!< ascending in start
+};
+
 /// Obstacle-aware version of GoalRegionHeuristic: (shortest distance from the state to the goal
 /// centre around the walls, minus the goal radius) x cost_per_metre.
 ///
@@ -46,36 +76,27 @@ class GeodesicHeuristic : public Heuristic {
   static constexpr double kCacheCell = 0.25;  //!< [m] side of a cache cell
 
  private:
+  /// Segment test against the open walls (the visibility graph's edges).
   bool visible(double ax, double ay, double bx, double by) const;
-  // Cell cache: for a square cell Q and a target T (the goal or a corner), "visible from every
-  // point of Q" holds when the convex hull of Q and T (the union of the segments from Q to T)
-  // is separated from every wall by a margin (separating axes: x, y and the normals of the
-  // segments from Q's corners to T); "visible from no point of Q" holds when, for one wall, the
-  // segments from Q's four corners pass through the wall shrunk by the margin over a common
-  // stretch of their parameter t (every segment from Q is a convex combination of those four at
-  // equal t). A cell where the goal is visible from every point answers "direct"; one where it
-  // is visible from none and every corner is one or the other answers min over the visible
-  // corners of (corner distance + distance to the corner), the value the exact query returns;
-  // any other cell, and any query outside the region, runs the exact query.
+  // Cell cache: for a square cell Q, each target's fan says whether the target is visible from
+  // every point of Q, from none, or neither (VisibilityFan::squareVisibility(), the same test as the
+  // exact query's, so a certified answer is the exact one). A cell where the goal is visible from
+  // every point answers "direct"; one where it is visible from none and every corner is one or the
+  // other answers min over the visible corners of (corner distance + distance to the corner), the
+  // value the exact query returns; any other cell, and any query outside the region, runs the
+  // exact query.
   enum class CellKind : std::uint8_t { kUnknown, kDirect, kCorners, kExact };
   struct CellClass {
     CellKind kind = CellKind::kUnknown;
     std::uint16_t visible_corners = 0;  //!< bit i: corner i visible from the whole cell
   };
-  /// 1: T visible from every point of the cell, 0: from none, -1: not certified. @p own_wall: the
-  /// wall T is a corner of (-1: none), on its side (@p sx, @p sy) = (+1 for x_max / y_max, -1 for
-  /// x_min / y_min): segments to a wall's own corner avoid its interior exactly when they come
-  /// from outside the quadrant the wall lies in.
-  int cellVisibility(double x0, double y0, double x1, double y1, double tx, double ty, int own_wall, double sx,
-                     double sy) const;
   const CellClass& classify(std::size_t index, int ix, int iy) const;
   GoalRegion goal_;
   double w_;
   std::vector<Box2> walls_;
   std::vector<Eigen::Vector2d> corners_;
   std::vector<double> corner_distance_;  //!< around the walls to the goal centre [m]
-  std::vector<int> corner_wall_;         //!< the wall each corner belongs to
-  std::vector<Eigen::Vector2d> corner_side_;  //!< (+-1, +-1): x_max / x_min, y_max / y_min
+  std::vector<VisibilityFan> fans_;      //!< [0]: the goal centre's, [1 + i]: corners_[i]'s
   double cache_x0_ = 0.0, cache_y0_ = 0.0;
   int cache_nx_ = 0, cache_ny_ = 0;
   mutable std::vector<CellClass> cells_;
