@@ -354,12 +354,9 @@ double centreDistance(const GoalRegion& goal, double x, double y) {
 }
 }  // namespace
 
-const GeodesicHeuristic::CellClass& GeodesicHeuristic::classify(std::size_t index, int ix, int iy) const {
-  CellClass& c = cells_[index];
-  if (c.kind != CellKind::kUnknown) return c;
-  ++classified_;
-  const double x0 = cache_x0_ + ix * kCacheCell, y0 = cache_y0_ + iy * kCacheCell;
-  const double x1 = x0 + kCacheCell, y1 = y0 + kCacheCell;
+void GeodesicHeuristic::classifySquare(double x0, double y0, double size, CellClass* out) const {
+  CellClass& c = *out;
+  const double x1 = x0 + size, y1 = y0 + size;
   c.kind = CellKind::kExact;
   const int goal_visibility = fans_[0].squareVisibility(x0, y0, x1, y1);
   if (goal_visibility == 1) {
@@ -401,8 +398,6 @@ const GeodesicHeuristic::CellClass& GeodesicHeuristic::classify(std::size_t inde
       c.visible_corners = mask;
     }
   }
-  if (c.kind != CellKind::kExact) ++certified_;
-  return c;
 }
 
 bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) const {
@@ -429,7 +424,35 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
     if (ix < cache_nx_ && iy < cache_ny_) {
       // (Points on a cell's upper edges may land in the next cell up: its classification covers
       // its closed square, so the answer is the same.)
-      const CellClass& c = classify(static_cast<size_t>(iy) * cache_nx_ + ix, ix, iy);
+      const std::size_t index = static_cast<size_t>(iy) * cache_nx_ + ix;
+      double x0 = cache_x0_ + ix * kCacheCell, y0 = cache_y0_ + iy * kCacheCell, size = kCacheCell;
+      if (cells_[index].kind == CellKind::kUnknown) {
+        classifySquare(x0, y0, size, &cells_[index]);
+        ++classified_;
+        if (cells_[index].kind != CellKind::kExact) ++certified_;
+      }
+      CellClass* cell = &cells_[index];
+      // An uncertified cell: the quarter holding the point, down to kSplitLevels.
+      for (int level = 0; cell->kind == CellKind::kExact && level < kSplitLevels; ++level) {
+        std::size_t first = static_cast<std::size_t>(cell->quarters);
+        if (cell->quarters < 0) {
+          first = quarters_.size();
+          cell->quarters = static_cast<std::int32_t>(first);
+          quarters_.resize(first + 4);  // (may move the quarters: cell is not used again before it is reset)
+        }
+        size *= 0.5;
+        const int qx = x >= x0 + size, qy = y >= y0 + size;
+        x0 += qx * size;
+        y0 += qy * size;
+        if (x < x0 || x > x0 + size || y < y0 || y > y0 + size) break;  // (rounding): the exact query
+        cell = &quarters_[first + static_cast<std::size_t>(2 * qy + qx)];
+        if (cell->kind == CellKind::kUnknown) {
+          classifySquare(x0, y0, size, cell);
+          ++quarters_classified_;
+          if (cell->kind != CellKind::kExact) ++quarters_certified_;
+        }
+      }
+      const CellClass& c = *cell;
       if (c.kind == CellKind::kDirect) return centreDistance(goal_, x, y);
       if (c.kind == CellKind::kCorners) {
         const double inf = std::numeric_limits<double>::infinity();

@@ -601,7 +601,9 @@ TEST(PlannerHeuristic, GeodesicCellCacheAnswersBitForBitTheExactQuery) {
     for (int i = 0; i < 40000; ++i) {
       // Random points, and points on cell edges and on the walls' edges and corner lines.
       double x = ux(rng), y = uy(rng);
-      if (i % 4 == 1) x = region.x_min + GeodesicHeuristic::kCacheCell * std::round((x - region.x_min) / GeodesicHeuristic::kCacheCell);
+      // (On the edges of the deepest quarters, which include the cells' own edges.)
+      const double edge = GeodesicHeuristic::kCacheCell / (1 << GeodesicHeuristic::kSplitLevels);
+      if (i % 4 == 1) x = region.x_min + edge * std::round((x - region.x_min) / edge);
       if (i % 4 == 2) y = walls[static_cast<size_t>(i) % walls.size()].y_max;
       if (i % 4 == 3) x = walls[static_cast<size_t>(i) % walls.size()].x_min;
       const double exact = cached.distanceToGoalExact(x, y);
@@ -609,8 +611,10 @@ TEST(PlannerHeuristic, GeodesicCellCacheAnswersBitForBitTheExactQuery) {
       around += exact > std::hypot(x - c.goal.x, y - c.goal.y) ? 1 : 0;
     }
     EXPECT_GT(around, 1000);  // the walls are in the way of many points
-    // Most cells are certified (the rest fall back to the exact query).
+    // Most cells are certified; quarters of the rest are too, down to kSplitLevels (the others fall
+    // back to the exact query).
     EXPECT_GT(cached.cellsCertified(), cached.cellsClassified() * 3 / 4);
+    EXPECT_GT(cached.quartersCertified(), cached.quartersClassified() / 3);
   }
 }
 

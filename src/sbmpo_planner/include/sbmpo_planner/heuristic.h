@@ -70,10 +70,14 @@ class GeodesicHeuristic : public Heuristic {
   /// The same by visibility tests alone (the goal, then the corners in order of their bound).
   double distanceToGoalExact(double x, double y) const;
   const std::vector<Box2>& walls() const { return walls_; }
-  /// Cells of the cache classified so far, and how many of them were certified.
+  /// Cells of the cache (its 0.25 m cells) classified so far, and how many of them were certified.
   std::size_t cellsClassified() const { return classified_; }
   std::size_t cellsCertified() const { return certified_; }
+  /// Quarters of uncertified cells classified so far (at every level), and how many were certified.
+  std::size_t quartersClassified() const { return quarters_classified_; }
+  std::size_t quartersCertified() const { return quarters_certified_; }
   static constexpr double kCacheCell = 0.25;  //!< [m] side of a cache cell
+  static constexpr int kSplitLevels = 2;      //!< an uncertified cell is split in quarters this deep
 
  private:
   /// Segment test against the open walls (the visibility graph's edges).
@@ -89,8 +93,10 @@ class GeodesicHeuristic : public Heuristic {
   struct CellClass {
     CellKind kind = CellKind::kUnknown;
     std::uint16_t visible_corners = 0;  //!< bit i: corner i visible from the whole cell
+    std::int32_t quarters = -1;         //!< an uncertified cell's four quarters in quarters_ (-1: none yet)
   };
-  const CellClass& classify(std::size_t index, int ix, int iy) const;
+  /// Classifies the square [x0, x0 + size] x [y0, y0 + size] into @p c.
+  void classifySquare(double x0, double y0, double size, CellClass* c) const;
   GoalRegion goal_;
   double w_;
   std::vector<Box2> walls_;
@@ -100,7 +106,8 @@ class GeodesicHeuristic : public Heuristic {
   double cache_x0_ = 0.0, cache_y0_ = 0.0;
   int cache_nx_ = 0, cache_ny_ = 0;
   mutable std::vector<CellClass> cells_;
-  mutable std::size_t classified_ = 0, certified_ = 0;
+  mutable std::vector<CellClass> quarters_;  //!< quarters of uncertified cells, four at a time (x, then y)
+  mutable std::size_t classified_ = 0, certified_ = 0, quarters_classified_ = 0, quarters_certified_ = 0;
 };
 
 }  // namespace sbmpo_planner
