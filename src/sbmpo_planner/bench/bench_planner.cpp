@@ -6,6 +6,7 @@
 // problems than the bundled gap and scattered (named by their file stems).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -167,6 +168,9 @@ void registerAll() {
       benchmark::RegisterBenchmark(("BM_Plan/" + scenario + "/" + cost).c_str(), BM_Plan, scenario, cost)
           ->Unit(benchmark::kMillisecond)
           ->Repetitions(10)
+          // The fastest repetition too: on a shared VM it scatters far less than the median, which
+          // makes it the better figure for comparing two builds run one after the other.
+          ->ComputeStatistics("min", [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); })
           ->ReportAggregatesOnly(true);
     }
     benchmark::RegisterBenchmark(("BM_SetMap/" + scenario).c_str(), BM_SetMap, scenario)->Unit(benchmark::kMillisecond);
