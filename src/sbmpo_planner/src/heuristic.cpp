@@ -329,15 +329,15 @@ GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_met
 namespace {
 
 /// Liang-Barsky: the part [*lo, *hi] of t in [0, 1] where a + t (b - a) lies in box @p b (empty
-/// when *lo > *hi). False when the segment runs parallel to a side on or beyond its line (@p open:
-/// the open box, a segment along a side is outside it) or strictly beyond it (closed box).
-bool clipSegment(double ax, double ay, double bx, double by, const Box2& b, bool open, double* lo, double* hi) {
+/// when *lo > *hi). False when the segment runs parallel to a side on or beyond its line (the open
+/// box: a segment along a side is outside it).
+bool clipSegment(double ax, double ay, double bx, double by, const Box2& b, double* lo, double* hi) {
   double t0 = 0.0, t1 = 1.0;
   const double p[4] = {-(bx - ax), bx - ax, -(by - ay), by - ay};
   const double q[4] = {ax - b.x_min, b.x_max - ax, ay - b.y_min, b.y_max - ay};
   for (int k = 0; k < 4; ++k) {
     if (p[k] == 0.0) {
-      if (open ? q[k] <= 0.0 : q[k] < 0.0) return false;
+      if (q[k] <= 0.0) return false;
     } else {
       const double t = q[k] / p[k];
       if (p[k] < 0.0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
@@ -408,7 +408,7 @@ bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) cons
   for (const Box2& b : walls_) {
     if (sx1 <= b.x_min || sx0 >= b.x_max || sy1 <= b.y_min || sy0 >= b.y_max) continue;  // boxes apart
     double t0, t1;
-    if (!clipSegment(ax, ay, bx, by, b, true, &t0, &t1) || t1 - t0 <= 1e-12) continue;
+    if (!clipSegment(ax, ay, bx, by, b, &t0, &t1) || t1 - t0 <= 1e-12) continue;
     // The clipped piece may still run along the boundary: test its midpoint against the interior.
     const double tm = 0.5 * (t0 + t1), mx = ax + tm * dx, my = ay + tm * dy;
     if (mx > b.x_min && mx < b.x_max && my > b.y_min && my < b.y_max) return false;
@@ -426,12 +426,15 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
       // its closed square, so the answer is the same.)
       const std::size_t index = static_cast<size_t>(iy) * cache_nx_ + ix;
       double x0 = cache_x0_ + ix * kCacheCell, y0 = cache_y0_ + iy * kCacheCell, size = kCacheCell;
-      if (cells_[index].kind == CellKind::kUnknown) {
-        classifySquare(x0, y0, size, &cells_[index]);
-        ++classified_;
-        if (cells_[index].kind != CellKind::kExact) ++certified_;
-      }
+      // Classified on first use, counted with the cells or with the quarters.
+      auto once = [&](CellClass* c, std::size_t* classified, std::size_t* certified) {
+        if (c->kind != CellKind::kUnknown) return;
+        classifySquare(x0, y0, size, c);
+        ++*classified;
+        if (c->kind != CellKind::kExact) ++*certified;
+      };
       CellClass* cell = &cells_[index];
+      once(cell, &classified_, &certified_);
       // An uncertified cell: the quarter holding the point, down to kSplitLevels.
       for (int level = 0; cell->kind == CellKind::kExact && level < kSplitLevels; ++level) {
         std::size_t first = static_cast<std::size_t>(cell->quarters);
@@ -446,11 +449,7 @@ double GeodesicHeuristic::distanceToGoal(double x, double y) const {
         y0 += qy * size;
         if (x < x0 || x > x0 + size || y < y0 || y > y0 + size) break;  // (rounding): the exact query
         cell = &quarters_[first + static_cast<std::size_t>(2 * qy + qx)];
-        if (cell->kind == CellKind::kUnknown) {
-          classifySquare(x0, y0, size, cell);
-          ++quarters_classified_;
-          if (cell->kind != CellKind::kExact) ++quarters_certified_;
-        }
+        once(cell, &quarters_classified_, &quarters_certified_);
       }
       const CellClass& c = *cell;
       if (c.kind == CellKind::kDirect) return centreDistance(goal_, x, y);

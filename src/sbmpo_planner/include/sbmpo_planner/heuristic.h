@@ -30,7 +30,6 @@ class VisibilityFan {
   /// 1: sees() holds for every point of the closed square [x0, x1] x [y0, y1]; 0: for none; -1:
   /// either way (or the target lies in the square).
   int squareVisibility(double x0, double y0, double x1, double y1) const;
-  std::size_t sectors() const { return sectors_.size(); }
 
  private:
   struct Sector {
