@@ -101,6 +101,7 @@ void BM_Plan(benchmark::State& state, const std::string& scenario, const std::st
   report(state, plan);
   state.counters["graph_strides"] = static_cast<double>(planner->stats().edges);  // in the graph (blocked ones included)
   state.counters["checked"] = static_cast<double>(planner->stats().strides_checked);  // for collisions
+  state.counters["walls"] = static_cast<double>(planner->stats().heuristic_walls);  // the geodesic heuristic goes around
 }
 
 void BM_SetMap(benchmark::State& state, const std::string& scenario) {

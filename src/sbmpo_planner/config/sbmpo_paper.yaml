@@ -21,6 +21,8 @@ heuristic: geodesic         # geodesic (around large walls), euclidean (straight
                             # both distances are to the goal region, times the cost-per-metre bound
 wall_min_length: 2.0        # [m] shortest wall the geodesic heuristic goes around
 max_walls: 4                # walls the geodesic heuristic uses at most
+wall_selection: on_the_way   # on_the_way: the walls the start's shortest path to the goal runs into (first the
+                            # straight line, then the path around those); all: every wall (docs/planner.md)
 footprint: {length: 0.7, width: 0.4, inflation: 0.1}   # [m]
 max_expansions: 200000
 time_limit: 1.0             # [s] per solve / replan

@@ -400,20 +400,72 @@ void GeodesicHeuristic::classifySquare(double x0, double y0, double size, CellCl
   }
 }
 
-bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) const {
-  // Liang-Barsky clip against each open rectangle: blocked when a piece of positive length of the
-  // segment lies strictly inside one.
-  const double dx = bx - ax, dy = by - ay;
-  const double sx0 = std::min(ax, bx), sx1 = std::max(ax, bx), sy0 = std::min(ay, by), sy1 = std::max(ay, by);
-  for (const Box2& b : walls_) {
-    if (sx1 <= b.x_min || sx0 >= b.x_max || sy1 <= b.y_min || sy0 >= b.y_max) continue;  // boxes apart
-    double t0, t1;
-    if (!clipSegment(ax, ay, bx, by, b, &t0, &t1) || t1 - t0 <= 1e-12) continue;
-    // The clipped piece may still run along the boundary: test its midpoint against the interior.
-    const double tm = 0.5 * (t0 + t1), mx = ax + tm * dx, my = ay + tm * dy;
-    if (mx > b.x_min && mx < b.x_max && my > b.y_min && my < b.y_max) return false;
+namespace {
+/// A piece of positive length of the segment lies strictly inside the open rectangle @p b
+/// (Liang-Barsky clip, then the clipped piece's midpoint against the interior, since the piece may
+/// run along the boundary).
+bool entersWall(double ax, double ay, double bx, double by, const Box2& b) {
+  if (std::max(ax, bx) <= b.x_min || std::min(ax, bx) >= b.x_max || std::max(ay, by) <= b.y_min || std::min(ay, by) >= b.y_max) {
+    return false;  // boxes apart
   }
+  double t0, t1;
+  if (!clipSegment(ax, ay, bx, by, b, &t0, &t1) || t1 - t0 <= 1e-12) return false;
+  const double tm = 0.5 * (t0 + t1), mx = ax + tm * (bx - ax), my = ay + tm * (by - ay);
+  return mx > b.x_min && mx < b.x_max && my > b.y_min && my < b.y_max;
+}
+}  // namespace
+
+bool GeodesicHeuristic::visible(double ax, double ay, double bx, double by) const {
+  for (const Box2& b : walls_)
+    if (entersWall(ax, ay, bx, by, b)) return false;
   return true;
+}
+
+std::vector<Eigen::Vector2d> GeodesicHeuristic::pathToGoal(double x, double y) const {
+  std::vector<Eigen::Vector2d> path{Eigen::Vector2d(x, y)};
+  // Each vertex hops to the goal centre when it sees it, else to the visible corner that realises
+  // its distance (d(corner) + the hop's length least). d falls strictly at every hop, so no corner
+  // comes twice; the bound on hops only guards against rounding.
+  for (size_t hops = 0; hops < corners_.size(); ++hops) {
+    const Eigen::Vector2d p = path.back();
+    if (visible(p.x(), p.y(), goal_.x, goal_.y)) break;
+    size_t next = corners_.size();
+    double least = std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < corners_.size(); ++i) {
+      if (corners_[i] == p) continue;
+      const double d = corner_distance_[i] + (corners_[i] - p).norm();
+      if (d < least && visible(p.x(), p.y(), corners_[i].x(), corners_[i].y())) {
+        least = d;
+        next = i;
+      }
+    }
+    if (next == corners_.size()) break;  // no way around the walls: the straight piece is the bound
+    path.push_back(corners_[next]);
+  }
+  path.emplace_back(goal_.x, goal_.y);
+  return path;
+}
+
+std::vector<Box2> wallsOnTheWay(const GoalRegion& goal, double x, double y, const std::vector<Box2>& candidates) {
+  std::vector<char> taken(candidates.size(), 0);
+  std::vector<Box2> chosen;
+  // Every round takes at least one more wall or ends.
+  for (size_t round = 0; round <= candidates.size(); ++round) {
+    const std::vector<Eigen::Vector2d> path = GeodesicHeuristic(goal, 1.0, chosen).pathToGoal(x, y);
+    bool more = false;
+    for (size_t i = 0; i < candidates.size(); ++i) {
+      if (taken[i]) continue;
+      for (size_t k = 0; k + 1 < path.size() && !taken[i]; ++k) {
+        if (entersWall(path[k].x(), path[k].y(), path[k + 1].x(), path[k + 1].y(), candidates[i])) taken[i] = 1;
+      }
+      more = more || taken[i];
+    }
+    if (!more) break;
+    chosen.clear();
+    for (size_t i = 0; i < candidates.size(); ++i)
+      if (taken[i]) chosen.push_back(candidates[i]);
+  }
+  return chosen;
 }
 
 double GeodesicHeuristic::distanceToGoal(double x, double y) const {

@@ -61,6 +61,9 @@ Status PlannerParams::validate() const {
   }
   if (!(std::isfinite(wall_min_length) && wall_min_length > 0.0)) return Status::failure("wall_min_length must be positive");
   if (max_walls < 0 || max_walls > 64) return Status::failure("max_walls must be in [0, 64]");  // 256 corners at most
+  if (wall_selection != "on_the_way" && wall_selection != "all") {
+    return Status::failure("wall_selection must be 'on_the_way' or 'all', got '" + wall_selection + "'");
+  }
   SBMPO_RETURN_IF_ERROR(footprint.validate());
   if (max_expansions < 1) return Status::failure("max_expansions must be at least 1");
   if (!(std::isfinite(time_limit) && time_limit > 0.0)) return Status::failure("time_limit must be positive");
@@ -94,7 +97,8 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   const std::string ctx = yaml_file + ": ";
   SBMPO_RETURN_IF_ERROR(unknownKeys(root,
                                     {"cost", "sampler", "samples_per_expansion", "turn_frequency", "seed", "xy_resolution",
-                                     "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls", "footprint", "max_expansions",
+                                     "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls",
+                                     "wall_selection", "footprint", "max_expansions",
                                      "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz", "start_energy_per_hz",
                                      "transition_distance_per_hz", "turn_margin", "refine_on_exhaustion", "shift_on_exhaustion",
                                      "soft_inflation", "soft_penalty"},
@@ -113,6 +117,7 @@ Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
   SBMPO_RETURN_IF_ERROR(readKey(root, "heuristic", ctx, &p.heuristic));
   SBMPO_RETURN_IF_ERROR(readKey(root, "wall_min_length", ctx, &p.wall_min_length));
   SBMPO_RETURN_IF_ERROR(readKey(root, "max_walls", ctx, &p.max_walls));
+  SBMPO_RETURN_IF_ERROR(readKey(root, "wall_selection", ctx, &p.wall_selection));
   SBMPO_RETURN_IF_ERROR(readKey(root, "max_expansions", ctx, &p.max_expansions));
   SBMPO_RETURN_IF_ERROR(readKey(root, "time_limit", ctx, &p.time_limit));
   SBMPO_RETURN_IF_ERROR(readKey(root, "allow_approximate", ctx, &p.allow_approximate));

@@ -257,6 +257,7 @@ struct Planner::Impl {
   std::unique_ptr<GoalRegionHeuristic> euclid;
   std::vector<Box2> walls;         // for the geodesic heuristic, of the current map
   std::vector<Box2> search_walls;  // the walls the current search's heuristic uses
+  std::vector<Box2> search_candidates;  // the map's walls it chose them from
   std::int32_t best_partial = -1;
   double best_partial_distance = kInf;
   Box2 pending;
@@ -897,23 +898,28 @@ struct Planner::Impl {
   }
 
   void makeHeuristic(double cost_per_metre) {
-    search_walls = walls;
+    search_candidates = walls;
+    search_walls = params().wall_selection == "all" ? walls : wallsOnTheWay(goal, start.x, start.y, walls);
+    self.stats_.heuristic_walls = 0;
     euclid = std::make_unique<GoalRegionHeuristic>(goal, params().heuristic == "none" ? 0.0 : cost_per_metre);
     if (params().heuristic == "none") {
       heuristic = std::make_unique<ZeroHeuristic>();
     } else if (params().heuristic == "geodesic") {
-      heuristic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, search_walls, gridBounds(checker.grid()));
+      auto geodesic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, search_walls, gridBounds(checker.grid()));
+      self.stats_.heuristic_walls = geodesic->walls().size();
+      heuristic = std::move(geodesic);
     } else {
       heuristic = std::make_unique<GoalRegionHeuristic>(goal, cost_per_metre);
     }
   }
 
-  /// The map's walls are the ones the search's heuristic was built from.
+  /// The map's walls are the ones the search's heuristic chose its walls from (the choice depends
+  /// on them, the start and the goal only).
   bool searchWallsCurrent() const {
-    if (walls.size() != search_walls.size()) return false;
+    if (walls.size() != search_candidates.size()) return false;
     for (std::size_t i = 0; i < walls.size(); ++i) {
       const Box2& a = walls[i];
-      const Box2& b = search_walls[i];
+      const Box2& b = search_candidates[i];
       if (a.x_min != b.x_min || a.y_min != b.y_min || a.x_max != b.x_max || a.y_max != b.y_max) return false;
     }
     return true;

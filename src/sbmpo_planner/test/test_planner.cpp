@@ -682,6 +682,81 @@ TEST(VisibilityFan, SeesWhatASegmentTestSeesAndCertifiesSquares) {
   }
 }
 
+TEST(PlannerHeuristic, WallsOnTheWayAreTheOnesTheShortestPathRunsInto) {
+  const auto same = [](const Box2& a, const Box2& b) {
+    return a.x_min == b.x_min && a.y_min == b.y_min && a.x_max == b.x_max && a.y_max == b.y_max;
+  };
+  // A wall across the straight line with a gap above it, the wall above the gap, and one beside
+  // the way behind the wall: only the first is on the way.
+  {
+    const std::vector<Box2> walls = {{12.0, -6.0, 12.4, -3.0}, {7.8, 3.6, 8.2, 8.0}, {7.8, -8.0, 8.2, 2.4}};
+    const GoalRegion goal{16.0, 0.0, 0.5};
+    const std::vector<Box2> taken = wallsOnTheWay(goal, 0.0, 0.0, walls);
+    ASSERT_EQ(taken.size(), 1u);
+    EXPECT_TRUE(same(taken[0], walls[2]));
+    // From high up the line crosses the wall above the gap, and the way around its lower end
+    // nothing else; from behind the walls it crosses nothing.
+    const std::vector<Box2> high = wallsOnTheWay(goal, 0.0, 7.5, walls);
+    ASSERT_EQ(high.size(), 1u);
+    EXPECT_TRUE(same(high[0], walls[1]));
+    EXPECT_TRUE(wallsOnTheWay(goal, 10.0, 3.0, walls).empty());
+  }
+  // A U around the start opening away from the goal: the straight line meets its bottom, the way
+  // around the bottom's upper end then meets the upper arm, the way around both the lower arm (the
+  // bottom's lower end is nearer then); the way out past the upper arm's end meets nothing more.
+  // Taken in the candidates' order.
+  {
+    const std::vector<Box2> walls = {{-3.0, -2.4, 2.4, -2.0}, {-3.0, 2.0, 2.4, 2.4}, {2.0, -2.4, 2.4, 2.4}};
+    const GoalRegion goal{10.0, 1.0, 0.5};
+    const std::vector<Box2> taken = wallsOnTheWay(goal, 0.0, 0.0, walls);
+    ASSERT_EQ(taken.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) EXPECT_TRUE(same(taken[i], walls[i])) << i;
+    // The path around the walls taken: clear of them, as long as the heuristic's distance, and out
+    // of the U past the upper arm's end.
+    const GeodesicHeuristic geo(goal, 1.0, taken);
+    const std::vector<Eigen::Vector2d> path = geo.pathToGoal(0.0, 0.0);
+    ASSERT_GE(path.size(), 4u);
+    double length = 0.0;
+    for (size_t k = 0; k + 1 < path.size(); ++k) {
+      EXPECT_TRUE(segmentClear(path[k].x(), path[k].y(), path[k + 1].x(), path[k + 1].y(), taken)) << k;
+      length += (path[k + 1] - path[k]).norm();
+    }
+    EXPECT_NEAR(length, geo.distanceToGoalExact(0.0, 0.0), 1e-9);
+    EXPECT_DOUBLE_EQ(path[1].x(), -3.0);
+    EXPECT_DOUBLE_EQ(path[1].y(), 2.0);
+  }
+  // No walls, or a start that sees the goal: nothing to take.
+  EXPECT_TRUE(wallsOnTheWay({5.0, 0.0, 0.5}, 0.0, 0.0, {}).empty());
+  EXPECT_TRUE(wallsOnTheWay({5.0, 0.0, 0.5}, 0.0, 0.0, {{2.0, 1.0, 3.0, 4.0}}).empty());
+}
+
+TEST(PlannerHeuristic, WallSelectionOnTheWayPlansLikeAllWallsAroundFewerOfThem) {
+  // The gap scenario's shape, with a third wall beside the way behind the first.
+  const OccupancyGrid grid = makeGrid(-2.0, 20.0, -8.0, 8.0, 0.05,
+                                      {box(8.0, -2.8, 0.4, 10.4), box(8.0, 5.8, 0.4, 4.4), box(12.0, -5.0, 0.4, 4.0)});
+  const State start{0.0, 0.0, 0.0};
+  const GoalRegion goal{16.0, 0.0, 0.5};
+  PlannerParams p;
+  p.max_walls = 8;
+  std::vector<std::size_t> walls;
+  std::vector<double> costs;
+  for (const std::string selection : {"all", "on_the_way"}) {
+    p.wall_selection = selection;
+    auto planner = makePlanner(p);
+    ASSERT_TRUE(planner->setMap(grid).ok());
+    const Plan plan = planner->solve(start, goal);
+    ASSERT_EQ(plan.status, PlanStatus::kExact) << selection << ": " << plan.message;
+    walls.push_back(planner->stats().heuristic_walls);
+    costs.push_back(plan.cost);
+  }
+  EXPECT_GE(walls[0], 3u);          // every wall (the c-space shapes may take two rectangles)
+  EXPECT_GE(walls[1], 1u);          // the one across the straight line
+  EXPECT_LT(walls[1], walls[0]);    // not the wall above the gap nor the one beside the way
+  EXPECT_NEAR(costs[1], costs[0], 0.02 * costs[0]);  // a lower bound either way; merging may differ
+  p.wall_selection = "nearest";
+  EXPECT_NE(p.validate().error.find("wall_selection"), std::string::npos);
+}
+
 // ---- LPA*: incremental replanning ----
 
 /// Crossing of the plan with the line x = @p x (the y of the first stride end beyond it).

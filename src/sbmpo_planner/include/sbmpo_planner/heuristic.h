@@ -45,6 +45,14 @@ class VisibilityFan {
   std::vector<Sector> sectors_;  //!< ascending in start
 };
 
+/// The walls of @p candidates that the way from (x, y) to the goal centre runs into: first those
+/// the straight line crosses, then, while the shortest path around the walls taken so far
+/// (GeodesicHeuristic::pathToGoal()) crosses the interior of others, those too; in the order of
+/// @p candidates. The geodesic heuristic is a lower bound with any subset of the walls; a wall
+/// beside the way only raises it behind that wall, where each query then pays for the wall's
+/// corners (PlannerParams::wall_selection, docs/planner.md).
+std::vector<Box2> wallsOnTheWay(const GoalRegion& goal, double x, double y, const std::vector<Box2>& candidates);
+
 /// Obstacle-aware version of GoalRegionHeuristic: (shortest distance from the state to the goal
 /// centre around the walls, minus the goal radius) x cost_per_metre.
 ///
@@ -69,6 +77,9 @@ class GeodesicHeuristic : public Heuristic {
   /// The same by visibility tests alone (the goal, then the corners in order of their bound).
   double distanceToGoalExact(double x, double y) const;
   const std::vector<Box2>& walls() const { return walls_; }
+  /// The shortest path around the walls from (x, y) to the goal centre: its vertices from (x, y) to
+  /// the centre, through the wall corners it turns at (just the two ends when the centre is in sight).
+  std::vector<Eigen::Vector2d> pathToGoal(double x, double y) const;
   /// Cells of the cache (its 0.25 m cells) classified so far, and how many of them were certified.
   std::size_t cellsClassified() const { return classified_; }
   std::size_t cellsCertified() const { return certified_; }

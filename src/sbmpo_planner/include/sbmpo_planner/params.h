@@ -28,6 +28,9 @@ struct PlannerParams {
   std::string heuristic = "geodesic";   //!< "geodesic" (around large walls), "euclidean" or "none"
   double wall_min_length = 2.0;         //!< [m] shortest wall the geodesic heuristic goes around
   int max_walls = 4;                    //!< walls the geodesic heuristic uses at most
+  /// Which of those walls a search goes around: "on_the_way", the ones the shortest path from the
+  /// start to the goal runs into (wallsOnTheWay(), heuristic.h), or "all".
+  std::string wall_selection = "on_the_way";
   FootprintParams footprint;            //!< robot footprint for collision checking
   int max_expansions = 200000;          //!< per solve() / replan() call
   double time_limit = 1.0;              //!< [s] deadline of solve() / replan() when none is given

@@ -70,6 +70,7 @@ struct SearchStats {
   std::size_t underconsistent = 0;  //!< expansions that raised g to infinity, last call
   std::size_t dropped_controls = 0; //!< sampled controls refused (non-positive cost or speed)
   double heuristic_cost_per_metre = 0.0;  //!< the heuristic's multiplier
+  std::size_t heuristic_walls = 0;  //!< walls the geodesic heuristic goes around, last solve() (PlannerParams::wall_selection)
   int refinements = 0;              //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
   bool shifted = false;             //!< the last solve() searched on shifted cells (shift_on_exhaustion)
 };

@@ -30,6 +30,7 @@ Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   nh.param("heuristic", q.heuristic, q.heuristic);
   nh.param("wall_min_length", q.wall_min_length, q.wall_min_length);
   nh.param("max_walls", q.max_walls, q.max_walls);
+  nh.param("wall_selection", q.wall_selection, q.wall_selection);
   nh.param("footprint/length", q.footprint.length, q.footprint.length);
   nh.param("footprint/width", q.footprint.width, q.footprint.width);
   nh.param("footprint/inflation", q.footprint.inflation, q.footprint.inflation);
