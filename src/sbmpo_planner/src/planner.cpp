@@ -129,6 +129,7 @@ struct Primitive {
   Prediction prediction;
   double duration, energy, length, cost;
   double ex, ey, dtheta;  //!< end offset (dtheta not wrapped)
+  double cos_dtheta, sin_dtheta;  //!< of dtheta: turn a heading's cosine and sine by the stride
   double reach;           //!< largest distance of a checked position from the start [m]
   std::int32_t samples_begin, samples_count;
   bool valid;
@@ -240,6 +241,10 @@ struct Planner::Impl {
   std::vector<Node, HugePageAllocator<Node>> nodes;
   std::vector<Edge, HugePageAllocator<Edge>> edges;
   std::vector<HeapEntry> heap;
+  /// Cosine and sine of each node's heading (state.theta), turned from its predecessor's by its
+  /// stride's dtheta when the state is set (headingOf()): one multiply-add where a call to sincos
+  /// cost 3 % of a search. Every test of a node's strides uses these.
+  std::vector<std::array<double, 2>> heading_cs;
   CellIndex index;
 
   bool has_search = false;
@@ -349,6 +354,8 @@ struct Planner::Impl {
     p->ex = end.x();
     p->ey = end.y();
     p->dtheta = end.z();
+    p->cos_dtheta = std::cos(p->dtheta);
+    p->sin_dtheta = std::sin(p->dtheta);
     // Spacing of at most positionStep() along the path (length >= chord) and headingStep() in yaw.
     const int n = std::max(1, static_cast<int>(std::ceil(std::max(st.length / checker.positionStep(),
                                                                      std::abs(p->dtheta) / checker.headingStep()))));
@@ -417,8 +424,8 @@ struct Planner::Impl {
       const State& from = m.nodes[n].state;
       StrideCheck k;
       k.node = n;
-      k.c = std::cos(from.theta);
-      k.s = std::sin(from.theta);
+      k.c = m.heading_cs[static_cast<size_t>(n)][0];
+      k.s = m.heading_cs[static_cast<size_t>(n)][1];
       if (m.softZone()) {  // both from one line (0 outside the map, as clearance())
         const std::ptrdiff_t i = m.checker.cellIndex(from.x, from.y);
         const std::array<float, 2> cl = i < 0 ? std::array<float, 2>{0.0f, 0.0f} : m.zone_masks.clearances[static_cast<size_t>(i)];
@@ -578,6 +585,7 @@ struct Planner::Impl {
       nd.out_count = 0;
       nd.expanded = false;
       nodes.push_back(nd);
+      heading_cs.push_back({1.0, 0.0});
     }
     return id;
   }
@@ -809,6 +817,16 @@ struct Planner::Impl {
     nodes[u].expanded = true;
   }
 
+  /// Cosine and sine of the heading of @p end, the end of stride @p e (-1: the start): the stride's
+  /// start node's turned by its dtheta (a live stride starts at its node's current state).
+  std::array<double, 2> headingOf(std::int32_t e, const State& end) const {
+    if (e < 0) return {std::cos(end.theta), std::sin(end.theta)};
+    const Edge& ed = edges[static_cast<size_t>(e)];
+    const Primitive& p = prims[static_cast<size_t>(ed.prim)];
+    const std::array<double, 2>& f = heading_cs[static_cast<size_t>(ed.from)];
+    return {f[0] * p.cos_dtheta - f[1] * p.sin_dtheta, f[1] * p.cos_dtheta + f[0] * p.sin_dtheta};
+  }
+
   void expandOverconsistent(std::int32_t u) {
     if (u == kGoalNode) return;
     Node& nd = nodes[u];
@@ -819,6 +837,7 @@ struct Planner::Impl {
         killOutEdges(u);
       }
       nodes[u].state = nodes[u].rhs_state;
+      heading_cs[static_cast<size_t>(u)] = headingOf(nodes[u].best_edge, nodes[u].state);
       nodes[u].h_state = nodes[u].h_rhs;
       nodes[u].in_f = rhsF(nodes[u]);
       generateOutEdges(u);
@@ -934,6 +953,7 @@ struct Planner::Impl {
     nodes.clear();
     edges.clear();
     heap.clear();
+    heading_cs.clear();
     index.clear();
     if (!self.sampler_->fixedSet()) {
       prims.clear();
@@ -1048,6 +1068,7 @@ Planner::Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sa
   impl_->nodes.reserve(kReservedExpansions * 5 / 4);  // 1.2 nodes per expansion on the bundled problems
   impl_->edges.reserve(kReservedExpansions * static_cast<std::size_t>(sampler_->samplesPerExpansion() + 1));
   impl_->heap.reserve(kReservedExpansions);
+  impl_->heading_cs.reserve(kReservedExpansions * 5 / 4);
   impl_->index.reserve(kReservedExpansions * 5 / 4);
 }
 
@@ -1202,6 +1223,7 @@ Plan Planner::startSearch(const State& start_in, const GoalRegion& goal, Clock::
   m.nodes[kStartNode].rhs = 0.0;
   m.nodes[kStartNode].rhs_state = start;
   m.nodes[kStartNode].state = start;
+  m.heading_cs[kStartNode] = m.headingOf(-1, start);
   m.nodes[kStartNode].h_state = m.nodes[kStartNode].h_rhs = m.pot(start);
   m.updateVertex(kStartNode);
   m.has_search = true;
@@ -1261,7 +1283,7 @@ Plan Planner::replan(Clock::time_point deadline) {
       const Box2 swept{from.x - p.reach, from.y - p.reach, from.x + p.reach, from.y + p.reach};
       if (!swept.intersects(region)) continue;
       ++stats_.edges_rechecked;
-      const double c = std::cos(from.theta), sn = std::sin(from.theta);
+      const double c = m.heading_cs[static_cast<size_t>(ed.from)][0], sn = m.heading_cs[static_cast<size_t>(ed.from)][1];
       const bool free = m.strideFree(from, c, sn, p);
       const std::int32_t e = static_cast<std::int32_t>(i);
       const bool near = free && m.strideNear(from, c, sn, p, m.softClearance(from));
@@ -1356,7 +1378,7 @@ Status Planner::checkInvariants() const {
       // checkers answer pose by pose.
       const State& from = m.nodes[ed.from].state;
       const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
-      const double c = std::cos(from.theta), sn = std::sin(from.theta);
+      const double c = m.heading_cs[static_cast<size_t>(ed.from)][0], sn = m.heading_cs[static_cast<size_t>(ed.from)][1];
       const bool free = m.strideFree(from, c, sn, p);
       const bool near = free && m.softZone() && !m.strideFreeOf(m.soft_checker, from, c, sn, p);
       if (status.first != free || status.second != near) {
@@ -1372,7 +1394,10 @@ Status Planner::checkInvariants() const {
     if (!from.expanded) return fail(static_cast<size_t>(ed.from), "live stride from an unexpanded node");
     if (ed.prim >= 0) {
       const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
-      const double c = std::cos(from.state.theta), sn = std::sin(from.state.theta);
+      const double c = m.heading_cs[static_cast<size_t>(ed.from)][0], sn = m.heading_cs[static_cast<size_t>(ed.from)][1];
+      if (std::abs(c - std::cos(from.state.theta)) > 1e-12 || std::abs(sn - std::sin(from.state.theta)) > 1e-12) {
+        return fail(static_cast<size_t>(ed.from), "the heading's cosine and sine have drifted from the heading");
+      }
       if (std::abs(from.state.x + c * p.ex - sn * p.ey - ed.end.x) > 1e-9 ||
           std::abs(from.state.y + sn * p.ex + c * p.ey - ed.end.y) > 1e-9) {
         return fail(static_cast<size_t>(ed.from), "live stride does not start at the node's state");
