@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <limits>
 #include <new>
@@ -24,7 +25,7 @@ constexpr int kDeadlineCheckPeriod = 32;
 /// come as a search touches them), so that the first search does not grow it by copying.
 constexpr std::size_t kReservedExpansions = 8192;
 
-/// std::allocator for small blocks; blocks of 2 MB and more (a search's strides and nodes) aligned
+/// Blocks aligned to cache lines; blocks of 2 MB and more (a search's strides and nodes) aligned
 /// to 2 MB and offered to the kernel for transparent huge pages, so that a first search takes a few
 /// huge-page faults instead of thousands of 4 kB ones (docs/planner.md, "First solve").
 template <class T>
@@ -36,7 +37,11 @@ struct HugePageAllocator {
   HugePageAllocator(const HugePageAllocator<U>&) {}
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    if (bytes < kHuge) return std::allocator<T>().allocate(n);
+    if (bytes < kHuge) {  // cache-line aligned (the nodes are laid out in lines)
+      void* p = std::aligned_alloc(64, (bytes + 63) & ~std::size_t{63});
+      if (p == nullptr) throw std::bad_alloc();
+      return static_cast<T*>(p);
+    }
     const std::size_t rounded = (bytes + kHuge - 1) & ~(kHuge - 1);  // aligned_alloc wants a multiple
     void* p = std::aligned_alloc(kHuge, rounded);
     if (p == nullptr) throw std::bad_alloc();
@@ -45,9 +50,7 @@ struct HugePageAllocator {
 #endif
     return static_cast<T*>(p);
   }
-  void deallocate(T* p, std::size_t n) {
-    if (n * sizeof(T) < kHuge) std::allocator<T>().deallocate(p, n); else std::free(p);
-  }
+  void deallocate(T* p, std::size_t /*n*/) { std::free(p); }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const { return true; }
   template <class U>
@@ -139,16 +142,22 @@ struct PoseSample {
   double x, y, theta;
 };
 
-struct Node {
+/// Two cache lines, the nodes' array aligned to them: the first holds what a stride that improves
+/// the node writes and what queueing it then reads (a stride that does not improve it reads rhs
+/// only), the second what expanding the node needs.
+struct alignas(64) Node {
+  double g, rhs;
+  double h_rhs;     //!< heuristic of rhs_state
+  State rhs_state;  //!< end state of best_edge
+  std::int32_t best_edge, heap_pos;
+  bool expanded;
   std::uint64_t key;
   State state;      //!< the state its strides start from (valid once expanded)
-  State rhs_state;  //!< end state of best_edge
   double in_f;      //!< f of the stride that delivered state (-1: none, the start); see Planner::transitionCost()
-  double g, rhs;
-  double h_state, h_rhs;  //!< heuristic of state and of rhs_state
-  std::int32_t best_edge, heap_pos, out_begin, out_count, in_head, prim_begin;
-  bool expanded;
+  double h_state;   //!< heuristic of state
+  std::int32_t out_begin, out_count, in_head, prim_begin;
 };
+static_assert(sizeof(Node) == 128 && offsetof(Node, key) == 64, "a node is two cache lines (see above)");
 
 /// A stride of the graph. Kept small (56 bytes): a search writes tens of thousands, and the bytes
 /// written are a good part of its time (72-byte strides padded to 136 bytes took 15 % longer). Its
