@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <new>
 
@@ -173,8 +174,23 @@ struct Edge {
 };
 static_assert(sizeof(Edge) == 56, "the stride's size is measured (see above)");
 
+/// A queue key as the bit patterns of its two doubles, which are non-negative (costs and
+/// heuristics; -0.0 becomes +0.0) and then order like the doubles. The heap compares integers, so
+/// picking the smaller child needs no branch on the outcome, which cannot be predicted.
+struct HeapKey {
+  std::uint64_t k1, k2;
+  static HeapKey of(const Key& k) {
+    HeapKey h;
+    const double a = k.k1 + 0.0, b = k.k2 + 0.0;
+    std::memcpy(&h.k1, &a, sizeof a);
+    std::memcpy(&h.k2, &b, sizeof b);
+    return h;
+  }
+  bool operator<(const HeapKey& o) const { return (k1 < o.k1) | ((k1 == o.k1) & (k2 < o.k2)); }
+};
+
 struct HeapEntry {
-  Key key;
+  HeapKey key;
   std::int32_t node;
 };
 
@@ -537,7 +553,7 @@ struct Planner::Impl {
     for (;;) {
       std::size_t child = 2 * pos + 1;
       if (child >= n) break;
-      if (child + 1 < n && heap[child + 1].key < heap[child].key) ++child;
+      if (child + 1 < n) child += static_cast<std::size_t>(heap[child + 1].key < heap[child].key);
       if (!(heap[child].key < e.key)) break;
       heapSet(pos, heap[child]);
       pos = child;
@@ -564,14 +580,14 @@ struct Planner::Impl {
   void updateVertex(std::int32_t n) {
     Node& nd = nodes[n];
     if (inconsistent(nd)) {
-      const Key k = calcKey(n);
+      const HeapKey k = HeapKey::of(calcKey(n));
       if (nd.heap_pos < 0) {
         heap.push_back({k, n});
         nd.heap_pos = static_cast<std::int32_t>(heap.size() - 1);
         siftUp(heap.size() - 1);
       } else {
         const std::size_t pos = static_cast<std::size_t>(nd.heap_pos);
-        const Key old = heap[pos].key;
+        const HeapKey old = heap[pos].key;
         heap[pos].key = k;
         if (k < old) siftUp(pos); else siftDown(pos);
       }
@@ -892,7 +908,7 @@ struct Planner::Impl {
     *expansions = 0;
     const std::size_t limit = static_cast<std::size_t>(self.params_.max_expansions);
     while (!heap.empty()) {
-      const Key goal_key = calcKey(kGoalNode);
+      const HeapKey goal_key = HeapKey::of(calcKey(kGoalNode));
       const Node& gn = nodes[kGoalNode];
       std::int32_t u = heap[0].node;
       if (!(heap[0].key < goal_key) && gn.rhs == gn.g) {
@@ -1432,7 +1448,9 @@ Status Planner::checkInvariants() const {
     if (nd.heap_pos >= 0) {
       const HeapEntry& he = m.heap[static_cast<size_t>(nd.heap_pos)];
       const Key k = m.calcKey(static_cast<std::int32_t>(n));
-      if (he.node != static_cast<std::int32_t>(n) || he.key.k1 != k.k1 || he.key.k2 != k.k2) return fail(n, "stale queue key");
+      if (!(k.k1 >= 0.0 && k.k2 >= 0.0)) return fail(n, "negative or NaN queue key");
+      const HeapKey hk = HeapKey::of(k);
+      if (he.node != static_cast<std::int32_t>(n) || he.key.k1 != hk.k1 || he.key.k2 != hk.k2) return fail(n, "stale queue key");
     }
   }
   for (std::size_t i = 1; i < m.heap.size(); ++i) {
