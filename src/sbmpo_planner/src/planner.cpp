@@ -124,7 +124,6 @@ class CellIndex {
 
 struct Key {
   double k1, k2;
-  bool operator<(const Key& o) const { return k1 < o.k1 || (k1 == o.k1 && k2 < o.k2); }
 };
 
 /// A control with everything an expansion needs, in the frame of the stride's start pose.
@@ -286,8 +285,7 @@ struct Planner::Impl {
   // state are discarded without the (costlier) geodesic query.
   std::unique_ptr<GoalRegionHeuristic> euclid;
   std::vector<Box2> walls;         // for the geodesic heuristic, of the current map
-  std::vector<Box2> search_walls;  // the walls the current search's heuristic uses
-  std::vector<Box2> search_candidates;  // the map's walls it chose them from
+  std::vector<Box2> search_candidates;  // the map's walls the current search's heuristic chose from
   std::int32_t best_partial = -1;
   double best_partial_distance = kInf;
   Box2 pending;
@@ -943,13 +941,13 @@ struct Planner::Impl {
 
   void makeHeuristic(double cost_per_metre) {
     search_candidates = walls;
-    search_walls = params().wall_selection == "all" ? walls : wallsOnTheWay(goal, start.x, start.y, walls);
     self.stats_.heuristic_walls = 0;
     euclid = std::make_unique<GoalRegionHeuristic>(goal, params().heuristic == "none" ? 0.0 : cost_per_metre);
     if (params().heuristic == "none") {
       heuristic = std::make_unique<ZeroHeuristic>();
     } else if (params().heuristic == "geodesic") {
-      auto geodesic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, search_walls, gridBounds(checker.grid()));
+      const std::vector<Box2> around = params().wall_selection == "all" ? walls : wallsOnTheWay(goal, start.x, start.y, walls);
+      auto geodesic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, around, gridBounds(checker.grid()));
       self.stats_.heuristic_walls = geodesic->walls().size();
       heuristic = std::move(geodesic);
     } else {
@@ -1248,7 +1246,6 @@ Plan Planner::startSearch(const State& start_in, const GoalRegion& goal, Clock::
   m.nodes[kStartNode].rhs = 0.0;
   m.nodes[kStartNode].rhs_state = start;
   m.nodes[kStartNode].state = start;
-  m.heading_cs[kStartNode] = m.headingOf(-1, start);
   m.nodes[kStartNode].h_state = m.nodes[kStartNode].h_rhs = m.pot(start);
   m.updateVertex(kStartNode);
   m.has_search = true;
