@@ -287,7 +287,7 @@ struct Planner::Impl {
   std::vector<Box2> walls;         // for the geodesic heuristic, of the current map
   std::vector<Box2> search_candidates;  // the map's walls the current search's heuristic chose from
   std::int32_t best_partial = -1;
-  double best_partial_distance = kInf;
+  double best_partial_distance_sq = kInf;  //!< squared (the order is the same, no square root per expansion)
   Box2 pending;
   double inv_xy = 1.0, inv_heading = 1.0;
   int heading_cells = 1;                  //!< of the current search (params' or refined)
@@ -535,10 +535,13 @@ struct Planner::Impl {
     heap[pos] = e;
     nodes[e.node].heap_pos = static_cast<std::int32_t>(pos);
   }
+  // A 4-ary heap: half the levels of a binary one, and a level's four children compared without a
+  // branch on the outcome (the chain of dependent loads per level is what a removal waits on).
+  static constexpr std::size_t kArity = 4;
   void siftUp(std::size_t pos) {
     const HeapEntry e = heap[pos];
     while (pos > 0) {
-      const std::size_t parent = (pos - 1) / 2;
+      const std::size_t parent = (pos - 1) / kArity;
       if (!(e.key < heap[parent].key)) break;
       heapSet(pos, heap[parent]);
       pos = parent;
@@ -549,9 +552,16 @@ struct Planner::Impl {
     const HeapEntry e = heap[pos];
     const std::size_t n = heap.size();
     for (;;) {
-      std::size_t child = 2 * pos + 1;
-      if (child >= n) break;
-      if (child + 1 < n) child += static_cast<std::size_t>(heap[child + 1].key < heap[child].key);
+      const std::size_t first = kArity * pos + 1;
+      if (first >= n) break;
+      std::size_t child = first;
+      if (first + kArity <= n) {
+        const std::size_t a = first + static_cast<std::size_t>(heap[first + 1].key < heap[first].key);
+        const std::size_t b = first + 2 + static_cast<std::size_t>(heap[first + 3].key < heap[first + 2].key);
+        child = heap[b].key < heap[a].key ? b : a;
+      } else {
+        for (std::size_t c = first + 1; c < n; ++c) child = heap[c].key < heap[child].key ? c : child;
+      }
       if (!(heap[child].key < e.key)) break;
       heapSet(pos, heap[child]);
       pos = child;
@@ -872,9 +882,9 @@ struct Planner::Impl {
       }
     }
     const State& st = nodes[u].state;
-    const double d = std::sqrt((st.x - goal.x) * (st.x - goal.x) + (st.y - goal.y) * (st.y - goal.y));
-    if (d < best_partial_distance) {
-      best_partial_distance = d;
+    const double d_sq = (st.x - goal.x) * (st.x - goal.x) + (st.y - goal.y) * (st.y - goal.y);
+    if (d_sq < best_partial_distance_sq) {
+      best_partial_distance_sq = d_sq;
       best_partial = u;
     }
   }
@@ -983,7 +993,7 @@ struct Planner::Impl {
       samples.clear();
     }
     best_partial = -1;
-    best_partial_distance = kInf;
+    best_partial_distance_sq = kInf;
     pending = Box2();
     pending_fine = Box2();
     has_search = false;
@@ -1451,7 +1461,7 @@ Status Planner::checkInvariants() const {
     }
   }
   for (std::size_t i = 1; i < m.heap.size(); ++i) {
-    if (m.heap[i].key < m.heap[(i - 1) / 2].key) return Status::failure("heap order violated");
+    if (m.heap[i].key < m.heap[(i - 1) / Impl::kArity].key) return Status::failure("heap order violated");
   }
   return Status::success();
 }
