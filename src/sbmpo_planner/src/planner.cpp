@@ -142,22 +142,23 @@ struct PoseSample {
   double x, y, theta;
 };
 
-/// Two cache lines, the nodes' array aligned to them: the first holds what a stride that improves
-/// the node writes and what queueing it then reads (a stride that does not improve it reads rhs
-/// only), the second what expanding the node needs.
+/// Two cache lines, the nodes' array aligned to them: the first holds what every stride into the
+/// node touches (rhs, and the head of the incoming list it joins), what a stride that improves the
+/// node writes and what queueing it then reads; the second what expanding the node needs.
 struct alignas(64) Node {
   double g, rhs;
   double h_rhs;     //!< heuristic of rhs_state
   State rhs_state;  //!< end state of best_edge
   std::int32_t best_edge, heap_pos;
+  std::int32_t in_head;  //!< first incoming stride (Edge::next_in links the rest)
   bool expanded;
   std::uint64_t key;
   State state;      //!< the state its strides start from (valid once expanded)
   double in_f;      //!< f of the stride that delivered state (-1: none, the start); see Planner::transitionCost()
   double h_state;   //!< heuristic of state
-  std::int32_t out_begin, out_count, in_head, prim_begin;
+  std::int32_t out_begin, out_count, prim_begin;
 };
-static_assert(sizeof(Node) == 128 && offsetof(Node, key) == 64, "a node is two cache lines (see above)");
+static_assert(sizeof(Node) == 128 && offsetof(Node, key) == 64 && offsetof(Node, in_head) < 64, "a node is two cache lines (see above)");
 
 /// A stride of the graph. Kept small (56 bytes): a search writes tens of thousands, and the bytes
 /// written are a good part of its time (72-byte strides padded to 136 bytes took 15 % longer). Its
