@@ -20,15 +20,42 @@ set(SHARE_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}")
 
 # ROS-free core: SBMPO, LPA*, samplers, costs, collision checking, plan I/O.
 llama_core_libraries(CORE_DEPS llama_bullet_sim llama_controller llama_description stride_model)
-add_library(sbmpo_planner_core
+set(CORE_SOURCES
   src/model.cpp src/sampler.cpp src/collision.cpp src/cost.cpp src/params.cpp src/planner.cpp src/heuristic.cpp src/plan_io.cpp
   src/stride_model_adapter.cpp src/sbmpc_tracker.cpp src/sbmpc_follower.cpp src/goal_result.cpp)
-target_include_directories(sbmpo_planner_core PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
-target_include_directories(sbmpo_planner_core SYSTEM PUBLIC
-  ${llama_bullet_sim_INCLUDE_DIRS} ${llama_controller_INCLUDE_DIRS} ${llama_description_INCLUDE_DIRS} ${stride_model_INCLUDE_DIRS})
-target_link_libraries(sbmpo_planner_core PUBLIC ${CORE_DEPS} yaml-cpp nlohmann_json::nlohmann_json)
-target_compile_definitions(sbmpo_planner_core PRIVATE SBMPO_PLANNER_SHARE_DIR="${SHARE_DIR}")
+# What the core library and the profiling copy of it (pgo/) are built with.
+macro(sbmpo_core_settings target)
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
+  target_include_directories(${target} SYSTEM PUBLIC
+    ${llama_bullet_sim_INCLUDE_DIRS} ${llama_controller_INCLUDE_DIRS} ${llama_description_INCLUDE_DIRS} ${stride_model_INCLUDE_DIRS})
+  target_link_libraries(${target} PUBLIC ${CORE_DEPS} yaml-cpp nlohmann_json::nlohmann_json)
+  target_compile_definitions(${target} PRIVATE SBMPO_PLANNER_SHARE_DIR="${SHARE_DIR}")
+endmacro()
+add_library(sbmpo_planner_core ${CORE_SOURCES})
+sbmpo_core_settings(sbmpo_planner_core)
+
+# Profile-guided build of the core library (GCC, optimised builds; docs/planner.md "A
+# profile-guided build"): an instrumented copy plans on generated problems (bench/pgo_train.cpp),
+# and the library is compiled with that profile. -DSBMPO_PGO=OFF builds it without.
+option(SBMPO_PGO "Build sbmpo_planner_core with a profile of generated planning problems" ON)
+string(TOUPPER "${CMAKE_BUILD_TYPE}" SBMPO_BUILD_TYPE)
+if(SBMPO_PGO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND SBMPO_BUILD_TYPE MATCHES "^(RELEASE|RELWITHDEBINFO)$")
+  add_subdirectory(pgo)
+  set(SBMPO_PGO_STAMP ${CMAKE_CURRENT_BINARY_DIR}/pgo_profile.stamp)
+  set(SBMPO_PGO_OBJECTS ${CMAKE_CURRENT_BINARY_DIR}/pgo/CMakeFiles/sbmpo_planner_core_instr.dir)
+  add_custom_command(OUTPUT ${SBMPO_PGO_STAMP}
+    COMMAND ${CMAKE_COMMAND} -DDIR=${SBMPO_PGO_OBJECTS} -DACTION=clear -P ${CMAKE_CURRENT_SOURCE_DIR}/pgo/profile.cmake
+    COMMAND sbmpo_pgo_train ${CMAKE_CURRENT_SOURCE_DIR}/config/sbmpo.yaml ${CMAKE_CURRENT_SOURCE_DIR}/config/sbmpo_fast.yaml
+    COMMAND ${CMAKE_COMMAND} -DDIR=${SBMPO_PGO_OBJECTS} -DACTION=copy
+      -DTO=${CMAKE_CURRENT_BINARY_DIR}/CMakeFiles/sbmpo_planner_core.dir/src -P ${CMAKE_CURRENT_SOURCE_DIR}/pgo/profile.cmake
+    COMMAND ${CMAKE_COMMAND} -E touch ${SBMPO_PGO_STAMP}
+    DEPENDS sbmpo_pgo_train ${CMAKE_CURRENT_SOURCE_DIR}/config/sbmpo.yaml ${CMAKE_CURRENT_SOURCE_DIR}/config/sbmpo_fast.yaml
+    COMMENT "Profiling sbmpo_planner_core on generated problems (SBMPO_PGO)")
+  set_source_files_properties(${CORE_SOURCES} PROPERTIES OBJECT_DEPENDS ${SBMPO_PGO_STAMP})
+  target_compile_options(sbmpo_planner_core PRIVATE -fprofile-use -fprofile-partial-training -Wno-missing-profile)
+  message(STATUS "sbmpo_planner_core: profile-guided build (SBMPO_PGO)")
+endif()
 
 # Headless command-line tool (no ROS).
 add_executable(sbmpo_plan src/tools/sbmpo_plan.cpp)
