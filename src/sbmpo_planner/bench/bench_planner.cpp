@@ -92,13 +92,22 @@ void BM_Plan(benchmark::State& state, const std::string& scenario, const std::st
   const PlanningProblem& pr = problem(scenario);
   auto planner = makePlanner(defaults(cost), pr);
   Plan plan = planner->solve(pr.start, pr.goal);  // builds the cached primitives once
+  std::vector<double> times;  // each solve's own planning_time_ms
+  times.reserve(static_cast<size_t>(state.max_iterations));
   for (auto _ : state) {
     plan = planner->solve(pr.start, pr.goal);
     // (DoNotOptimize(plan.cost) of Debian's Google Benchmark 1.7 overwrote the double with garbage
     // under GCC 12: the plan's cost counter read 1e+230.)
     benchmark::DoNotOptimize(plan.expansions);
+    times.push_back(plan.planning_time_ms);
   }
   report(state, plan);
+  // The median of this repetition's solves (the time column is their mean, which a stall of the
+  // machine during a few solves moves; the median planning time is this one).
+  if (!times.empty()) {
+    std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
+    state.counters["solve_median_ms"] = times[times.size() / 2];
+  }
   state.counters["graph_strides"] = static_cast<double>(planner->stats().edges);  // in the graph (blocked ones included)
   state.counters["checked"] = static_cast<double>(planner->stats().strides_checked);  // for collisions
   state.counters["walls"] = static_cast<double>(planner->stats().heuristic_walls);  // the geodesic heuristic goes around
