@@ -53,7 +53,10 @@ if(SBMPO_PGO AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND SBMPO_BUILD_TYPE MATCH
     DEPENDS sbmpo_pgo_train ${CMAKE_CURRENT_SOURCE_DIR}/config/sbmpo.yaml ${CMAKE_CURRENT_SOURCE_DIR}/config/sbmpo_fast.yaml
     COMMENT "Profiling sbmpo_planner_core on generated problems (SBMPO_PGO)")
   set_source_files_properties(${CORE_SOURCES} PROPERTIES OBJECT_DEPENDS ${SBMPO_PGO_STAMP})
-  target_compile_options(sbmpo_planner_core PRIVATE -fprofile-use -fprofile-partial-training -Wno-missing-profile)
+  # -w: with -fprofile-partial-training GCC prints "Missing counts for called function ..." (no
+  # option turns it off) for functions it inlines differently than the instrumented build did;
+  # the sources' own warnings still show, in the instrumented build of the same files (pgo/).
+  target_compile_options(sbmpo_planner_core PRIVATE -fprofile-use -fprofile-partial-training -w)
   message(STATUS "sbmpo_planner_core: profile-guided build (SBMPO_PGO)")
 endif()
 
