@@ -124,7 +124,9 @@ TEST(GoalRegionHeuristic, BelowAgreesWithCostToGoAwayFromTies) {
         ++ties;
       }
     }
-    if (w > 0.0) EXPECT_GT(ties, 0);  // the near-ties were exercised
+    if (w > 0.0) {
+      EXPECT_GT(ties, 0);  // the near-ties were exercised
+    }
   }
 }
 
