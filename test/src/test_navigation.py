@@ -4,6 +4,7 @@
 - every run (gap and scattered, energy and distance cost) reaches the goal with no collision and
   no fall;
 - in each scenario the energy plan's simulated energy is lower than the distance plan's;
+- each plan ends goal_margin inside the goal region, and each run travels within 10 % of its plan;
 - the bag a run records (record:=true) holds /llama/stride reports that `train` reads, together
   with a collected data set (the retraining loop of docs/navigation.md).
 
@@ -98,6 +99,30 @@ class Navigation(unittest.TestCase):
             if not r["predicted"]["energy_J"] < d["predicted"]["energy_J"]:
                 p.append("predicted %.0f J, not below the distance plan's %.0f J"
                          % (r["predicted"]["energy_J"], d["predicted"]["energy_J"]))
+            return p
+        self.assertEqual(self.problems(check), [])
+
+    def test_plans_end_inside_the_goal_region_and_runs_follow_them(self):
+        # The tracker asks for plans that end goal_margin inside the goal region (a plan grazing its
+        # edge let a run pass beside the region and loop back, 58 m for a 25 m plan), and a run
+        # then travels about as far as its plan (the paper: within 3 %).
+        import yaml
+        share = rospkg.RosPack().get_path("sbmpo_planner")
+        with open(os.path.join(share, "config", "sbmpc_tracker.yaml")) as fh:
+            margin = float(yaml.safe_load(fh)["goal_margin"])
+
+        def check(scenario, cost, r):
+            with open(os.path.join(share, "scenarios", scenario + ".yaml")) as fh:
+                goal = yaml.safe_load(fh)["goal"]
+            p = []
+            end = r["planned"][-1]
+            depth = max(goal["tolerance"] - margin, 0.5 * goal["tolerance"])
+            off = ((end[0] - goal["x"]) ** 2 + (end[1] - goal["y"]) ** 2) ** 0.5
+            if not off <= depth + 1e-6:
+                p.append("the plan ends %.3f m from the goal, not within %.3f m" % (off, depth))
+            planned = r["predicted"]["distance_m"]
+            if not abs(r["distance_m"] - planned) <= 0.1 * planned:
+                p.append("ran %.2f m for a plan of %.2f m" % (r["distance_m"], planned))
             return p
         self.assertEqual(self.problems(check), [])
 

@@ -19,4 +19,6 @@ stall_strides: 4           # give up after this many strides in a row that each 
 stall_distance: 0.05       # [m] (pushing against an obstacle)
 stand_margin: 0.15         # [m] stand when the predicted pose is this far inside the goal region (a plan
                            # ends at its edge; the odometry ends the goal when the trunk enters)
+goal_margin: 0.2           # [m] plans end this far inside the goal region (at least half its radius left): one
+                           # that grazed the edge let a robot running 0.1-0.2 m beside it pass the region by
 repair: true               # keep an LPA* search so map changes are repaired with replan()

@@ -45,7 +45,14 @@ Status TrackerParams::validate() const {
   if (stall_strides < 1) return Status::failure("stall_strides must be at least 1");
   if (!nonNegative(stall_distance)) return Status::failure("stall_distance must be >= 0");
   if (!nonNegative(stand_margin)) return Status::failure("stand_margin must be >= 0");
+  if (!nonNegative(goal_margin)) return Status::failure("goal_margin must be >= 0");
   return Status::success();
+}
+
+GoalRegion planningRegion(const GoalRegion& goal, double margin) {
+  GoalRegion g = goal;
+  g.tolerance = std::max(goal.tolerance - margin, 0.5 * goal.tolerance);
+  return g;
 }
 
 Status loadTrackerParams(const std::string& yaml_file, TrackerParams* params) {
@@ -64,7 +71,7 @@ Status loadTrackerParams(const std::string& yaml_file, TrackerParams* params) {
       {"frequency_change_weight", &p.frequency_change_weight},
       {"rejoin_distance", &p.rejoin_distance},
       {"rejoin_heading", &p.rejoin_heading},         {"stall_distance", &p.stall_distance},
-      {"stand_margin", &p.stand_margin}};
+      {"stand_margin", &p.stand_margin},             {"goal_margin", &p.goal_margin}};
   const std::map<std::string, int*> ints = {{"horizon", &p.horizon},
                                             {"samples", &p.samples},
                                             {"deep_samples", &p.deep_samples},
@@ -378,7 +385,7 @@ TrackerDecision SbmpcTracker::track(const State& predicted, double s, double cro
 
 TrackerDecision SbmpcTracker::resolve(const State& from, const std::string& why) {
   const auto t0 = Clock::now();
-  const Plan p = planner_->solve(from, goal_);
+  const Plan p = planner_->solve(from, planningRegion(goal_, params_.goal_margin));
   stats_.last_replan_ms = msSince(t0);
   TrackerDecision d;
   d.predicted = from;
@@ -454,9 +461,11 @@ Status SbmpcTracker::start(const Plan& plan, std::array<Control, 2>* first) {
   // Progress starts one stride in: the first decision comes at the end of stride 1.
   progress_ = arc_[1];
   if (params_.repair && has_map_) {
-    // The LPA* search a map change will repair (the same parameters reproduce the plan).
+    // The LPA* search a map change will repair (the same parameters reproduce the plan when it
+    // was made for planningRegion(), as the navigation node asks for; a plan from elsewhere, say a
+    // plan file for the whole region, is repaired into one that ends deeper).
     const auto t0 = Clock::now();
-    planner_->solve(plan.start, goal_);
+    planner_->solve(plan.start, planningRegion(goal_, params_.goal_margin));
     stats_.last_replan_ms = msSince(t0);
   }
   *first = {plan.strides[0].control, second};

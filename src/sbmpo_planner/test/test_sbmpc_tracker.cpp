@@ -243,9 +243,49 @@ TEST(SbmpcTracker, PlanUsedUpBesideTheGoalRegionPlansAgain) {
   EXPECT_EQ(d.action, TrackerAction::kResolved) << d.message;
   EXPECT_NE(d.message.find("used up"), std::string::npos) << d.message;
   EXPECT_EQ(tracker->stats().resolves, 1);
-  // The new plan ends in the goal region.
+  // The new plan ends in the goal region, goal_margin inside its edge.
   const State& new_end = tracker->plan().strides.back().end;
-  EXPECT_TRUE(goal.contains(new_end.x, new_end.y));
+  EXPECT_TRUE(planningRegion(goal, TrackerParams().goal_margin).contains(new_end.x, new_end.y))
+      << std::hypot(new_end.x - goal.x, new_end.y - goal.y);
+}
+
+TEST(SbmpcTracker, PlansEndGoalMarginInsideTheGoalRegion) {
+  const GoalRegion goal{4.0, -2.0, 0.5};
+  EXPECT_DOUBLE_EQ(planningRegion(goal, 0.2).tolerance, 0.3);
+  EXPECT_DOUBLE_EQ(planningRegion(goal, 0.0).tolerance, 0.5);
+  EXPECT_DOUBLE_EQ(planningRegion(goal, 0.4).tolerance, 0.25);  // at least half the radius
+  EXPECT_EQ(planningRegion(goal, 0.2).x, goal.x);
+  EXPECT_EQ(planningRegion(goal, 0.2).y, goal.y);
+  // A robot pushed 1 m off its plan plans again. Without the margin the new plan ends at its first
+  // stride into the region, near the edge; with it, goal_margin inside.
+  double edge_end = -1.0;
+  for (const double margin : {0.0, 0.2}) {
+    TrackerParams params;
+    params.goal_margin = margin;
+    Fixture fx("energy", params);
+    int calls = 0;
+    std::array<Control, 2> first;
+    ASSERT_TRUE(fx.tracker->start(fx.plan, &first).ok());
+    test::runStrideLoop(
+        *fx.model, fx.plan.start, first,
+        [&](const State& measured, const Control& executed) -> std::optional<Control> {
+          State m = measured;
+          if (++calls == 4) m.y -= 1.0;  // as in RobotPushedOffThePlanPlansAgainFromItsPose
+          const TrackerDecision d = fx.tracker->next(m, executed);
+          if (d.stand) return std::nullopt;
+          return d.control;
+        },
+        kGoal, &fx.grid, 200);
+    ASSERT_GE(fx.tracker->stats().resolves, 1) << margin;
+    const State& end = fx.tracker->plan().strides.back().end;
+    const double to_goal = std::hypot(end.x - kGoal.x, end.y - kGoal.y);
+    EXPECT_LE(to_goal, planningRegion(kGoal, margin).tolerance) << margin;
+    if (margin == 0.0) edge_end = to_goal;
+  }
+  EXPECT_GT(edge_end, planningRegion(kGoal, 0.2).tolerance) << "the plan without the margin ends deep inside: nothing tested";
+  TrackerParams bad;
+  bad.goal_margin = -0.1;
+  EXPECT_NE(bad.validate().error.find("goal_margin"), std::string::npos);
 }
 
 TEST(SbmpcTracker, UnreachableGoalAfterTheMapChangeStands) {
@@ -394,6 +434,7 @@ TEST(TrackerParams, ValidateAndLoad) {
   EXPECT_TRUE(loadTrackerParams(defaultTrackerParamsFile(), &loaded).ok());
   EXPECT_EQ(loaded.samples, TrackerParams().samples);  // the file holds the defaults
   EXPECT_EQ(loaded.frequency_change_weight, TrackerParams().frequency_change_weight);
+  EXPECT_EQ(loaded.goal_margin, TrackerParams().goal_margin);
   p = TrackerParams();
   p.frequency_change_weight = -0.1;
   EXPECT_NE(p.validate().error.find("frequency_change_weight"), std::string::npos);

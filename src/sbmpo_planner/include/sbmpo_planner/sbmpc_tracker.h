@@ -47,6 +47,12 @@ struct TrackerParams {
   /// stood on a prediction at the edge stops beside the region as often as in it (the odometry
   /// ends the goal the moment the trunk enters, so running on costs nothing then).
   double stand_margin = 0.15;
+  /// [m] the plans the tracker makes, and the first one the navigation node asks for, end this far
+  /// inside the goal region (its radius shrunk by this, to no less than half; planningRegion()). A
+  /// plan ends at its first stride inside, and one that only grazed the region's edge let a robot
+  /// running 0.1-0.2 m beside it pass the region by; planning again from beside the goal then
+  /// had to loop back (docs/navigation.md, "Plans that end deep inside the goal region").
+  double goal_margin = 0.2;
   /// Keep an LPA* search of the followed plan, so that a map change that blocks it is repaired with
   /// Planner::replan() (costs one extra solve() at start()); false: re-solve from the robot instead.
   bool repair = true;
@@ -54,6 +60,10 @@ struct TrackerParams {
   /// Readable error naming the first bad field, or success.
   Status validate() const;
 };
+
+/// The region the tracker's plans end in: @p goal with its radius less @p margin, at least half of
+/// it (TrackerParams::goal_margin). The tracker still succeeds and stands by @p goal itself.
+GoalRegion planningRegion(const GoalRegion& goal, double margin);
 
 /// Reads a YAML map with the keys of TrackerParams; unknown keys and bad values are errors naming
 /// the key. @p params is unchanged on failure.

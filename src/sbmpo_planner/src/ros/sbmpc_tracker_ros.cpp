@@ -237,8 +237,10 @@ bool SbmpcTrackerRos::startGoal() {
   srv.request.goal = poseStamped({goal_.x, goal_.y, 0.0}, params_.global_frame, ros::Time::now());
   srv.request.cost = params_.cost;
   // The plan must end in the goal region this goal succeeds in (the planner's own goal_tolerance
-  // may be larger: a plan ending between the two radii left the robot running past its end).
-  srv.request.tolerance = static_cast<float>(goal_.tolerance);
+  // may be larger: a plan ending between the two radii left the robot running past its end), and
+  // deep enough inside it that the tracker's cross-track error does not carry the robot past it
+  // (TrackerParams::goal_margin; the tracker plans again to the same region).
+  srv.request.tolerance = static_cast<float>(planningRegion(goal_, tracker_params_.goal_margin).tolerance);
   if (!planner_client_.waitForExistence(ros::Duration(params_.plan_timeout)) || !planner_client_.call(srv)) {
     endGoal("aborted", "no plan: the planner service " + params_.planner_service + " did not answer", odom_time_);
     return false;
