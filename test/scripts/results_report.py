@@ -60,6 +60,10 @@ def main():
     nr.write_csv(rows, os.path.join(args.out, "results.csv"))
     with open(os.path.join(args.out, "results.md"), "w") as fh:
         fh.write(nr.markdown(rows, runs, names, figures))
+    for row in rows:
+        note = nr.detour_text(row["scenario"], row)
+        if note:
+            sys.stderr.write("results_report: note: %s\n" % note)
     failed = 0
     for row in rows:
         run = runs[(row["scenario"], row["cost"])]

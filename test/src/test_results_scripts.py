@@ -124,6 +124,24 @@ class ResultsScripts(unittest.TestCase):
         self.assertEqual(float(d["least_room_m"]), 0.0)
         self.assertIn("| Least room to obstacles [m] |  | 0.3", md)
         self.assertNotIn("FAILED", md)
+        self.assertNotIn("Note:", md)  # 10 % beyond the plan is not yet a detour
+
+    def test_a_run_far_beyond_its_plan_is_noted(self):
+        runs = os.path.join(self.tmp, "runs_detour")
+        os.makedirs(runs)
+        write_json(os.path.join(runs, "gap_energy.json"), result("energy", 19000.0, 20000.0, detour(3.0), detour(3.0)))
+        looped = result("distance", 21000.0, 50000.0, detour(2.6), detour(2.6))
+        looped.update(distance_m=40.0, replans=1)  # 40 m for a 16 m plan: it looped back to the goal
+        write_json(os.path.join(runs, "gap_distance.json"), looped)
+        out = os.path.join(self.tmp, "report_detour")
+        rc, _, err = run("results_report.py", "--runs", runs, "--out", out, "--scenario", self.scenario)
+        self.assertEqual(rc, 0, err)  # the run succeeded
+        line = "gap/distance travelled 40.00 m for a plan of 16.00 m (+150.0 %, 1 re-plan(s))"
+        self.assertIn("results_report: note: " + line, err)
+        with open(os.path.join(out, "results.md")) as fh:
+            md = fh.read()
+        self.assertIn("Note: " + line, md)
+        self.assertNotIn("gap/energy travelled", md)
 
     def test_matplotlib_figure_draws_both_costs(self):
         out = os.path.join(self.tmp, "report_fig")

@@ -229,6 +229,23 @@ def load_runs(runs_dir, scenarios):
 
 # --------------------------------------------------------------------------- the tables
 
+# A run that travels this much farther than its plan left the plan (a loop back after passing the
+# goal region, say): the report says so beside its saving (docs/navigation.md).
+DETOUR_PCT = 10.0
+
+
+def detour_text(scenario, row):
+    """One line when a successful run travelled more than DETOUR_PCT beyond its plan (as the table
+    rounds it, to 0.1 %), else None."""
+    err = row.get("distance_error_pct")
+    if row.get("status") != "ok" or err is None or not round(err, 1) > DETOUR_PCT:
+        return None
+    return ("%s/%s travelled %.2f m for a plan of %.2f m (%+.1f %%, %s re-plan(s)): it left its plan, so "
+            "its energy compares with the other plan's only loosely"
+            % (scenario, row["cost"], row["simulated_distance_m"], row["predicted_distance_m"], err,
+               _fmt(row.get("replans"))))
+
+
 def percent_error(simulated, predicted):
     """(simulated - predicted) / predicted in percent; None without a positive prediction."""
     if predicted is None or simulated is None or predicted <= 0.0:
@@ -366,6 +383,10 @@ def markdown(rows, runs, scenarios, figures=None):
         else:
             lines.append("The energy plan spent **%.2f kJ (%.1f %%) more** simulated energy than the distance plan."
                          % (-saving[0], -saving[1]))
+        for row in (e, d):
+            note = detour_text(scenario, row)
+            if note:
+                lines += ["", "Note: " + note + "."]
         for row in (e, d):
             if row["status"] != "ok":
                 run = runs[(scenario, row["cost"])]
