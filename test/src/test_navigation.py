@@ -22,6 +22,7 @@ import unittest
 import rosbag
 import rospkg
 import rostest
+from llama_system_tests import nav_results as nr
 
 PKG = "llama_system_tests"
 SCENARIOS = ("gap", "scattered")
@@ -121,7 +122,7 @@ class Navigation(unittest.TestCase):
             if not off <= depth + 1e-6:
                 p.append("the plan ends %.3f m from the goal, not within %.3f m" % (off, depth))
             planned = r["predicted"]["distance_m"]
-            if not abs(r["distance_m"] - planned) <= 0.1 * planned:
+            if not abs(r["distance_m"] - planned) <= nr.DETOUR_PCT / 100.0 * planned:  # as results_report
                 p.append("ran %.2f m for a plan of %.2f m" % (r["distance_m"], planned))
             return p
         self.assertEqual(self.problems(check), [])
