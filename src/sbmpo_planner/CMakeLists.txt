@@ -109,7 +109,7 @@ install(TARGETS sbmpo_planner_core sbmpo_plan sbmpo_planner_ros sbmpo_planner_pl
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/sbmpo_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS scripts/planner_quality.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(PROGRAMS scripts/planner_quality.py scripts/planner_targets.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES sbmpo_planner_plugins.xml sbmpc_follower_plugin.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -142,6 +142,8 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_tracker_unheard ${catkin_LIBRARIES})
   target_include_directories(test_tracker_unheard SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
   add_dependencies(test_tracker_unheard sbmpc_tracker_node sbmpo_planner_node ${catkin_EXPORTED_TARGETS})
+  # planner_targets.py on saved bench_planner runs and one short real run.
+  add_rostest(test/ros/planner_targets.test DEPENDENCIES bench_planner)
   add_rostest_gtest(test_tracker_map_wait test/ros/tracker_map_wait.test test/ros/test_tracker_map_wait.cpp)
   target_link_libraries(test_tracker_map_wait ${catkin_LIBRARIES})
   target_include_directories(test_tracker_map_wait SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

@@ -15,20 +15,7 @@ import random
 import subprocess
 import sys
 
-
-def share_dir():
-    out = subprocess.run(['rospack', 'find', 'sbmpo_planner'], capture_output=True, text=True)
-    if out.returncode != 0:
-        sys.exit('planner_quality.py: rospack cannot find sbmpo_planner (source install/setup.bash)')
-    return out.stdout.strip()
-
-
-def bench_binary(share):
-    # install/sbmpo_planner/share/sbmpo_planner -> install/sbmpo_planner/lib/sbmpo_planner
-    path = os.path.normpath(os.path.join(share, '..', '..', 'lib', 'sbmpo_planner', 'bench_planner'))
-    if not os.access(path, os.X_OK):
-        sys.exit('planner_quality.py: %s not found (build the workspace first)' % path)
-    return path
+from planner_targets import bench_binary, share_dir  # (the script beside this one)
 
 
 def write_scenario(path, name, obstacles, goal):
