@@ -13,6 +13,7 @@ so that a shared machine's slow phases move it as little as they can:
                                           [--target MS] [--filter REGEX] [--out FILE.md]
   rosrun sbmpo_planner planner_targets.py --from-json RUN.json [RUN.json ...]
 
+A run takes about 30 s (ten repetitions of at least 0.5 s for each of the four bundled problems).
 Prints a Markdown table (and writes it to --out): per problem, each run's median, the median of the
 runs, and how many runs were at or below the target. With --json-dir each run's bench_planner JSON
 is kept. Timings are measurements of this machine, not tests: the exit status is 0 whether or not
