@@ -90,7 +90,8 @@ def run_bench(bench, params, cpu, filt, min_time):
             os.sched_setaffinity(0, {cpu})
     out = subprocess.run(cmd, capture_output=True, text=True, preexec_fn=pin)
     if out.returncode != 0:
-        sys.exit('planner_targets.py: bench_planner failed (%d): %s' % (out.returncode, out.stderr.strip().splitlines()[-1:]))
+        last = (out.stderr.strip().splitlines() or ['no message'])[-1]
+        sys.exit('planner_targets.py: bench_planner failed (%d): %s' % (out.returncode, last))
     return json.loads(out.stdout)
 
 
