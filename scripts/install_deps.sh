@@ -7,7 +7,8 @@ PACKAGES=(
   build-essential cmake colcon python3-colcon-ros python3-colcon-cmake python3-colcon-package-selection
   python3-colcon-parallel-executor python3-colcon-output python3-colcon-test-result
   python3-colcon-bash python3-colcon-library-path python3-colcon-recursive-crawl
-  python3-colcon-metadata python3-colcon-defaults catkin python3-catkin-pkg
+  python3-colcon-metadata python3-colcon-defaults python3-colcon-package-information catkin python3-catkin-pkg
+  clang-format
   # ROS 1 (Debian's own packages)
   ros-core-dev ros-message-generation ros-robot-state-publisher rosbash
   librosbag-dev python3-rosbag librostest-dev python3-rostest python3-rostopic

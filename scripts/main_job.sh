@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: through the launched stack (roslaunch sbmpo_planner navigate.launch), LLAMA runs
+# The main job: through the launched stack (roslaunch llama_experiments navigate.launch), LLAMA runs
 # the gap and scattered scenarios with the energy and the distance cost; then the results are
 # written to results/: results.md + results.csv (the paper's Tables III/IV), fig_gap.png and
 # fig_scattered.png (Figs. 8/9, matplotlib) and fig_gap_rviz.png (rendered by rviz, headless).

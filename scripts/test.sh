@@ -7,6 +7,18 @@ source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
 cd "$WS"
 llama_source_ws
 rm -rf "$WS"/build/*/test_results
+# The committed .clang-format (docs/style.md); checked first, reported with the tests' summary.
+echo "test: checking the C++ formatting (clang-format $(clang-format --version | grep -oE '[0-9]+\.[0-9.]+' | head -n 1))"
+set +e
+mapfile -t cxx_files < <(find src test -name '*.cpp' -o -name '*.h' | sort)
+clang-format --dry-run -Werror "${cxx_files[@]}" > "$WS/log/format.txt" 2>&1
+format_rc=$?
+set -e
+unformatted=$(grep -oE '^[^:]+\.(cpp|h):' "$WS/log/format.txt" | sort -u | wc -l)
+if [ "$format_rc" -ne 0 ]; then
+  head -n 40 "$WS/log/format.txt"
+  echo "test: $unformatted of ${#cxx_files[@]} C++ files differ from .clang-format (clang-format -i FILE)"
+fi
 echo "test: running colcon test"
 # One package at a time: rostest suites each start their own master.
 colcon test --parallel-workers 1 --event-handlers console_direct+ \
@@ -26,5 +38,8 @@ if [ -z "$summary" ] || [ "$total" -eq 0 ]; then
   exit 1
 fi
 failed=$((errors + failures))
-echo "$((total - failed - skipped)) passed, $failed failed, $skipped skipped"
+passed=$((total - failed - skipped))
+# The formatting check counts as one more test.
+if [ "$format_rc" -eq 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); rc=1; fi
+echo "$passed passed, $failed failed, $skipped skipped"
 exit "$rc"

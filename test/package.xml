@@ -10,6 +10,8 @@
   <depend>roscpp</depend>
   <depend>tf2_ros</depend>
   <depend>llama_description</depend>
+  <exec_depend>llama_experiments</exec_depend>
+  <exec_depend>llama_bullet_sim</exec_depend>
   <exec_depend>sbmpo_planner</exec_depend>
   <exec_depend>stride_model</exec_depend>
   <exec_depend>llama_msgs</exec_depend>

@@ -1,13 +1,12 @@
 cmake_minimum_required(VERSION 3.16)
 project(llama_bullet_sim)
 
-set(ROS_COMPONENTS roscpp rosbag llama_description llama_controller llama_msgs std_msgs sensor_msgs
-  geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros pluginlib)
+set(ROS_COMPONENTS roscpp llama_description llama_world llama_controller llama_msgs std_msgs sensor_msgs
+  geometry_msgs nav_msgs visualization_msgs rosgraph_msgs tf2_ros)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(benchmark QUIET)
 find_package(PkgConfig REQUIRED)
@@ -22,9 +21,8 @@ catkin_package(
 )
 
 # ROS-free core.
-llama_core_libraries(CORE_DEPS llama_description llama_controller)
+llama_core_libraries(CORE_DEPS llama_description llama_world llama_controller)
 add_library(llama_bullet_sim_core
-  src/scenario.cpp
   src/motor_model.cpp
   src/ground_contact.cpp
   src/physics_world.cpp
@@ -37,7 +35,7 @@ add_library(llama_bullet_sim_core
 target_include_directories(llama_bullet_sim_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
 target_include_directories(llama_bullet_sim_core SYSTEM PUBLIC
-  ${llama_description_INCLUDE_DIRS} ${llama_controller_INCLUDE_DIRS})
+  ${llama_description_INCLUDE_DIRS} ${llama_world_INCLUDE_DIRS} ${llama_controller_INCLUDE_DIRS})
 target_include_directories(llama_bullet_sim_core SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(llama_bullet_sim_core PUBLIC ${CORE_DEPS} yaml-cpp nlohmann_json::nlohmann_json
   PRIVATE PkgConfig::BULLET ${urdfdom_LIBRARIES})
@@ -50,9 +48,7 @@ add_dependencies(llama_bullet_sim_ros ${catkin_EXPORTED_TARGETS})
 
 add_executable(llama_sim_node src/ros/llama_sim_node.cpp)
 target_link_libraries(llama_sim_node llama_bullet_sim_ros)
-add_executable(llama_sim_run src/ros/llama_sim_run.cpp)
-target_link_libraries(llama_sim_run llama_bullet_sim_ros CLI11::CLI11 nlohmann_json::nlohmann_json)
-set(SIM_EXECUTABLES llama_sim_node llama_sim_run)
+set(SIM_EXECUTABLES llama_sim_node)
 
 # Physics steps per second of the standing robot (docs/simulator.md).
 if(benchmark_FOUND)
@@ -60,9 +56,6 @@ if(benchmark_FOUND)
   target_link_libraries(bench_sim llama_bullet_sim_core benchmark::benchmark)
   list(APPEND SIM_EXECUTABLES bench_sim)
 endif()
-
-# gait_eval, gait_sweep, gait_optimize and their test (docs/gait_calibration.md).
-include(cmake/gait_tools.cmake)
 
 install(TARGETS llama_bullet_sim_core llama_bullet_sim_ros ${SIM_EXECUTABLES}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
@@ -74,7 +67,6 @@ install(DIRECTORY launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 if(CATKIN_ENABLE_TESTING)
   # Core tests link only the core (plus urdfdom for an independent kinematics check).
   catkin_add_gtest(test_llama_bullet_sim
-    test/test_scenario.cpp
     test/test_motor_model.cpp
     test/test_ground_contact.cpp
     test/test_physics_world.cpp

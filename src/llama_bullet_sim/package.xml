@@ -7,8 +7,8 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
-  <depend>rosbag</depend>
   <depend>llama_description</depend>
+  <depend>llama_world</depend>
   <depend>llama_controller</depend>
   <depend>llama_msgs</depend>
   <depend>std_msgs</depend>
@@ -18,16 +18,12 @@
   <depend>visualization_msgs</depend>
   <depend>rosgraph_msgs</depend>
   <depend>tf2_ros</depend>
-  <depend>pluginlib</depend>
   <depend>eigen</depend>
   <depend>urdfdom</depend>
   <depend>yaml-cpp</depend>
   <depend>bullet</depend>
-  <build_depend>cli11</build_depend>
   <depend>nlohmann-json</depend>
   <build_depend>benchmark</build_depend>
-  <depend>libnlopt-cxx-dev</depend>              <!-- gait_optimize (Nelder-Mead) -->
-  <exec_depend>python3-matplotlib</exec_depend>  <!-- plot_gait_sweep.py -->
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rviz</exec_depend>
   <test_depend>gtest</test_depend>

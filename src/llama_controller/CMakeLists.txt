@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(llama_controller)
 
-find_package(catkin REQUIRED COMPONENTS roscpp llama_description llama_msgs)
+find_package(catkin REQUIRED COMPONENTS roscpp llama_description llama_world llama_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
@@ -13,7 +13,7 @@ llama_default_build_settings()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES llama_controller_core llama_controller_ros
-  CATKIN_DEPENDS roscpp llama_description llama_msgs
+  CATKIN_DEPENDS roscpp llama_description llama_world llama_msgs
   DEPENDS EIGEN3
 )
 
@@ -25,7 +25,7 @@ add_library(llama_controller_core
   src/trot_controller.cpp src/gait_analysis.cpp)
 target_include_directories(llama_controller_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
-target_include_directories(llama_controller_core SYSTEM PUBLIC ${llama_description_INCLUDE_DIRS})
+target_include_directories(llama_controller_core SYSTEM PUBLIC ${llama_description_INCLUDE_DIRS} ${llama_world_INCLUDE_DIRS})
 target_link_libraries(llama_controller_core PUBLIC ${CORE_DEPS} yaml-cpp)
 # Data files resolve from the install share dir.
 target_compile_definitions(llama_controller_core PRIVATE

@@ -8,6 +8,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>llama_description</depend>
+  <depend>llama_world</depend>
   <depend>llama_msgs</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>

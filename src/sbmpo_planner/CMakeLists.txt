@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(sbmpo_planner)
 
-find_package(catkin REQUIRED COMPONENTS roscpp llama_description llama_controller llama_msgs llama_bullet_sim stride_model
+find_package(catkin REQUIRED COMPONENTS roscpp llama_description llama_world llama_msgs stride_model
   geometry_msgs nav_msgs visualization_msgs pluginlib tf2_ros tf2_geometry_msgs actionlib move_base_msgs)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
@@ -12,23 +12,23 @@ llama_default_build_settings()
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES sbmpo_planner_core sbmpo_planner_ros sbmpc_tracker_ros
-  CATKIN_DEPENDS roscpp llama_description llama_controller llama_msgs llama_bullet_sim stride_model geometry_msgs nav_msgs
+  CATKIN_DEPENDS roscpp llama_description llama_world llama_msgs stride_model geometry_msgs nav_msgs
     visualization_msgs pluginlib tf2_ros tf2_geometry_msgs actionlib move_base_msgs
 )
 
 set(SHARE_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}")
 
 # ROS-free core: SBMPO, LPA*, samplers, costs, collision checking, plan I/O.
-llama_core_libraries(CORE_DEPS llama_bullet_sim llama_controller llama_description stride_model)
+llama_core_libraries(CORE_DEPS llama_world llama_description stride_model)
 set(CORE_SOURCES
   src/model.cpp src/sampler.cpp src/collision.cpp src/cost.cpp src/params.cpp src/planner.cpp src/heuristic.cpp src/plan_io.cpp
-  src/stride_model_adapter.cpp src/sbmpc_tracker.cpp src/sbmpc_follower.cpp src/goal_result.cpp)
+  src/stride_model_adapter.cpp src/sbmpc_tracker.cpp src/goal_result.cpp)
 # What the core library and the profiling copy of it (pgo/) are built with.
 macro(sbmpo_core_settings target)
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
   target_include_directories(${target} SYSTEM PUBLIC
-    ${llama_bullet_sim_INCLUDE_DIRS} ${llama_controller_INCLUDE_DIRS} ${llama_description_INCLUDE_DIRS} ${stride_model_INCLUDE_DIRS})
+    ${llama_world_INCLUDE_DIRS} ${llama_description_INCLUDE_DIRS} ${stride_model_INCLUDE_DIRS})
   target_link_libraries(${target} PUBLIC ${CORE_DEPS} yaml-cpp nlohmann_json::nlohmann_json)
   target_compile_definitions(${target} PRIVATE SBMPO_PLANNER_SHARE_DIR="${SHARE_DIR}")
 endmacro()
@@ -79,38 +79,28 @@ target_link_libraries(sbmpo_planner_plugin sbmpo_planner_ros)
 add_executable(sbmpo_planner_node src/ros/sbmpo_planner_node.cpp)
 target_link_libraries(sbmpo_planner_node sbmpo_planner_ros)
 
-# The SBMPC tracker as llama_bullet_sim's PlanFollower plugin (sbmpc_follower_plugin.xml), loaded by
-# llama_sim_run --tracker sbmpc; its own library so that it links the core and pluginlib only.
-add_library(sbmpo_planner_follower_plugin src/ros/follower_plugin_export.cpp)
-target_include_directories(sbmpo_planner_follower_plugin SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(sbmpo_planner_follower_plugin sbmpo_planner_core ${catkin_LIBRARIES})
-
 # The SBMPC tracker node: move_base action server, one GaitCommand per stride.
 add_library(sbmpc_tracker_ros src/ros/sbmpc_tracker_ros.cpp)
 target_link_libraries(sbmpc_tracker_ros PUBLIC sbmpo_planner_ros)
 add_executable(sbmpc_tracker_node src/ros/sbmpc_tracker_node.cpp)
 target_link_libraries(sbmpc_tracker_node sbmpc_tracker_ros)
 
-# Benchmarks (not part of the test run): Google Benchmark timings and the OMPL peer comparison.
+# Benchmarks (not part of the test run): Google Benchmark timings.
 find_package(benchmark REQUIRED)
 add_executable(bench_planner bench/bench_planner.cpp)
 target_link_libraries(bench_planner sbmpo_planner_core benchmark::benchmark)
 add_executable(bench_tracker bench/bench_tracker.cpp)
 target_link_libraries(bench_tracker sbmpo_planner_core benchmark::benchmark)
-find_package(ompl REQUIRED)
-add_executable(ompl_compare bench/ompl_compare.cpp)
-target_include_directories(ompl_compare SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(ompl_compare sbmpo_planner_core ${OMPL_LIBRARIES} CLI11::CLI11)
 
 install(TARGETS sbmpo_planner_core sbmpo_plan sbmpo_planner_ros sbmpo_planner_plugin sbmpo_planner_node
-  bench_planner ompl_compare sbmpo_planner_follower_plugin bench_tracker sbmpc_tracker_ros sbmpc_tracker_node
+  bench_planner bench_tracker sbmpc_tracker_ros sbmpc_tracker_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/sbmpo_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(PROGRAMS scripts/planner_quality.py scripts/planner_targets.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(FILES sbmpo_planner_plugins.xml sbmpc_follower_plugin.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(FILES sbmpo_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sbmpo_core
@@ -134,18 +124,6 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest_gtest(test_plugin test/ros/plugin.test test/ros/test_plugin.cpp)
   target_link_libraries(test_plugin sbmpo_planner_ros)
   add_dependencies(test_plugin sbmpo_planner_plugin)
-  add_rostest_gtest(test_tracker_node test/ros/tracker_node.test test/ros/test_tracker_node.cpp)
-  target_link_libraries(test_tracker_node ${catkin_LIBRARIES})
-  target_include_directories(test_tracker_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  add_dependencies(test_tracker_node sbmpc_tracker_node sbmpo_planner_node ${catkin_EXPORTED_TARGETS})
-  add_rostest_gtest(test_tracker_unheard test/ros/tracker_unheard.test test/ros/test_tracker_unheard.cpp)
-  target_link_libraries(test_tracker_unheard ${catkin_LIBRARIES})
-  target_include_directories(test_tracker_unheard SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  add_dependencies(test_tracker_unheard sbmpc_tracker_node sbmpo_planner_node ${catkin_EXPORTED_TARGETS})
   # planner_targets.py on saved bench_planner runs and one short real run.
   add_rostest(test/ros/planner_targets.test DEPENDENCIES bench_planner)
-  add_rostest_gtest(test_tracker_map_wait test/ros/tracker_map_wait.test test/ros/test_tracker_map_wait.cpp)
-  target_link_libraries(test_tracker_map_wait ${catkin_LIBRARIES})
-  target_include_directories(test_tracker_map_wait SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
-  add_dependencies(test_tracker_map_wait sbmpc_tracker_node sbmpo_planner_node ${catkin_EXPORTED_TARGETS})
 endif()

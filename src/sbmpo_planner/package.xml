@@ -8,9 +8,8 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>llama_description</depend>
-  <depend>llama_controller</depend>
+  <depend>llama_world</depend>
   <depend>llama_msgs</depend>
-  <depend>llama_bullet_sim</depend>
   <depend>stride_model</depend>
   <depend>geometry_msgs</depend>
   <depend>nav_msgs</depend>
@@ -25,11 +24,9 @@
   <depend>nlohmann-json-dev</depend>
   <build_depend>cli11</build_depend>
   <build_depend>benchmark</build_depend>
-  <build_depend>ompl</build_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
   <export>
     <sbmpo_planner plugin="${prefix}/sbmpo_planner_plugins.xml"/>
-    <llama_bullet_sim plugin="${prefix}/sbmpc_follower_plugin.xml"/>
   </export>
 </package>

@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.16)
 project(stride_model)
 
 find_package(catkin REQUIRED COMPONENTS roscpp rosbag_storage std_msgs std_srvs llama_msgs llama_description
-  llama_controller llama_bullet_sim)
+  llama_world)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -10,27 +10,26 @@ find_package(CLI11 REQUIRED)
 find_package(benchmark QUIET)
 find_package(Threads REQUIRED)
 llama_default_build_settings()
-llama_core_libraries(CORE_DEPS llama_description llama_controller llama_bullet_sim)
+llama_core_libraries(CORE_DEPS llama_description llama_world)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES stride_model_core stride_model_ros
-  CATKIN_DEPENDS roscpp rosbag_storage std_msgs std_srvs llama_msgs llama_description
+  CATKIN_DEPENDS roscpp rosbag_storage std_msgs std_srvs llama_msgs llama_description llama_world
   DEPENDS EIGEN3
 )
 
 set(SHARE_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}")
 set(BIN_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION}")
 
-# ROS-free core: MLP, LM trainer, model file, run plan, collection machinery, stride sources
-# (headless simulator with the trot controller, provisional synthetic relation).
+# ROS-free core: MLP, LM trainer, model file, run plan, collection machinery, the provisional
+# synthetic stride source (the simulator's source is llama_experiments').
 add_library(stride_model_core
   src/collector.cpp
   src/mlp_kernel_baseline.cpp
   src/mlp_kernel_select.cpp
   src/random.cpp
   src/run_plan.cpp
-  src/sim_stride_source.cpp
   src/statistics.cpp
   src/stride_model.cpp
   src/stride_sample.cpp
@@ -39,7 +38,7 @@ add_library(stride_model_core
   src/yaml_params.cpp)
 target_include_directories(stride_model_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${llama_description_INCLUDE_DIRS}
-  ${llama_controller_INCLUDE_DIRS} ${llama_bullet_sim_INCLUDE_DIRS})
+  ${llama_world_INCLUDE_DIRS})
 target_include_directories(stride_model_core SYSTEM PUBLIC ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(stride_model_core PUBLIC ${CORE_DEPS} nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp Threads::Threads)
@@ -68,8 +67,8 @@ add_dependencies(stride_model_ros ${catkin_EXPORTED_TARGETS})
 add_executable(stride_model_node src/ros/stride_model_node.cpp)
 target_link_libraries(stride_model_node stride_model_ros)
 
-# Command-line tools: rosrun stride_model train|predict|collect.
-foreach(tool train predict collect)
+# Command-line tools: rosrun stride_model train|predict.
+foreach(tool train predict)
   add_executable(stride_model_${tool} src/tools/${tool}_main.cpp)
   set_target_properties(stride_model_${tool} PROPERTIES OUTPUT_NAME ${tool})
   target_link_libraries(stride_model_${tool} stride_model_ros CLI11::CLI11)
@@ -80,7 +79,7 @@ endforeach()
 target_link_libraries(stride_model_predict stride_model_core)
 
 set(INSTALL_TARGETS stride_model_core stride_model_ros stride_model_node
-  stride_model_train stride_model_predict stride_model_collect)
+  stride_model_train stride_model_predict)
 if(benchmark_FOUND)
   add_executable(bench_stride_model bench/bench_stride_model.cpp)
   target_link_libraries(bench_stride_model stride_model_core benchmark::benchmark)
@@ -94,7 +93,7 @@ install(TARGETS ${INSTALL_TARGETS}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/stride_model/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(DIRECTORY config launch models DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS scripts/plot_stride_model.py scripts/make_provisional_model.sh scripts/fit_transients.py
+install(PROGRAMS scripts/plot_stride_model.py scripts/fit_transients.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)

@@ -12,8 +12,7 @@
   <depend>std_srvs</depend>
   <depend>llama_msgs</depend>
   <depend>llama_description</depend>
-  <depend>llama_controller</depend>
-  <depend>llama_bullet_sim</depend>
+  <depend>llama_world</depend>
   <depend>eigen</depend>
   <depend>yaml-cpp</depend>
   <depend>nlohmann-json-dev</depend>

@@ -4,7 +4,7 @@
     navigation_run.py --scenario gap --cost energy --out-dir results/runs [--timeout 150]
                       [--record | --no-record] [ARG:=VALUE ...]
 
-Starts `roslaunch sbmpo_planner navigate.launch scenario:=S cost:=C rviz:=false auto_goal:=true
+Starts `roslaunch llama_experiments navigate.launch scenario:=S cost:=C rviz:=false auto_goal:=true
 record:=true bag:=OUT/S_C.bag result_file:=OUT/S_C.json` on a private ROS master (a free port),
 prints a progress line every few seconds, and waits until the tracker ends the goal (the launch
 then ends) or the timeout. Extra ARG:=VALUE pairs go to the launch (e.g. real_time_factor:=0).
@@ -111,7 +111,7 @@ def main():
 
     port = free_port()
     env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, ROS_HOSTNAME="127.0.0.1")
-    cmd = ["roslaunch", "-p", str(port), "sbmpo_planner", "navigate.launch", "scenario:=" + scenario_file,
+    cmd = ["roslaunch", "-p", str(port), "llama_experiments", "navigate.launch", "scenario:=" + scenario_file,
            "cost:=" + args.cost, "rviz:=false", "auto_goal:=true", "result_file:=" + files["json"],
            "record:=" + ("true" if args.record else "false")]
     if args.record:

@@ -138,7 +138,7 @@ class Navigation(unittest.TestCase):
         # that the strides are read and used, not the model's quality.
         config = os.path.join(rospkg.RosPack().get_path(PKG), "config")
         collected = os.path.join(self.tmp, "collected.bag")
-        p = subprocess.run(["rosrun", "stride_model", "collect", "--config", os.path.join(config, "collect_small.yaml"),
+        p = subprocess.run(["rosrun", "llama_experiments", "collect", "--config", os.path.join(config, "collect_small.yaml"),
                             "--jobs", "1", "--out", collected, "--json"],
                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, timeout=120)
         self.assertEqual(p.returncode, 0, p.stderr[-2000:])

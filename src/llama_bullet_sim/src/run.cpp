@@ -25,7 +25,7 @@ void RunMonitor::update(const Simulator& sim) {
   last_ = pose;
   last_energy_ = sim.energy();
   if (sim.config().scenario) {
-    const Goal& g = sim.config().scenario->goal;
+    const GoalRegion& g = sim.config().scenario->goal;
     if (std::hypot(pose.x - g.x, pose.y - g.y) <= g.tolerance) reached_goal_ = true;
   }
 }

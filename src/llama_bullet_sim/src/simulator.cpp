@@ -238,9 +238,9 @@ void Simulator::setController(std::unique_ptr<Controller> controller) {
 
 Controller* Simulator::controller() const { return impl_->controller.get(); }
 
-StrideCommand Simulator::setCommand(const StrideCommand& command, std::string* warning) {
+GaitCommand Simulator::setCommand(const GaitCommand& command, std::string* warning) {
   std::string text;
-  const StrideCommand c = llama_controller::clampToDomain(command, &text);
+  const GaitCommand c = llama_controller::clampToDomain(command, &text);
   if (warning) *warning = text;
   if (impl_->controller) impl_->controller->setCommand(c);
   return c;

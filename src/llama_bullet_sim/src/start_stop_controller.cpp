@@ -58,7 +58,7 @@ JointVector StartStopController::update(const RobotState& state, double dt) {
   return torques;
 }
 
-void StartStopController::setCommand(const StrideCommand& command) {
+void StartStopController::setCommand(const GaitCommand& command) {
   stop_ = Stop::kNone;
   if (trot_) {
     if (queued_ || (started_by_command_ && trot_->inStartup())) {
@@ -71,7 +71,7 @@ void StartStopController::setCommand(const StrideCommand& command) {
     return;
   }
   llama_controller::GaitParams gait = gait_;
-  const StrideCommand first = llama_controller::clampToDomain(command, nullptr);
+  const GaitCommand first = llama_controller::clampToDomain(command, nullptr);
   gait.frequency = first.f;
   gait.dy = first.dy;
   // Reset now, at the last state seen, so that the start-up begins with this command.
@@ -92,13 +92,13 @@ void StartStopController::requestStand() {
   stop_index_ = trot_->strideIndex();
 }
 
-StrideCommand StartStopController::activeCommand() const { return trot_ ? trot_->activeCommand() : kStandCommand; }
+GaitCommand StartStopController::activeCommand() const { return trot_ ? trot_->activeCommand() : kStandCommand; }
 
 int StartStopController::strideIndex() const { return trot_ ? trot_->strideIndex() : 0; }
 
 bool StartStopController::inStartup() const { return !trot_ || trot_->inStartup(); }
 
-Status applyNavigationCommand(Simulator* sim, const StrideCommand& command, std::string* warning) {
+Status applyNavigationCommand(Simulator* sim, const GaitCommand& command, std::string* warning) {
   if (warning) warning->clear();
   if (!isStandCommand(command)) {
     sim->setCommand(command, warning);

@@ -11,7 +11,7 @@ double wrapAngle(double a) {
 }
 
 std::optional<StrideRecord> StrideTracker::update(double time, const Pose2D& pose, int stride_index,
-                                                  const llama_controller::StrideCommand& active,
+                                                  const llama_controller::GaitCommand& active,
                                                   bool startup, double power, double dt) {
   std::optional<StrideRecord> finished;
   if (open_) {

@@ -1,4 +1,4 @@
-// Navigation pieces of the simulator: the start/stop trot, plan files and open-loop plan runs.
+// Navigation pieces of the simulator: the start/stop trot and open-loop plan runs.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -117,35 +117,6 @@ nlohmann::json straightPlan(int n, double f) {
           {"start", {{"x", 0.0}, {"y", 0.0}, {"yaw", 0.0}}},
           {"goal", {{"x", 0.3 * n}, {"y", 0.0}, {"tolerance", 0.3}}},
           {"strides", strides}};
-}
-
-TEST(PlanFile, ParsesTheDesignFields) {
-  PlanFile p;
-  ASSERT_TRUE(parsePlanJson(straightPlan(3, 4.0), &p).ok());
-  EXPECT_EQ(p.scenario, "open");
-  EXPECT_TRUE(p.found());
-  EXPECT_EQ(p.expansions, 10u);
-  ASSERT_EQ(p.strides.size(), 3u);
-  EXPECT_DOUBLE_EQ(p.strides[2].end.x, 0.9);
-  EXPECT_DOUBLE_EQ(p.strides[1].command.f, 4.0);
-  ASSERT_TRUE(p.goal.has_value());
-  EXPECT_DOUBLE_EQ(p.goal->tolerance, 0.3);
-  EXPECT_DOUBLE_EQ(p.predicted_energy_J, 300.0);
-}
-
-TEST(PlanFile, ErrorsNameTheField) {
-  PlanFile p;
-  nlohmann::json j = straightPlan(2, 4.0);
-  j["strides"][1].erase("dy");
-  Status s = parsePlanJson(j, &p);
-  ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.error.find("strides[1].dy is missing"), std::string::npos) << s.error;
-  j = straightPlan(2, 4.0);
-  j["predicted"]["energy_J"] = "lots";
-  s = parsePlanJson(j, &p);
-  EXPECT_NE(s.error.find("predicted.energy_J must be a number"), std::string::npos) << s.error;
-  s = readPlanFile(test::writeTemp("broken_plan.json", "{\"status\": "), &p);
-  EXPECT_NE(s.error.find("broken_plan.json: not JSON"), std::string::npos) << s.error;
 }
 
 PlanRunOptions openField(double goal_x) {

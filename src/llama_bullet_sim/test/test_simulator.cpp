@@ -49,8 +49,8 @@ class RockingController : public Controller {
     stride_ = static_cast<int>(std::floor(s.time * f_ + 1e-9));
     return 600.0 * (target - s.q) - 12.0 * s.qd;
   }
-  void setCommand(const StrideCommand& c) override { pending_ = c; }
-  StrideCommand activeCommand() const override { return active_; }
+  void setCommand(const GaitCommand& c) override { pending_ = c; }
+  GaitCommand activeCommand() const override { return active_; }
   int strideIndex() const override { return stride_; }
   bool inStartup() const override { return stride_ < 2; }
   std::string name() const override { return "rocking"; }
@@ -59,7 +59,7 @@ class RockingController : public Controller {
   JointVector pose_;
   double f_;
   int stride_ = 0;
-  StrideCommand pending_, active_{3.0, 0.05};
+  GaitCommand pending_, active_{3.0, 0.05};
 };
 
 TEST(Simulator, DroppedRobotSettlesStandingAndCarriesItsWeight) {
@@ -269,7 +269,7 @@ TEST(Simulator, CommandsAreClampedIntoTheControlDomain) {
       llama_description::standingPose(sim->description(), c.stand_leg_length), 2.0);
   sim->setController(std::move(rocking));
   std::string warning;
-  StrideCommand sent = sim->setCommand({6.0, -0.3}, &warning);
+  GaitCommand sent = sim->setCommand({6.0, -0.3}, &warning);
   EXPECT_FALSE(warning.empty());
   EXPECT_DOUBLE_EQ(sent.f, 4.74);
   EXPECT_DOUBLE_EQ(sent.dy, -0.12);

@@ -10,7 +10,7 @@
 namespace llama_controller {
 
 GaitAnalysis analyseGait(const llama_description::RobotDescription& description,
-                         const GaitParams& params, const StrideCommand& command, int samples) {
+                         const GaitParams& params, const GaitCommand& command, int samples) {
   GaitAnalysis a;
   a.workspace = TrotController::checkWorkspace(description, params);
   a.joint_velocity_limit = description.joint_velocity_limit;

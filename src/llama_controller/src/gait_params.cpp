@@ -119,7 +119,7 @@ TrajectoryShape GaitParams::shape() const {
   return {stroke_length, nominal_leg_length, flight_offset, duty_cycle};
 }
 
-Status checkInDomain(const StrideCommand& command) {
+Status checkInDomain(const GaitCommand& command) {
   Status s = checkValue("f", command.f, kControlDomain.frequency);
   if (!s.ok()) return Status::failure("command " + s.error);
   s = checkValue("dy", command.dy, kControlDomain.dy);
@@ -127,10 +127,10 @@ Status checkInDomain(const StrideCommand& command) {
   return s;
 }
 
-StrideCommand clampToDomain(const StrideCommand& command, std::string* warning) {
-  const StrideCommand fallback;
+GaitCommand clampToDomain(const GaitCommand& command, std::string* warning) {
+  const GaitCommand fallback;
   std::string report;
-  StrideCommand result;
+  GaitCommand result;
   result.f = clampReport("f", command.f, kControlDomain.frequency, fallback.f, &report);
   result.dy = clampReport("dy", command.dy, kControlDomain.dy, fallback.dy, &report);
   if (warning) *warning = report.empty() ? report : "command clamped: " + report;

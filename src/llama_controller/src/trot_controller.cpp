@@ -62,7 +62,7 @@ void TrotController::reset(const RobotState& state) {
   started_ = true;
 }
 
-void TrotController::setCommand(const StrideCommand& command) {
+void TrotController::setCommand(const GaitCommand& command) {
   // The clamped command is always finite with f > 0, so the schedule accepts it.
   schedule_.setCommand(clampToDomain(command, &command_warning_));
 }
@@ -77,7 +77,7 @@ ToeTarget TrotController::legTarget(Leg leg, double leg_phase,
     return target;
   }
   const double stride_phase = schedule_.stridePhase();
-  const StrideCommand& command = schedule_.activeCommand();
+  const GaitCommand& command = schedule_.activeCommand();
   const Eigen::Vector3d& hip = kinematics.geometry().abad_origin;
   const double stroke_scale = innerStrokeScale(trajectory_.shape(), command.f, command.dy, stride_yaw_rate_,
                                                params_.inner_stroke_gain, hip.y() + offset, hip.x());

@@ -11,7 +11,7 @@ constexpr double kTimeTolerance = 1e-9;
 
 }  // namespace
 
-TrotSchedule::TrotSchedule(double startup_duration, const StrideCommand& initial)
+TrotSchedule::TrotSchedule(double startup_duration, const GaitCommand& initial)
     : startup_duration_(startup_duration), initial_(initial), active_(initial) {}
 
 void TrotSchedule::reset(double time) {
@@ -47,7 +47,7 @@ int TrotSchedule::advance(double time) {
   return boundaries;
 }
 
-Status TrotSchedule::setCommand(const StrideCommand& command) {
+Status TrotSchedule::setCommand(const GaitCommand& command) {
   if (!std::isfinite(command.f) || !(command.f > 0.0) || !std::isfinite(command.dy)) {
     return Status::failure("stride command needs a finite f > 0 and a finite dy");
   }

@@ -197,7 +197,7 @@ TEST(GaitParamsTest, ValidateNamesTheOffendingField) {
 
 TEST(ControlDomainTest, ClampReportsWhatItClamped) {
   std::string warning = "stale";
-  StrideCommand c = clampToDomain({3.5, 0.05}, &warning);
+  GaitCommand c = clampToDomain({3.5, 0.05}, &warning);
   EXPECT_EQ(c.f, 3.5);
   EXPECT_EQ(c.dy, 0.05);
   EXPECT_TRUE(warning.empty()) << warning;
@@ -215,7 +215,7 @@ TEST(ControlDomainTest, ClampReportsWhatItClamped) {
   EXPECT_NE(warning.find("dy -0.3"), std::string::npos) << warning;
 
   c = clampToDomain({std::nan(""), std::numeric_limits<double>::infinity()}, &warning);
-  EXPECT_EQ(c.f, StrideCommand().f);
+  EXPECT_EQ(c.f, GaitCommand().f);
   EXPECT_EQ(c.dy, kControlDomain.dy.max);
   EXPECT_NE(warning.find("f nan"), std::string::npos) << warning;
 

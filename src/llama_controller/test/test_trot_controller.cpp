@@ -127,12 +127,12 @@ TEST_F(TrotControllerTest, TrotsDiagonalPairsWithCommandsAtBoundariesAndContinuo
   TrotController c(description_, params);
   struct Request {
     double time;
-    StrideCommand command;
+    GaitCommand command;
   };
   const std::vector<Request> requests = {
       {1.6, {3.0, 0.12}}, {2.3, {4.74, -0.12}}, {2.31, {2.5, -0.12}}, {3.1, {4.0, 0.0}}};
   size_t next_request = 0;
-  StrideCommand requested = params.initialCommand();
+  GaitCommand requested = params.initialCommand();
   bool pending = false;
 
   std::vector<StepRecord> records;
@@ -147,7 +147,7 @@ TEST_F(TrotControllerTest, TrotsDiagonalPairsWithCommandsAtBoundariesAndContinuo
       requested = requests[next_request++].command;
       pending = true;
     }
-    const StrideCommand active_before = c.activeCommand();
+    const GaitCommand active_before = c.activeCommand();
     const int stride_before = c.strideIndex();
     c.update(standingState(c, t), kDt);
 

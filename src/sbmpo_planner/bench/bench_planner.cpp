@@ -50,8 +50,8 @@ const PlanningProblem& problem(const std::string& name) {
   static std::map<std::string, PlanningProblem> cache;
   auto it = cache.find(name);
   if (it == cache.end()) {
-    llama_bullet_sim::Scenario sc;
-    const Status s = llama_bullet_sim::loadScenario(scenarioFile(name), &sc);
+    llama_world::Scenario sc;
+    const Status s = llama_world::loadScenario(scenarioFile(name), &sc);
     if (!s.ok()) throw std::runtime_error(s.error);
     it = cache.emplace(name, problemFromScenario(sc)).first;
   }
@@ -125,9 +125,9 @@ void BM_Replan(benchmark::State& state, const std::string& scenario, const std::
   auto planner = makePlanner(defaults(cost), pr);
   const Plan original = planner->solve(pr.start, pr.goal);
   const PlannedStride& at = original.strides[2 * original.strides.size() / 3];
-  llama_bullet_sim::Scenario sc;
-  llama_bullet_sim::loadScenario(scenarioFile(scenario), &sc);
-  llama_bullet_sim::Obstacle box;
+  llama_world::Scenario sc;
+  llama_world::loadScenario(scenarioFile(scenario), &sc);
+  llama_world::Obstacle box;
   box.x = at.end.x;
   box.y = at.end.y;
   box.yaw = at.end.theta;

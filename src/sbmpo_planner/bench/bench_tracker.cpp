@@ -41,8 +41,8 @@ const Case& problemCase(const std::string& scenario, const std::string& cost) {
   auto it = cache.find(key);
   if (it == cache.end()) {
     Case c;
-    llama_bullet_sim::Scenario sc;
-    Status s = llama_bullet_sim::loadScenario(scenariosDir() + "/" + scenario + ".yaml", &sc);
+    llama_world::Scenario sc;
+    Status s = llama_world::loadScenario(scenariosDir() + "/" + scenario + ".yaml", &sc);
     if (s.ok()) s = loadPlannerParams(defaultParamsFile(), &c.params);
     if (!s.ok()) throw std::runtime_error(s.error);
     c.params.cost = cost;

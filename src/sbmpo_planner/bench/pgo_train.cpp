@@ -18,9 +18,9 @@
 #include "sbmpo_planner/stride_model_adapter.h"
 
 using namespace sbmpo_planner;
-using llama_bullet_sim::Obstacle;
-using llama_bullet_sim::ObstacleType;
-using llama_bullet_sim::Scenario;
+using llama_world::Obstacle;
+using llama_world::ObstacleType;
+using llama_world::Scenario;
 
 namespace {
 

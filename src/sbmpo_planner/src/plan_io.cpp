@@ -2,14 +2,14 @@
 
 #include <fstream>
 
-#include "llama_bullet_sim/plan_follower.h"
+#include "llama_world/plan_file.h"
 
 namespace sbmpo_planner {
 
-PlanningProblem problemFromScenario(const llama_bullet_sim::Scenario& scenario) {
+PlanningProblem problemFromScenario(const llama_world::Scenario& scenario) {
   PlanningProblem p;
   p.name = scenario.name;
-  p.grid = llama_bullet_sim::rasterize(scenario);
+  p.grid = llama_world::rasterize(scenario);
   p.start = {scenario.start.x, scenario.start.y, wrapAngle(scenario.start.yaw)};
   p.goal = {scenario.goal.x, scenario.goal.y, scenario.goal.tolerance};
   return p;
@@ -57,21 +57,21 @@ nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const s
   return j;
 }
 
-Status planFromPlanFile(const llama_bullet_sim::PlanFile& file, const llama_bullet_sim::Scenario& scenario, Plan* plan) {
+Status planFromPlanFile(const llama_world::PlanFile& file, const llama_world::Scenario& scenario, Plan* plan) {
   Plan p;
   Status s = parsePlanStatus(file.status, &p.status);
   if (!s.ok()) return s;
   p.message = file.message;
   p.planning_time_ms = file.planning_time_ms;
   p.expansions = file.expansions;
-  const llama_bullet_sim::Pose2D start = file.start ? *file.start : scenario.start;
-  const llama_bullet_sim::Goal goal = file.goal ? *file.goal : scenario.goal;
+  const llama_world::Pose2D start = file.start ? *file.start : scenario.start;
+  const llama_world::GoalRegion goal = file.goal ? *file.goal : scenario.goal;
   p.start = {start.x, start.y, wrapAngle(start.yaw)};
   p.goal = {goal.x, goal.y, goal.tolerance};
   p.distance = file.predicted_distance_m;
   p.energy = file.predicted_energy_J;
   p.duration = file.predicted_duration_s;
-  for (const llama_bullet_sim::PlanStride& e : file.strides) {
+  for (const llama_world::PlanStride& e : file.strides) {
     PlannedStride st;
     st.control = {e.command.f, e.command.dy};
     st.duration = e.duration;
@@ -87,10 +87,10 @@ Status planFromPlanFile(const llama_bullet_sim::PlanFile& file, const llama_bull
 
 Status planFromJson(const nlohmann::json& j, Plan* plan) {
   // One reader of the format for both sides: the simulator's (which cannot link the planner).
-  llama_bullet_sim::PlanFile file;
-  const Status s = llama_bullet_sim::parsePlanJson(j, &file);
+  llama_world::PlanFile file;
+  const Status s = llama_world::parsePlanJson(j, &file);
   if (!s.ok()) return Status::failure("plan JSON: " + s.error);
-  return planFromPlanFile(file, llama_bullet_sim::Scenario(), plan);
+  return planFromPlanFile(file, llama_world::Scenario(), plan);
 }
 
 Status writeJsonFile(const std::string& file, const nlohmann::json& json) {
@@ -102,10 +102,10 @@ Status writeJsonFile(const std::string& file, const nlohmann::json& json) {
 }
 
 Status loadPlanFile(const std::string& file, Plan* plan) {
-  llama_bullet_sim::PlanFile parsed;
-  const Status s = llama_bullet_sim::readPlanFile(file, &parsed);
+  llama_world::PlanFile parsed;
+  const Status s = llama_world::readPlanFile(file, &parsed);
   if (!s.ok()) return s;
-  return planFromPlanFile(parsed, llama_bullet_sim::Scenario(), plan);
+  return planFromPlanFile(parsed, llama_world::Scenario(), plan);
 }
 
 }  // namespace sbmpo_planner

@@ -3,7 +3,7 @@
 #include <memory>
 #include <vector>
 
-#include "llama_bullet_sim/scenario.h"
+#include "llama_world/scenario.h"
 #include "sbmpo_planner/planner.h"
 
 namespace sbmpo_planner {
@@ -11,17 +11,17 @@ namespace test {
 
 /// A scenario of the given bounds and obstacles, rasterised like the simulator does.
 inline OccupancyGrid makeGrid(double x_min, double x_max, double y_min, double y_max, double res,
-                              const std::vector<llama_bullet_sim::Obstacle>& obstacles = {}) {
-  llama_bullet_sim::Scenario s;
+                              const std::vector<llama_world::Obstacle>& obstacles = {}) {
+  llama_world::Scenario s;
   s.bounds = {x_min, x_max, y_min, y_max};
   s.resolution = res;
   s.obstacles = obstacles;
-  return llama_bullet_sim::rasterize(s);
+  return llama_world::rasterize(s);
 }
 
-inline llama_bullet_sim::Obstacle box(double x, double y, double sx, double sy, double yaw = 0.0) {
-  llama_bullet_sim::Obstacle o;
-  o.type = llama_bullet_sim::ObstacleType::kBox;
+inline llama_world::Obstacle box(double x, double y, double sx, double sy, double yaw = 0.0) {
+  llama_world::Obstacle o;
+  o.type = llama_world::ObstacleType::kBox;
   o.x = x;
   o.y = y;
   o.size_x = sx;
@@ -30,9 +30,9 @@ inline llama_bullet_sim::Obstacle box(double x, double y, double sx, double sy, 
   return o;
 }
 
-inline llama_bullet_sim::Obstacle cylinder(double x, double y, double r) {
-  llama_bullet_sim::Obstacle o;
-  o.type = llama_bullet_sim::ObstacleType::kCylinder;
+inline llama_world::Obstacle cylinder(double x, double y, double r) {
+  llama_world::Obstacle o;
+  o.type = llama_world::ObstacleType::kCylinder;
   o.x = x;
   o.y = y;
   o.radius = r;

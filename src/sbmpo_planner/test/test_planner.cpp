@@ -17,9 +17,9 @@ using test::cylinder;
 using test::makeGrid;
 using test::makePlanner;
 
-OccupancyGrid fieldGrid(const std::vector<llama_bullet_sim::Obstacle>& extra = {}) {
+OccupancyGrid fieldGrid(const std::vector<llama_world::Obstacle>& extra = {}) {
   // The analytic model turns with a radius of 1.6 m at best: obstacles leave room to steer.
-  std::vector<llama_bullet_sim::Obstacle> obs = {cylinder(4.0, 3.5, 0.35), cylinder(5.5, 2.3, 0.4), box(7.0, 4.3, 0.3, 1.6),
+  std::vector<llama_world::Obstacle> obs = {cylinder(4.0, 3.5, 0.35), cylinder(5.5, 2.3, 0.4), box(7.0, 4.3, 0.3, 1.6),
                                                  cylinder(8.5, 1.6, 0.3)};
   obs.insert(obs.end(), extra.begin(), extra.end());
   return makeGrid(0.0, 12.0, 0.0, 6.0, 0.05, obs);
@@ -579,7 +579,7 @@ TEST(PlannerHeuristic, GeodesicBoundGoesAroundWallsAndStaysBelowTheCostToGo) {
 TEST(PlannerHeuristic, GeodesicCellCacheAnswersBitForBitTheExactQuery) {
   // Two walls with a gap (the gap scenario's shape), a U of three walls, and walls that touch.
   struct Case {
-    std::vector<llama_bullet_sim::Obstacle> obstacles;
+    std::vector<llama_world::Obstacle> obstacles;
     GoalRegion goal;
   };
   const std::vector<Case> cases = {

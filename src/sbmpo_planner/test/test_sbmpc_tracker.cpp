@@ -19,11 +19,11 @@ using test::makeGrid;
 
 // A field with a few obstacles between start and goal (the analytic model turns with a radius of
 // 1.6 m at best).
-std::vector<llama_bullet_sim::Obstacle> fieldObstacles() {
+std::vector<llama_world::Obstacle> fieldObstacles() {
   return {cylinder(4.0, 3.6, 0.35), cylinder(6.0, 2.2, 0.4), box(8.0, 4.2, 0.3, 1.6)};
 }
-OccupancyGrid fieldGrid(const std::vector<llama_bullet_sim::Obstacle>& extra = {}) {
-  std::vector<llama_bullet_sim::Obstacle> obs = fieldObstacles();
+OccupancyGrid fieldGrid(const std::vector<llama_world::Obstacle>& extra = {}) {
+  std::vector<llama_world::Obstacle> obs = fieldObstacles();
   obs.insert(obs.end(), extra.begin(), extra.end());
   return makeGrid(0.0, 13.0, 0.0, 6.0, 0.05, obs);
 }

@@ -27,8 +27,8 @@ std::shared_ptr<const StrideModelAdapter> defaultModel() {
 }
 
 PlanningProblem loadProblem(const std::string& name) {
-  llama_bullet_sim::Scenario sc;
-  const Status s = llama_bullet_sim::loadScenario(scenariosDir() + "/" + name + ".yaml", &sc);
+  llama_world::Scenario sc;
+  const Status s = llama_world::loadScenario(scenariosDir() + "/" + name + ".yaml", &sc);
   EXPECT_TRUE(s.ok()) << s.error;
   return problemFromScenario(sc);
 }

@@ -69,7 +69,7 @@ Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& 
       Status s = store->openRun(run, source_name, &writer);
       std::size_t strides = 0;
       if (s.ok()) {
-        s = source->run(run, [&](const StrideSample& sample) {
+        s = source->run(run, [&](const StrideRecord& sample) {
           ++strides;
           return writer->write(sample);
         });

@@ -6,12 +6,12 @@
 
 namespace stride_model {
 
-TrainingData selectTrainingData(const std::vector<StrideSample>& samples, double f_min, double f_max,
+TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, double f_min, double f_max,
                                 double dy_min, double dy_max, int settle_strides, SampleFilterReport* report) {
   SampleFilterReport r;
-  std::vector<const StrideSample*> kept;
+  std::vector<const StrideRecord*> kept;
   kept.reserve(samples.size());
-  for (const StrideSample& s : samples) {
+  for (const StrideRecord& s : samples) {
     if (s.startup) {
       ++r.startup;
       continue;
@@ -20,7 +20,7 @@ TrainingData selectTrainingData(const std::vector<StrideSample>& samples, double
       ++r.settling;
       continue;
     }
-    const double v[] = {s.f, s.dy, s.omega, s.vx, s.vy, s.power};
+    const double v[] = {s.f, s.dy, s.omega, s.vx, s.vy, s.mean_power};
     bool finite = true;
     for (double x : v) finite = finite && std::isfinite(x);
     if (!finite) {
@@ -39,7 +39,7 @@ TrainingData selectTrainingData(const std::vector<StrideSample>& samples, double
   for (std::size_t i = 0; i < kept.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
     data.inputs.col(c) << kept[i]->f, kept[i]->dy;
-    data.targets.col(c) << kept[i]->omega, kept[i]->vx, kept[i]->vy, kept[i]->power;
+    data.targets.col(c) << kept[i]->omega, kept[i]->vx, kept[i]->vy, kept[i]->mean_power;
   }
   r.kept = kept.size();
   if (report) *report = r;

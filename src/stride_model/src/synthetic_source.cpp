@@ -18,9 +18,9 @@ Eigen::Vector4d SyntheticRelation::steady(double f, double dy) const {
 Status SyntheticStrideSource::run(const RunSpec& spec, const StrideSink& sink) {
   const SyntheticRelation& rel = relation_;
   Random rng(spec.seed);
-  StrideSample s;
+  StrideRecord s;
   double time = rel.stand_time;
-  Pose2 pose;
+  Pose2D pose;
   std::uint32_t index = 0;
   Eigen::Vector4d previous = Eigen::Vector4d::Zero();
   bool have_previous = false;
@@ -47,18 +47,18 @@ Status SyntheticStrideSource::run(const RunSpec& spec, const StrideSink& sink) {
       s.omega = mean(0) + rel.noise_omega * rng.normal();
       s.vx = mean(1) * (1.0 + rel.noise_vx * rng.normal());
       s.vy = mean(2) + rel.noise_vy * rng.normal();
-      s.power = mean(3) * (1.0 + rel.noise_power * rng.normal());
-      s.energy = s.power * s.duration;
+      s.mean_power = mean(3) * (1.0 + rel.noise_power * rng.normal());
+      s.energy = s.mean_power * s.duration;
       s.start_pose = pose;
       // Body-frame mean velocity of the start pose, integrated at the mid-stride heading.
-      const double heading = pose.theta + 0.5 * s.omega * s.duration;
+      const double heading = pose.yaw + 0.5 * s.omega * s.duration;
       const double dx = s.vx * s.duration, dyl = s.vy * s.duration;
       pose.x += std::cos(heading) * dx - std::sin(heading) * dyl;
       pose.y += std::sin(heading) * dx + std::cos(heading) * dyl;
-      pose.theta = std::remainder(pose.theta + s.omega * s.duration, 2.0 * M_PI);
+      pose.yaw = std::remainder(pose.yaw + s.omega * s.duration, 2.0 * M_PI);
       s.end_pose = pose;
+      s.start_time = time;
       time += s.duration;
-      s.stamp = time;
       const Status st = sink(s);
       if (!st.ok()) return st;
       previous = mean;

@@ -7,7 +7,6 @@
 
 #include "stride_model/collector.h"
 #include "stride_model/run_plan.h"
-#include "stride_model/sim_stride_source.h"
 #include "stride_model/stride_model.h"
 #include "stride_model/synthetic_source.h"
 
@@ -75,98 +74,31 @@ TEST(SyntheticSource, FollowsItsRelationAndFlagsStartup) {
   spec.startup_strides = 2;
   spec.segments = {{3.0, 0.05, 6}, {4.0, -0.05, 4}};
   spec.seed = 9;
-  std::vector<StrideSample> strides;
+  std::vector<StrideRecord> strides;
   SyntheticStrideSource source;
-  ASSERT_TRUE(source.run(spec, [&](const StrideSample& s) { strides.push_back(s); return Status::success(); }).ok());
+  ASSERT_TRUE(source.run(spec, [&](const StrideRecord& s) { strides.push_back(s); return Status::success(); }).ok());
   ASSERT_EQ(strides.size(), 10u);
   for (std::size_t i = 0; i < strides.size(); ++i) {
     EXPECT_EQ(strides[i].index, i);
     EXPECT_EQ(strides[i].startup, i < 2);
     EXPECT_EQ(strides[i].f, i < 6 ? 3.0 : 4.0);
     if (i > 0) {
-      EXPECT_GT(strides[i].stamp, strides[i - 1].stamp);
+      EXPECT_GT(strides[i].start_time, strides[i - 1].start_time);
       EXPECT_EQ(strides[i].start_pose, strides[i - 1].end_pose);
     }
   }
   // A sink failure stops the run with that error.
   int calls = 0;
-  const Status s = source.run(spec, [&](const StrideSample&) { return ++calls == 3 ? Status::failure("disk full") : Status::success(); });
+  const Status s = source.run(spec, [&](const StrideRecord&) { return ++calls == 3 ? Status::failure("disk full") : Status::success(); });
   EXPECT_EQ(s.error, "disk full");
   EXPECT_EQ(calls, 3);
-}
-
-// The committed default model against the simulator's steady trot: at the Table II point and at a
-// slow turning one, 40 strides after the start-up and 5 settling strides; their mean forward speed
-// and mean power (energy over time) are within 10 % of the model's prediction.
-TEST(DefaultModel, PredictsTheSimulatorsSteadyTrotWithin10Percent) {
-  StrideModel model;
-  const Status loaded = StrideModel::load(std::string(STRIDE_MODEL_SOURCE_DIR) + "/models/default.json", &model);
-  ASSERT_TRUE(loaded.ok()) << loaded.error;
-  std::unique_ptr<StrideSource> source;
-  ASSERT_TRUE(makeSimulatorStrideSource(&source).ok());
-  for (const auto& point : {std::pair<double, double>{4.74, 0.0}, std::pair<double, double>{3.0, 0.06}}) {
-    RunSpec spec;
-    spec.id = 1;
-    spec.kind = "sweep";
-    spec.startup_strides = 3;
-    spec.segments = {{point.first, point.second, 48}};
-    std::vector<StrideSample> strides;
-    const Status s = source->run(spec, [&](const StrideSample& x) { strides.push_back(x); return Status::success(); });
-    ASSERT_TRUE(s.ok()) << s.error;
-    ASSERT_EQ(strides.size(), 48u);
-    double vx = 0.0, energy = 0.0, time = 0.0;
-    int n = 0;
-    for (std::size_t i = 8; i < strides.size(); ++i) {  // after start-up (3) and settling (5)
-      vx += strides[i].vx;
-      energy += strides[i].energy;
-      time += strides[i].duration;
-      ++n;
-    }
-    vx /= n;
-    const double power = energy / time;
-    const Prediction p = model.predict(point.first, point.second);
-    EXPECT_NEAR(vx, p.vx, 0.10 * p.vx) << "f " << point.first << " dy " << point.second;
-    EXPECT_NEAR(power, p.power, 0.10 * p.power) << "f " << point.first << " dy " << point.second;
-    std::printf("default model at f %.2f dy %.2f: simulated vx %.3f m/s, P %.0f W; model vx %.3f m/s, P %.0f W\n",
-                point.first, point.second, vx, power, p.vx, p.power);
-  }
-}
-
-TEST(SimulatorSource, RunsTheTrotThroughThePlannedCommands) {
-  std::unique_ptr<StrideSource> source;
-  const Status made = makeSimulatorStrideSource(&source);
-  ASSERT_TRUE(made.ok()) << made.error;
-  EXPECT_EQ(source->source(), "simulation");
-  RunSpec spec;
-  spec.id = 5;
-  spec.kind = "random";
-  spec.startup_strides = 2;
-  spec.segments = {{4.0, 0.0, 4}, {3.0, 0.1, 3}, {4.74, -0.06, 2}};
-  std::vector<StrideSample> strides;
-  const Status s = source->run(spec, [&](const StrideSample& x) { strides.push_back(x); return Status::success(); });
-  ASSERT_TRUE(s.ok()) << s.error;
-  ASSERT_EQ(strides.size(), 9u);
-  const double planned_f[] = {4.0, 4.0, 4.0, 4.0, 3.0, 3.0, 3.0, 4.74, 4.74};
-  const double planned_dy[] = {0.0, 0.0, 0.0, 0.0, 0.1, 0.1, 0.1, -0.06, -0.06};
-  for (std::size_t i = 0; i < strides.size(); ++i) {
-    EXPECT_EQ(strides[i].f, planned_f[i]) << "stride " << i;  // each stride ran its own command
-    EXPECT_EQ(strides[i].dy, planned_dy[i]) << "stride " << i;
-    if (i < 2) {
-      EXPECT_TRUE(strides[i].startup);
-    }
-    EXPECT_NEAR(strides[i].duration, 1.0 / planned_f[i], 0.05 / planned_f[i]);
-    EXPECT_GT(strides[i].power, 0.0);
-    EXPECT_NEAR(strides[i].energy, strides[i].power * strides[i].duration, 1e-6 * strides[i].energy);
-  }
-  EXPECT_GT(strides[3].vx, 0.5);      // trotting forward at 4 Hz
-  EXPECT_GT(strides[6].omega, 0.05);  // turning left with dy > 0
 }
 
 /// Keeps runs in memory; the ones in `done` count as recorded before.
 class MemoryStore : public RunStore {
  public:
   std::set<int> done;
-  std::map<int, std::vector<StrideSample>> runs;
+  std::map<int, std::vector<StrideRecord>> runs;
   std::mutex mutex;
   bool hasRun(const RunSpec& run) const override { return done.count(run.id) > 0; }
   Status openRun(const RunSpec& run, const std::string&, std::unique_ptr<RunWriter>* writer) override;
@@ -175,7 +107,7 @@ class MemoryStore : public RunStore {
 class MemoryWriter : public RunWriter {
  public:
   MemoryWriter(MemoryStore* store, int id) : store_(store), id_(id) {}
-  Status write(const StrideSample& s) override {
+  Status write(const StrideRecord& s) override {
     pending_.push_back(s);
     return Status::success();
   }
@@ -188,7 +120,7 @@ class MemoryWriter : public RunWriter {
  private:
   MemoryStore* store_;
   int id_;
-  std::vector<StrideSample> pending_;
+  std::vector<StrideRecord> pending_;
 };
 
 Status MemoryStore::openRun(const RunSpec& run, const std::string&, std::unique_ptr<RunWriter>* writer) {
@@ -240,14 +172,14 @@ TEST(Collector, RunsThePlanInParallelAndResumes) {
   // The same plan twice gives the same strides (per-run seeds, whatever the thread schedule).
   MemoryStore again;
   ASSERT_TRUE(collectRuns(plan, syntheticFactory(), &again, 1, false, {}, nullptr).ok());
-  EXPECT_EQ(again.runs[7].back().power, store.runs[7].back().power);
+  EXPECT_EQ(again.runs[7].back().mean_power, store.runs[7].back().mean_power);
 }
 
 class FailingSource : public StrideSource {
  public:
   Status run(const RunSpec& spec, const StrideSink& sink) override {
     if (spec.id == 2) return Status::failure("robot fell");
-    return sink(StrideSample());
+    return sink(StrideRecord());
   }
   std::string source() const override { return "failing"; }
 };

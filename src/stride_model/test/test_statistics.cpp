@@ -47,14 +47,14 @@ TEST(RSquared, ScoresPerOutputAndOverallMean) {
 }
 
 TEST(TrainingData, SelectionExcludesStartupNonFiniteAndOutOfDomain) {
-  std::vector<StrideSample> samples(6);
+  std::vector<StrideRecord> samples(6);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     samples[i].f = 3.0;
     samples[i].dy = 0.01 * static_cast<double>(i);
     samples[i].vx = static_cast<double>(i);
   }
   samples[1].startup = true;
-  samples[2].power = std::nan("");
+  samples[2].mean_power = std::nan("");
   samples[3].f = 5.0;
   SampleFilterReport r;
   const TrainingData d = selectTrainingData(samples, 2.5, 4.74, -0.12, 0.12, 0, &r);
@@ -69,7 +69,7 @@ TEST(TrainingData, SelectionExcludesStartupNonFiniteAndOutOfDomain) {
 }
 
 TEST(TrainingData, SelectionLeavesOutTheStridesSettlingAfterAChange) {
-  std::vector<StrideSample> samples(6);
+  std::vector<StrideRecord> samples(6);
   for (std::size_t i = 0; i < samples.size(); ++i) {
     samples[i].f = 3.0;
     samples[i].vx = static_cast<double>(i);

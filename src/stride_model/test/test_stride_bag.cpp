@@ -17,27 +17,27 @@ bool exists(const std::string& f) {
   return ::stat(f.c_str(), &st) == 0;
 }
 
-std::vector<StrideSample> someStrides(int n, std::uint64_t seed) {
+std::vector<StrideRecord> someStrides(int n, std::uint64_t seed) {
   RunSpec spec;
   spec.id = 0;
   spec.startup_strides = 2;
   spec.segments = {{3.5, 0.06, n / 2}, {2.5, -0.1, n - n / 2}};
   spec.seed = seed;
-  std::vector<StrideSample> out;
+  std::vector<StrideRecord> out;
   SyntheticStrideSource source;
-  source.run(spec, [&](const StrideSample& s) { out.push_back(s); return Status::success(); });
+  source.run(spec, [&](const StrideRecord& s) { out.push_back(s); return Status::success(); });
   return out;
 }
 
-void writeBag(const std::string& file, const std::vector<StrideSample>& strides) {
+void writeBag(const std::string& file, const std::vector<StrideRecord>& strides) {
   std::unique_ptr<StrideBagWriter> w;
   ASSERT_TRUE(StrideBagWriter::open(file, "unit-test", &w).ok());
-  for (const StrideSample& s : strides) ASSERT_TRUE(w->write(s).ok());
+  for (const StrideRecord& s : strides) ASSERT_TRUE(w->write(s).ok());
   ASSERT_TRUE(w->close().ok());
 }
 
-void expectEqual(const StrideSample& a, const StrideSample& b) {
-  EXPECT_NEAR(a.stamp, b.stamp, 1e-9);  // ros::Time keeps whole nanoseconds
+void expectEqual(const StrideRecord& a, const StrideRecord& b) {
+  EXPECT_NEAR(a.endTime(), b.endTime(), 1e-9);  // ros::Time keeps whole nanoseconds
   EXPECT_EQ(a.index, b.index);
   EXPECT_EQ(a.startup, b.startup);
   EXPECT_EQ(a.f, b.f);
@@ -48,16 +48,16 @@ void expectEqual(const StrideSample& a, const StrideSample& b) {
   EXPECT_EQ(a.vx, b.vx);
   EXPECT_EQ(a.vy, b.vy);
   EXPECT_EQ(a.omega, b.omega);
-  EXPECT_EQ(a.power, b.power);
+  EXPECT_EQ(a.mean_power, b.mean_power);
   EXPECT_EQ(a.energy, b.energy);
 }
 
 TEST(StrideBag, WrittenStridesReadBackEqual) {
   const std::string file = test::tempPath("roundtrip.bag");
-  const std::vector<StrideSample> strides = someStrides(40, 1);
+  const std::vector<StrideRecord> strides = someStrides(40, 1);
   std::unique_ptr<StrideBagWriter> w;
   ASSERT_TRUE(StrideBagWriter::open(file, "unit-test", &w).ok());
-  for (const StrideSample& s : strides) ASSERT_TRUE(w->write(s).ok());
+  for (const StrideRecord& s : strides) ASSERT_TRUE(w->write(s).ok());
   // Until close() only the .partial file exists: nothing looks complete.
   EXPECT_FALSE(exists(file));
   EXPECT_TRUE(exists(file + ".partial"));
@@ -117,7 +117,7 @@ TEST(StrideBag, WriterDestroyedWithoutCloseLeavesOnlyThePartialFile) {
   {
     std::unique_ptr<StrideBagWriter> w;
     ASSERT_TRUE(StrideBagWriter::open(file, "unit-test", &w).ok());
-    for (const StrideSample& s : someStrides(10, 3)) ASSERT_TRUE(w->write(s).ok());
+    for (const StrideRecord& s : someStrides(10, 3)) ASSERT_TRUE(w->write(s).ok());
   }
   EXPECT_FALSE(exists(file));
   EXPECT_TRUE(exists(file + ".partial"));
@@ -151,7 +151,7 @@ TEST(StrideBag, RunStoreCollectsResumesAndMergesInPlanOrder) {
   EXPECT_EQ(r.runs_skipped, 3);
 
   std::vector<std::string> parts;
-  std::vector<StrideSample> expected;
+  std::vector<StrideRecord> expected;
   for (const RunSpec& run : plan) {
     parts.push_back(store.runFile(run));
     StrideBagContents c;

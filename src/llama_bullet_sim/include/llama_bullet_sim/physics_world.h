@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "llama_bullet_sim/ground_contact.h"
-#include "llama_bullet_sim/scenario.h"
+#include "llama_bullet_sim/world.h"
 
 namespace llama_bullet_sim {
 

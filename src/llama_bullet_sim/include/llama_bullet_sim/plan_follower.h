@@ -10,45 +10,11 @@
 
 #include "llama_bullet_sim/controller_factory.h"
 #include "llama_bullet_sim/run.h"
-#include "llama_bullet_sim/scenario.h"
 #include "llama_bullet_sim/stride_tracker.h"
+#include "llama_world/plan_file.h"
+#include "llama_world/scenario.h"
 
 namespace llama_bullet_sim {
-
-/// One stride of a plan: the control and what the planner predicts for it.
-struct PlanStride {
-  StrideCommand command;
-  Pose2D end;             //!< predicted pose at the end of the stride
-  double duration = 0.0;  //!< [s]
-  double energy = 0.0;    //!< predicted [J] (0 when the file gives none)
-  double distance = 0.0;  //!< predicted [m] (0 when the file gives none)
-};
-
-/// A plan file (DESIGN.md "Plan", written by `sbmpo_plan --out`) as the simulator side reads it.
-struct PlanFile {
-  std::string scenario;
-  std::string cost;       //!< "energy" or "distance"
-  std::string status;     //!< "exact", "approximate", "timeout", "no_path", ...
-  std::string message;
-  std::string model;      //!< the stride model the plan was made with (may be empty)
-  double planning_time_ms = 0.0;
-  std::size_t expansions = 0;
-  std::optional<Pose2D> start;  //!< when the file gives one
-  std::optional<Goal> goal;     //!< when the file gives one
-  double predicted_distance_m = 0.0;
-  double predicted_energy_J = 0.0;
-  double predicted_duration_s = 0.0;
-  std::vector<PlanStride> strides;
-  /// The status names a path ("exact" or "approximate").
-  bool found() const { return status == "exact" || status == "approximate"; }
-};
-
-/// Reads the DESIGN.md plan fields (scenario, cost, status, planning_time_ms, expansions,
-/// predicted, strides; optional message, model, start, goal, per-stride energy_J and distance_m).
-/// Errors name the missing or bad field; every number must be finite.
-Status parsePlanJson(const nlohmann::json& json, PlanFile* plan);
-/// parsePlanJson() of a file; errors start with the file name.
-Status readPlanFile(const std::string& file, PlanFile* plan);
 
 /// Configuration a follower may need besides the plan and the scenario.
 struct FollowerOptions {
@@ -73,8 +39,7 @@ struct FollowerStatus {
 /// stride ends, the next stride has already begun with the command latched before, so next()
 /// chooses the command of the stride after that one. The robot starts standing (a
 /// StartStopController); begin() gives the first two commands, sent together.
-/// Implementations: OpenLoopFollower here, sbmpo_planner/SbmpcFollower as a pluginlib plugin of this
-/// base class (it needs the planner, which depends on this package). Needs a default constructor.
+/// Implementations: OpenLoopFollower here, llama_experiments::SbmpcFollower (the SBMPC tracker).
 class PlanFollower {
  public:
   virtual ~PlanFollower() = default;
@@ -82,10 +47,10 @@ class PlanFollower {
   virtual Status initialize(const PlanFile& plan, const Scenario& scenario, const FollowerOptions& options) = 0;
   /// While the robot stands at @p pose: the commands of the first and of the second stride
   /// (kStandCommand when the plan ends before).
-  virtual std::array<StrideCommand, 2> begin(const Pose2D& pose) = 0;
+  virtual std::array<GaitCommand, 2> begin(const Pose2D& pose) = 0;
   /// At the end of @p finished, with the robot measured at @p measured: the command of the stride
   /// after the one now beginning; kStandCommand to stop.
-  virtual StrideCommand next(const Pose2D& measured, const StrideRecord& finished) = 0;
+  virtual GaitCommand next(const Pose2D& measured, const StrideRecord& finished) = 0;
   virtual const FollowerStatus& status() const = 0;
   /// "open_loop", "sbmpc".
   virtual std::string name() const = 0;
@@ -95,13 +60,13 @@ class PlanFollower {
 class OpenLoopFollower : public PlanFollower {
  public:
   Status initialize(const PlanFile& plan, const Scenario& scenario, const FollowerOptions& options) override;
-  std::array<StrideCommand, 2> begin(const Pose2D& pose) override;
-  StrideCommand next(const Pose2D& measured, const StrideRecord& finished) override;
+  std::array<GaitCommand, 2> begin(const Pose2D& pose) override;
+  GaitCommand next(const Pose2D& measured, const StrideRecord& finished) override;
   const FollowerStatus& status() const override { return status_; }
   std::string name() const override { return "open_loop"; }
 
  private:
-  StrideCommand command(std::size_t i) const;
+  GaitCommand command(std::size_t i) const;
   std::vector<PlanStride> strides_;
   std::size_t sent_ = 0;
   FollowerStatus status_;
@@ -125,7 +90,7 @@ struct PlanRunReport {
   /// "goal", "fell", "stopped" (the follower stood the robot), "time_limit".
   std::string end_reason;
   std::vector<Pose2D> executed;  //!< base_link at the start of the first stride and every stride end
-  std::vector<StrideCommand> commands;  //!< every command sent, in order (begin()'s two first)
+  std::vector<GaitCommand> commands;  //!< every command sent, in order (begin()'s two first)
 };
 
 /// Runs @p plan with @p follower (already initialized with it). @p on_stride sees every finished

@@ -55,7 +55,7 @@ class RunMonitor {
 struct GaitRunOptions {
   SimConfig config;
   ControllerChoice controller;
-  StrideCommand gait;         //!< applied at the first stride boundary after the start-up
+  GaitCommand gait;         //!< applied at the first stride boundary after the start-up
   double duration = 10.0;     //!< simulated time of the run, start-up included [s]
   bool stop_at_goal = true;   //!< end when base_link reaches the scenario's goal
   bool stop_on_fall = true;

@@ -11,7 +11,7 @@
 
 #include "llama_bullet_sim/motor_model.h"
 #include "llama_bullet_sim/physics_world.h"
-#include "llama_bullet_sim/scenario.h"
+#include "llama_bullet_sim/world.h"
 #include "llama_bullet_sim/stride_tracker.h"
 #include "llama_controller/controller.h"
 #include "llama_description/robot_description.h"
@@ -20,7 +20,7 @@ namespace llama_bullet_sim {
 
 using llama_controller::Controller;
 using llama_controller::RobotState;
-using llama_controller::StrideCommand;
+using llama_controller::GaitCommand;
 using llama_description::JointVector;
 using llama_description::kNumJoints;
 using llama_description::kNumLegs;
@@ -107,7 +107,7 @@ class Simulator {
   /// Clamps @p command into the control domain (llama_controller::clampToDomain())
   /// and hands it to the controller, which applies it at its next stride
   /// boundary. Returns what was sent; @p warning (optional) says what was clamped.
-  StrideCommand setCommand(const StrideCommand& command, std::string* warning = nullptr);
+  GaitCommand setCommand(const GaitCommand& command, std::string* warning = nullptr);
 
   void step();                 //!< one physics step
   void run(double until);      //!< steps while time() < until [s]

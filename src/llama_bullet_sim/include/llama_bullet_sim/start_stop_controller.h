@@ -11,8 +11,7 @@ namespace llama_bullet_sim {
 
 /// The command that means "stand": f = 0 (GaitCommand convention of the navigation stack; every
 /// other command is a stride command and is clamped into the control domain).
-constexpr StrideCommand kStandCommand{0.0, 0.0};
-inline bool isStandCommand(const StrideCommand& c) { return c.f == 0.0; }
+inline bool isStandCommand(const GaitCommand& c) { return c.f == 0.0; }
 
 /// The trot controller made startable and stoppable, for navigation.
 ///
@@ -41,11 +40,11 @@ class StartStopController : public Controller {
   JointVector update(const RobotState& state, double dt) override;
   /// Starts a trot whose first stride runs @p command (standing), or latches @p command for the
   /// next stride boundary (trotting). Clamped into the control domain like TrotController does.
-  void setCommand(const StrideCommand& command) override;
+  void setCommand(const GaitCommand& command) override;
   /// Stands from the next stride boundary on.
   void requestStand();
 
-  StrideCommand activeCommand() const override;
+  GaitCommand activeCommand() const override;
   int strideIndex() const override;
   /// Standing, or the trot's start-up.
   bool inStartup() const override;
@@ -66,7 +65,7 @@ class StartStopController : public Controller {
   bool start_trotting_;
   bool started_by_command_ = false;  //!< the running trot's first stride is a command's
   bool queued_ = false;    //!< second_ waits for the end of the start-up
-  StrideCommand second_;
+  GaitCommand second_;
   Stop stop_ = Stop::kNone;
   int stop_index_ = 0;     //!< trot stride index when the stop stage began
 };
@@ -74,6 +73,6 @@ class StartStopController : public Controller {
 /// Applies a navigation command: kStandCommand (f = 0) asks a hosted StartStopController to stand
 /// (an error for any other controller); every other command goes through Simulator::setCommand()
 /// (clamped; @p warning says what was clamped).
-Status applyNavigationCommand(Simulator* sim, const StrideCommand& command, std::string* warning = nullptr);
+Status applyNavigationCommand(Simulator* sim, const GaitCommand& command, std::string* warning = nullptr);
 
 }  // namespace llama_bullet_sim

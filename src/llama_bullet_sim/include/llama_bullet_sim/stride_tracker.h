@@ -2,31 +2,10 @@
 
 #include <optional>
 
-#include "llama_bullet_sim/scenario.h"
+#include "llama_bullet_sim/world.h"
 #include "llama_controller/controller.h"
 
 namespace llama_bullet_sim {
-
-/// One finished stride (the fields of llama_msgs/StrideReport).
-struct StrideRecord {
-  int index = 0;            //!< Controller::strideIndex() during the stride
-  /// The stride began during or right at the end of the controller's start-up
-  /// (for the trot controller: stride 1, its amplitude ramp). Not for training.
-  bool startup = false;
-  /// Strides since the gait last changed: 0 for the first stride of a new command and for the first
-  /// after the start-up (start-up strides: 0), then 1, 2, ...
-  int strides_since_change = 0;
-  double f = 0.0;           //!< commanded frequency [Hz]
-  double dy = 0.0;          //!< commanded turn gain [m]
-  double start_time = 0.0;  //!< [s]
-  double duration = 0.0;    //!< measured [s]
-  Pose2D start_pose, end_pose;
-  double vx = 0.0;          //!< mean velocity in the body frame of the start pose [m/s]
-  double vy = 0.0;          //!< [m/s]
-  double omega = 0.0;       //!< mean yaw rate [rad/s]
-  double mean_power = 0.0;  //!< [W]
-  double energy = 0.0;      //!< [J]
-};
 
 /// Cuts the motion into strides at Controller::strideIndex() changes. A change to index 0 (a
 /// controller that stopped striding, see StartStopController) closes the open stride and opens none.
@@ -42,7 +21,7 @@ class StrideTracker {
   /// @param time, pose  the step's start state; @param power  total power of the step [W];
   /// @param dt  step length [s]. Returns the stride that just finished, if any.
   std::optional<StrideRecord> update(double time, const Pose2D& pose, int stride_index,
-                                     const llama_controller::StrideCommand& active, bool startup,
+                                     const llama_controller::GaitCommand& active, bool startup,
                                      double power, double dt);
   /// True between the first boundary and the end.
   bool striding() const { return open_; }
@@ -57,7 +36,7 @@ class StrideTracker {
   double last_yaw_ = 0.0;
   double first_start_ = -1.0;
   bool has_previous_ = false;  //!< a non-start-up stride ran before this one without a stop
-  llama_controller::StrideCommand previous_;
+  llama_controller::GaitCommand previous_;
   int previous_since_change_ = 0;
 };
 

@@ -4,30 +4,6 @@
 
 namespace llama_bullet_sim {
 
-llama_msgs::StrideReport toStrideReport(const StrideRecord& r, const std::string& frame_id) {
-  llama_msgs::StrideReport m;
-  m.header.stamp = ros::Time(r.start_time + r.duration);
-  m.header.frame_id = frame_id;
-  m.index = static_cast<uint32_t>(std::max(0, r.index));
-  m.startup = r.startup;
-  m.strides_since_change = static_cast<uint32_t>(std::max(0, r.strides_since_change));
-  m.f = r.f;
-  m.dy = r.dy;
-  m.duration = r.duration;
-  m.start_pose.x = r.start_pose.x;
-  m.start_pose.y = r.start_pose.y;
-  m.start_pose.theta = r.start_pose.yaw;
-  m.end_pose.x = r.end_pose.x;
-  m.end_pose.y = r.end_pose.y;
-  m.end_pose.theta = r.end_pose.yaw;
-  m.vx = r.vx;
-  m.vy = r.vy;
-  m.omega = r.omega;
-  m.mean_power = r.mean_power;
-  m.energy = r.energy;
-  return m;
-}
-
 llama_msgs::PowerState toPowerState(const PowerSample& power, double energy, double time) {
   llama_msgs::PowerState m;
   m.header.stamp = ros::Time(time);
@@ -40,21 +16,6 @@ llama_msgs::PowerState toPowerState(const PowerSample& power, double energy, dou
   }
   m.total_power = power.total;
   m.energy = energy;
-  return m;
-}
-
-nav_msgs::OccupancyGrid toOccupancyGrid(const OccupancyGrid& grid, const std::string& frame_id, double time) {
-  nav_msgs::OccupancyGrid m;
-  m.header.stamp = ros::Time(time);
-  m.header.frame_id = frame_id;
-  m.info.map_load_time = m.header.stamp;
-  m.info.resolution = static_cast<float>(grid.resolution);
-  m.info.width = static_cast<uint32_t>(grid.width);
-  m.info.height = static_cast<uint32_t>(grid.height);
-  m.info.origin.position.x = grid.origin_x;
-  m.info.origin.position.y = grid.origin_y;
-  m.info.origin.orientation.w = 1.0;
-  m.data = grid.data;
   return m;
 }
 

@@ -109,7 +109,7 @@ Status LlamaSimRos::init() {
   status_pub_ = nh_.advertise<llama_msgs::SimStatus>("llama/sim_status", queue);
   command_sub_ = nh_.subscribe("llama/gait_command", 10, &LlamaSimRos::onGaitCommand, this);
   sim_->setStrideCallback([this](const StrideRecord& r) {
-    stride_pub_.publish(toStrideReport(r));
+    stride_pub_.publish(llama_world::toMsg(r));
     if (params_.lockstep) boundary_time_ = r.start_time + r.duration;
   });
   last_pose_ = sim_->pose();
@@ -127,7 +127,11 @@ Status LlamaSimRos::init() {
     grid.origin_y = config.start.y - params_.open_ground_size / 2;
     grid.data.assign(static_cast<size_t>(grid.width) * grid.height, 0);
   }
-  map_pub_.publish(toOccupancyGrid(grid, frame, sim_->time()));
+  nav_msgs::OccupancyGrid map = llama_world::toMsg(grid);
+  map.header.stamp = ros::Time(sim_->time());
+  map.header.frame_id = frame;
+  map.info.map_load_time = map.header.stamp;
+  map_pub_.publish(map);
   marker_pub_.publish(toMarkers(sim_->obstacles(), frame, sim_->time()));
   static_tf_.sendTransform(
       transform(frame, "odom", sim_->time(), Eigen::Vector3d::Zero(), Eigen::Quaterniond::Identity()));
@@ -142,10 +146,10 @@ Status LlamaSimRos::init() {
 
 void LlamaSimRos::onGaitCommand(const llama_msgs::GaitCommand& msg) {
   last_command_stamp_ = msg.header.stamp.toSec();
-  StrideCommand command = kStandCommand;
+  GaitCommand command = kStandCommand;
   std::string warning;
   if (msg.f != 0.0) {
-    const Status s = llama_controller::toStrideCommand(msg, &command, &warning);
+    const Status s = llama_controller::fromMsg(msg, &command, &warning);
     if (!s.ok()) {
       ROS_WARN_STREAM("llama_sim: gait command dropped: " << s.error);
       return;

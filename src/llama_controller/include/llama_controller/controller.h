@@ -5,12 +5,14 @@
 #include <string>
 
 #include "llama_description/robot_description.h"
+#include "llama_world/gait_command.h"
 
 namespace llama_controller {
 
 using llama_description::JointVector;
 using llama_description::kNumJoints;
 using llama_description::kNumLegs;
+using llama_world::GaitCommand;
 
 /// Measured state handed to a controller every physics step (world = odom frame).
 struct RobotState {
@@ -21,12 +23,6 @@ struct RobotState {
   Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
   Eigen::Vector3d base_linear_velocity = Eigen::Vector3d::Zero();     //!< world frame [m/s]
   Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();    //!< world frame [rad/s]
-};
-
-/// High-level stride command (Section III-A control u = (f, DY)).
-struct StrideCommand {
-  double f = 4.74;   //!< stride frequency [Hz]
-  double dy = 0.0;   //!< turn gain DY [-]: lateral toe displacement per unit of stroke, positive turns left
 };
 
 /// A joint-level controller hosted in-process by the simulator, the way
@@ -40,9 +36,9 @@ class Controller {
   /// saturates them (Eq. 3) before they act.
   virtual JointVector update(const RobotState& state, double dt) = 0;
   /// Requests a command; it takes effect at the next stride boundary.
-  virtual void setCommand(const StrideCommand& /*command*/) {}
+  virtual void setCommand(const GaitCommand& /*command*/) {}
   /// The command in force during the current stride.
-  virtual StrideCommand activeCommand() const { return {}; }
+  virtual GaitCommand activeCommand() const { return {}; }
   /// Number of stride boundaries passed so far; a controller that does not
   /// stride (standing) stays at 0. Increments exactly when a new stride starts.
   virtual int strideIndex() const { return 0; }

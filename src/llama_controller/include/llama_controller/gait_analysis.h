@@ -22,7 +22,7 @@ struct GaitAnalysis {
 /// Samples one gait cycle of every leg at @p samples phases with @p command's
 /// f and DY at full amplitude; joint speeds are J^-1 times the target rates.
 GaitAnalysis analyseGait(const llama_description::RobotDescription& description,
-                         const GaitParams& params, const StrideCommand& command,
+                         const GaitParams& params, const GaitCommand& command,
                          int samples = 2000);
 
 }  // namespace llama_controller

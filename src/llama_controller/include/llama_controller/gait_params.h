@@ -44,7 +44,7 @@ struct GaitParams {
 
   /// Every value finite and inside its bound of gaitParamTable().
   Status validate() const;
-  StrideCommand initialCommand() const { return {frequency, dy}; }
+  GaitCommand initialCommand() const { return {frequency, dy}; }
   VirtualGains gains() const;
   TrajectoryShape shape() const;
 };
@@ -75,12 +75,12 @@ constexpr ControlDomain kControlDomain{};
 
 /// Fails with a message naming f or dy when @p command is outside the control
 /// domain or not finite (for the planner and the stride model, which reject).
-Status checkInDomain(const StrideCommand& command);
+Status checkInDomain(const GaitCommand& command);
 /// Clamps @p command into the control domain (for the simulator's command
 /// topic, which clamps and warns). A NaN component is replaced by the default
 /// command's value (f = 4.74 Hz, dy = 0). @p warning (may be null) is set to a
 /// one-line description of what was changed, or cleared when nothing was.
-StrideCommand clampToDomain(const StrideCommand& command, std::string* warning);
+GaitCommand clampToDomain(const GaitCommand& command, std::string* warning);
 
 /// Loads a gait file. Each key of gaitParamTable() must be present as
 /// `key: {value: V, min: A, max: B}`; unknown or missing keys, non-finite

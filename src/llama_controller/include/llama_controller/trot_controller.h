@@ -66,8 +66,8 @@ class TrotController : public Controller {
   JointVector update(const RobotState& state, double dt) override;
   /// Latches a command for the next stride boundary, clamped into the control
   /// domain (clampToDomain()); see lastCommandWarning().
-  void setCommand(const StrideCommand& command) override;
-  StrideCommand activeCommand() const override { return schedule_.activeCommand(); }
+  void setCommand(const GaitCommand& command) override;
+  GaitCommand activeCommand() const override { return schedule_.activeCommand(); }
   int strideIndex() const override { return schedule_.strideIndex(); }
   bool inStartup() const override { return schedule_.inStartup(); }
   std::string name() const override { return "trot"; }

@@ -18,7 +18,7 @@ using llama_description::Status;
 /// boundary instants are exact (T_k+1 = T_k + 1/f_k), independent of the step.
 class TrotSchedule {
  public:
-  TrotSchedule(double startup_duration, const StrideCommand& initial);
+  TrotSchedule(double startup_duration, const GaitCommand& initial);
 
   /// Restarts at @p time: start-up begins, the initial command is active, no command pending.
   void reset(double time);
@@ -28,9 +28,9 @@ class TrotSchedule {
   /// Latches @p command for the next boundary; a later call before that boundary
   /// replaces it. Fails (and latches nothing) unless f > 0 and both are finite;
   /// the control domain is the caller's business (see clampToDomain()).
-  Status setCommand(const StrideCommand& command);
+  Status setCommand(const GaitCommand& command);
 
-  const StrideCommand& activeCommand() const { return active_; }
+  const GaitCommand& activeCommand() const { return active_; }
   bool hasPendingCommand() const { return has_pending_; }
   int strideIndex() const { return stride_index_; }
   bool inStartup() const { return stride_index_ == 0; }
@@ -45,9 +45,9 @@ class TrotSchedule {
   void startStride(double start_time);
 
   double startup_duration_;
-  StrideCommand initial_;
-  StrideCommand active_;
-  StrideCommand pending_;
+  GaitCommand initial_;
+  GaitCommand active_;
+  GaitCommand pending_;
   bool has_pending_ = false;
   int stride_index_ = 0;
   double reset_time_ = 0.0;

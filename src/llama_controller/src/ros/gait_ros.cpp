@@ -10,12 +10,12 @@ Status loadParams(const ros::NodeHandle& nh, GaitParams* params) {
   return loadGaitParams(gait_file, params);
 }
 
-Status toStrideCommand(const llama_msgs::GaitCommand& msg, StrideCommand* command,
+Status fromMsg(const llama_msgs::GaitCommand& msg, GaitCommand* command,
                        std::string* warning) {
   if (std::isnan(msg.f) || std::isnan(msg.dy)) {
     return Status::failure("GaitCommand with NaN f or dy ignored");
   }
-  *command = clampToDomain(StrideCommand{msg.f, msg.dy}, warning);
+  *command = clampToDomain(GaitCommand{msg.f, msg.dy}, warning);
   return Status::success();
 }
 

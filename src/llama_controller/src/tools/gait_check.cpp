@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  const llama_controller::StrideCommand command{f > 0.0 ? f : params.frequency, dy};
+  const llama_controller::GaitCommand command{f > 0.0 ? f : params.frequency, dy};
   const auto a = llama_controller::analyseGait(description, params, command);
   nlohmann::json out = {
       {"f", command.f}, {"dy", command.dy}, {"workspace_ok", a.workspace.ok()},

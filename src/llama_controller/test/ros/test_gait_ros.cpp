@@ -16,18 +16,18 @@ llama_msgs::GaitCommand message(double f, double dy) {
 }
 
 TEST(GaitRosTest, InDomainCommandPassesUnchanged) {
-  StrideCommand c;
+  GaitCommand c;
   std::string warning = "stale";
-  ASSERT_TRUE(toStrideCommand(message(3.2, -0.04), &c, &warning).ok());
+  ASSERT_TRUE(fromMsg(message(3.2, -0.04), &c, &warning).ok());
   EXPECT_EQ(c.f, 3.2);
   EXPECT_EQ(c.dy, -0.04);
   EXPECT_TRUE(warning.empty());
 }
 
 TEST(GaitRosTest, OutOfDomainCommandIsClampedWithAWarning) {
-  StrideCommand c;
+  GaitCommand c;
   std::string warning;
-  ASSERT_TRUE(toStrideCommand(message(9.0, 0.2), &c, &warning).ok());
+  ASSERT_TRUE(fromMsg(message(9.0, 0.2), &c, &warning).ok());
   EXPECT_EQ(c.f, kControlDomain.frequency.max);
   EXPECT_EQ(c.dy, kControlDomain.dy.max);
   EXPECT_NE(warning.find("f 9"), std::string::npos) << warning;
@@ -35,10 +35,10 @@ TEST(GaitRosTest, OutOfDomainCommandIsClampedWithAWarning) {
 }
 
 TEST(GaitRosTest, NaNCommandIsRejectedAndNotApplied) {
-  StrideCommand c{3.0, 0.05};
+  GaitCommand c{3.0, 0.05};
   std::string warning;
-  EXPECT_FALSE(toStrideCommand(message(std::nan(""), 0.0), &c, &warning).ok());
-  EXPECT_FALSE(toStrideCommand(message(3.0, std::nan("")), &c, &warning).ok());
+  EXPECT_FALSE(fromMsg(message(std::nan(""), 0.0), &c, &warning).ok());
+  EXPECT_FALSE(fromMsg(message(3.0, std::nan("")), &c, &warning).ok());
   EXPECT_EQ(c.f, 3.0);
   EXPECT_EQ(c.dy, 0.05);
 }

@@ -5,12 +5,12 @@
 #include <cstdint>
 #include <vector>
 
-#include "llama_bullet_sim/scenario.h"
+#include "llama_world/scenario.h"
 #include "sbmpo_planner/types.h"
 
 namespace sbmpo_planner {
 
-using llama_bullet_sim::OccupancyGrid;
+using llama_world::OccupancyGrid;
 
 /// The robot's footprint: a rectangle centred on the trunk, long side along the heading.
 struct FootprintParams {

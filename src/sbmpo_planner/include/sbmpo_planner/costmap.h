@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "llama_bullet_sim/scenario.h"
+#include "llama_world/scenario.h"
 
 namespace sbmpo_planner {
 
@@ -12,18 +12,18 @@ namespace sbmpo_planner {
 class Costmap {
  public:
   /// Replaces the grid; bumps version().
-  void update(llama_bullet_sim::OccupancyGrid grid, std::string frame_id) {
+  void update(llama_world::OccupancyGrid grid, std::string frame_id) {
     grid_ = std::move(grid);
     frame_id_ = std::move(frame_id);
     ++version_;
   }
-  const llama_bullet_sim::OccupancyGrid& grid() const { return grid_; }
+  const llama_world::OccupancyGrid& grid() const { return grid_; }
   const std::string& frameId() const { return frame_id_; }
   std::uint64_t version() const { return version_; }
   bool empty() const { return grid_.width <= 0 || grid_.height <= 0; }
 
  private:
-  llama_bullet_sim::OccupancyGrid grid_;
+  llama_world::OccupancyGrid grid_;
   std::string frame_id_ = "map";
   std::uint64_t version_ = 0;
 };

@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "llama_bullet_sim/plan_follower.h"
-#include "llama_bullet_sim/scenario.h"
+#include "llama_world/plan_file.h"
+#include "llama_world/scenario.h"
 #include "sbmpo_planner/planner.h"
 
 namespace sbmpo_planner {
@@ -18,7 +18,7 @@ struct PlanningProblem {
 };
 
 /// The grid, start and goal of a loaded scenario.
-PlanningProblem problemFromScenario(const llama_bullet_sim::Scenario& scenario);
+PlanningProblem problemFromScenario(const llama_world::Scenario& scenario);
 
 /// Parses a status name ("exact", ...).
 Status parsePlanStatus(const std::string& text, PlanStatus* out);
@@ -30,12 +30,12 @@ nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const s
                           const std::string& model = "");
 
 /// Inverse of planToJson() for what a follower needs (status, start, goal, strides with their
-/// predictions' totals); errors name the missing or bad field. Parsed by llama_bullet_sim's
+/// predictions' totals); errors name the missing or bad field. Parsed by llama_world's
 /// parsePlanJson(), the one reader of the format.
 Status planFromJson(const nlohmann::json& json, Plan* plan);
-/// A plan file as read by llama_bullet_sim (readPlanFile()) as the planner's Plan; start and goal
+/// A plan file as read by llama_world::readPlanFile() as the planner's Plan; start and goal
 /// from the file, or from @p scenario when the file has none. Per-stride predictions stay empty.
-Status planFromPlanFile(const llama_bullet_sim::PlanFile& file, const llama_bullet_sim::Scenario& scenario, Plan* plan);
+Status planFromPlanFile(const llama_world::PlanFile& file, const llama_world::Scenario& scenario, Plan* plan);
 
 /// Writes @p json to @p file (pretty-printed); the error names the file.
 Status writeJsonFile(const std::string& file, const nlohmann::json& json);

@@ -37,40 +37,6 @@ std_msgs::ColorRGBA rgba(float r, float g, float b, float a) {
 
 }  // namespace
 
-Status fromMsg(const nav_msgs::OccupancyGrid& msg, OccupancyGrid* grid) {
-  const auto& o = msg.info.origin.orientation;
-  if (std::abs(quaternionYaw(o)) > 1e-9 || std::abs(o.x) > 1e-9 || std::abs(o.y) > 1e-9) {
-    return Status::failure("map origin must not be rotated");
-  }
-  if (msg.info.width == 0 || msg.info.height == 0 || !(msg.info.resolution > 0.0f)) {
-    return Status::failure("map is empty or has no resolution");
-  }
-  if (msg.data.size() != static_cast<size_t>(msg.info.width) * msg.info.height) {
-    return Status::failure("map data size does not match width x height");
-  }
-  OccupancyGrid g;
-  g.resolution = msg.info.resolution;
-  g.origin_x = msg.info.origin.position.x;
-  g.origin_y = msg.info.origin.position.y;
-  g.width = static_cast<int>(msg.info.width);
-  g.height = static_cast<int>(msg.info.height);
-  g.data.assign(msg.data.begin(), msg.data.end());
-  *grid = std::move(g);
-  return Status::success();
-}
-
-nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& grid) {
-  nav_msgs::OccupancyGrid msg;
-  msg.info.resolution = static_cast<float>(grid.resolution);
-  msg.info.width = static_cast<uint32_t>(grid.width);
-  msg.info.height = static_cast<uint32_t>(grid.height);
-  msg.info.origin.position.x = grid.origin_x;
-  msg.info.origin.position.y = grid.origin_y;
-  msg.info.origin.orientation.w = 1.0;
-  msg.data.assign(grid.data.begin(), grid.data.end());
-  return msg;
-}
-
 State stateFromPose(const geometry_msgs::Pose& pose) {
   return {pose.position.x, pose.position.y, quaternionYaw(pose.orientation)};
 }

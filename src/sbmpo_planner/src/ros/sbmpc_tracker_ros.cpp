@@ -7,7 +7,7 @@
 
 #include <cmath>
 
-#include "llama_bullet_sim/scenario.h"
+#include "llama_world/scenario.h"
 #include "sbmpo_planner/plan_io.h"
 #include "sbmpo_planner/ros/conversions.h"
 #include "sbmpo_planner/stride_model_adapter.h"
@@ -25,21 +25,21 @@ Status readParam(const ros::NodeHandle& nh, const std::string& key, T* value) {
 // The planner node's StridePlan as the core's Plan, toward @p goal (through the plan file's form,
 // so that one function makes Plans of plans from elsewhere).
 Status fromStridePlan(const llama_msgs::StridePlan& msg, const GoalRegion& goal, Plan* plan) {
-  llama_bullet_sim::PlanFile file;
+  llama_world::PlanFile file;
   file.cost = msg.cost;
   file.status = msg.status;
   file.message = msg.message;
   file.planning_time_ms = msg.planning_time_ms;
   file.expansions = msg.expansions;
-  file.start = llama_bullet_sim::Pose2D{msg.start.x, msg.start.y, msg.start.theta};
-  file.goal = llama_bullet_sim::Goal{goal.x, goal.y, goal.tolerance};
+  file.start = llama_world::Pose2D{msg.start.x, msg.start.y, msg.start.theta};
+  file.goal = llama_world::GoalRegion{goal.x, goal.y, goal.tolerance};
   file.predicted_distance_m = msg.predicted_distance;
   file.predicted_energy_J = msg.predicted_energy;
   file.predicted_duration_s = msg.predicted_duration;
   for (const llama_msgs::StridePlanElement& e : msg.strides) {
     file.strides.push_back({{e.f, e.dy}, {e.pose.x, e.pose.y, e.pose.theta}, e.duration, e.energy, e.distance});
   }
-  return planFromPlanFile(file, llama_bullet_sim::Scenario(), plan);
+  return planFromPlanFile(file, llama_world::Scenario(), plan);
 }
 
 State compose(const State& frame, const State& local) {
@@ -104,8 +104,8 @@ Status SbmpcTrackerRos::init() {
   if (!s.ok()) return s;
   model_ = model;
   if (!params_.scenario_file.empty()) {
-    llama_bullet_sim::Scenario scenario;
-    s = llama_bullet_sim::loadScenario(params_.scenario_file, &scenario);
+    llama_world::Scenario scenario;
+    s = llama_world::loadScenario(params_.scenario_file, &scenario);
     if (!s.ok()) return s;
     scenario_name_ = scenario.name;
     scenario_goal_ = GoalRegion{scenario.goal.x, scenario.goal.y, scenario.goal.tolerance};

@@ -38,8 +38,8 @@ int main(int argc, char** argv) {
     return fail(kBadInput, e.what());
   }
 
-  llama_bullet_sim::Scenario scenario;
-  Status s = llama_bullet_sim::loadScenario(scenario_file, &scenario);
+  llama_world::Scenario scenario;
+  Status s = llama_world::loadScenario(scenario_file, &scenario);
   if (!s.ok()) return fail(kBadInput, s.error);
   PlannerParams params;
   s = loadPlannerParams(params_file, &params);

@@ -17,8 +17,8 @@ namespace {
 class PlannerNodeTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    llama_bullet_sim::Scenario sc;
-    ASSERT_TRUE(llama_bullet_sim::loadScenario(scenariosDir() + "/gap.yaml", &sc).ok());
+    llama_world::Scenario sc;
+    ASSERT_TRUE(llama_world::loadScenario(scenariosDir() + "/gap.yaml", &sc).ok());
     problem_ = problemFromScenario(sc);
     map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("/map", 1, true);
     nav_msgs::OccupancyGrid map = toMsg(problem_.grid);

@@ -18,8 +18,8 @@ TEST(SbmpoGlobalPlannerPlugin, LoadsByNameAndPlans) {
   std::shared_ptr<BaseGlobalPlanner> planner = loader.createSharedInstance("sbmpo_planner/SbmpoGlobalPlanner");
   ASSERT_TRUE(planner);
 
-  llama_bullet_sim::Scenario sc;
-  ASSERT_TRUE(llama_bullet_sim::loadScenario(scenariosDir() + "/scattered.yaml", &sc).ok());
+  llama_world::Scenario sc;
+  ASSERT_TRUE(llama_world::loadScenario(scenariosDir() + "/scattered.yaml", &sc).ok());
   const PlanningProblem problem = problemFromScenario(sc);
   auto costmap = std::make_shared<Costmap>();
   costmap->update(problem.grid, "map");

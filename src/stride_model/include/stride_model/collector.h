@@ -14,7 +14,7 @@ namespace stride_model {
 class RunWriter {
  public:
   virtual ~RunWriter() = default;
-  virtual Status write(const StrideSample& sample) = 0;
+  virtual Status write(const StrideRecord& sample) = 0;
   /// Makes the run durable and visible to RunStore::hasRun().
   virtual Status commit() = 0;
 };

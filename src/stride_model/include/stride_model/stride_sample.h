@@ -5,35 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "llama_world/stride_record.h"
+
 namespace stride_model {
 
-/// Planar pose (REP-103).
-struct Pose2 {
-  double x = 0.0;      //!< [m]
-  double y = 0.0;      //!< [m]
-  double theta = 0.0;  //!< yaw [rad]
-  bool operator==(const Pose2& o) const { return x == o.x && y == o.y && theta == o.theta; }
-};
-
-/// One finished stride: the ROS-free twin of llama_msgs/StrideReport.
-struct StrideSample {
-  double stamp = 0.0;        //!< end of the stride, sim time [s]
-  std::uint32_t index = 0;   //!< stride counter since the controller started
-  bool startup = false;      //!< start-up transient, never used for training
-  /// Strides since the gait last changed (llama_msgs/StrideReport): 0 for the first stride of a new
-  /// command and for the first after the start-up.
-  std::uint32_t strides_since_change = 0;
-  double f = 0.0;            //!< commanded stride frequency [Hz]
-  double dy = 0.0;           //!< commanded turn gain [m]
-  double duration = 0.0;     //!< measured stride duration [s]
-  Pose2 start_pose;          //!< trunk pose at the stride start (odom)
-  Pose2 end_pose;            //!< trunk pose at the stride end (odom)
-  double vx = 0.0;           //!< mean forward velocity, body frame of the start pose [m/s]
-  double vy = 0.0;           //!< mean lateral velocity, body frame of the start pose [m/s]
-  double omega = 0.0;        //!< mean yaw rate [rad/s]
-  double power = 0.0;        //!< mean total electrical power of the 12 motors [W]
-  double energy = 0.0;       //!< electrical energy of the stride [J]
-};
+using llama_world::Pose2D;
+using llama_world::StrideRecord;
 
 /// Why samples were left out of a training set.
 struct SampleFilterReport {
@@ -53,7 +30,7 @@ struct TrainingData {
 
 /// Keeps the strides usable for training: not start-up, settled (strides_since_change at least
 /// @p settle_strides), finite, control inside [f_min, f_max] x [dy_min, dy_max]. Order is preserved.
-TrainingData selectTrainingData(const std::vector<StrideSample>& samples, double f_min, double f_max,
+TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, double f_min, double f_max,
                                 double dy_min, double dy_max, int settle_strides, SampleFilterReport* report);
 
 /// FNV-1a (64 bit) over the IEEE-754 bytes, least significant first, of

@@ -13,7 +13,7 @@ namespace stride_model {
 using llama_description::Status;
 
 /// Receives each finished stride; a failure (e.g. a full disk) makes the source stop the run.
-using StrideSink = std::function<Status(const StrideSample&)>;
+using StrideSink = std::function<Status(const StrideRecord&)>;
 
 /// Something that produces strides for a run plan entry: the headless simulator with the trot
 /// controller (to be provided by the simulator integration) or the synthetic relation.

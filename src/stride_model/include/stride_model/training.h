@@ -14,7 +14,7 @@ struct TrainingParams {
   double train_fraction = 0.70;       //!< of the samples, randomly drawn with the seed
   double validation_fraction = 0.15;  //!< the rest is the test split
   std::uint64_t seed = 1;             //!< split permutation, then weight initialisation
-  /// Strides after a change of the gait left out of training (StrideSample::strides_since_change
+  /// Strides after a change of the gait left out of training (StrideRecord::strides_since_change
   /// below this): the planner adds their extra energy as its transition term.
   int settle_strides = 2;
   LmParams lm;

@@ -13,17 +13,6 @@ namespace stride_model {
 
 namespace {
 
-geometry_msgs::Pose2D toPose(const Pose2& p) {
-  geometry_msgs::Pose2D m;
-  m.x = p.x;
-  m.y = p.y;
-  m.theta = p.theta;
-  return m;
-}
-
-Pose2 fromPose(const geometry_msgs::Pose2D& m) { return {m.x, m.y, m.theta}; }
-
-/// rosbag refuses times before ros::TIME_MIN.
 ros::Time bagTime(double stamp) {
   ros::Time t;
   if (stamp > ros::TIME_MIN.toSec()) t.fromSec(stamp); else t = ros::TIME_MIN;
@@ -45,45 +34,6 @@ bool fileExists(const std::string& f) {
 
 }  // namespace
 
-llama_msgs::StrideReport toMsg(const StrideSample& s) {
-  llama_msgs::StrideReport m;
-  m.header.stamp.fromSec(s.stamp);
-  m.header.frame_id = "odom";
-  m.index = s.index;
-  m.startup = s.startup;
-  m.strides_since_change = s.strides_since_change;
-  m.f = s.f;
-  m.dy = s.dy;
-  m.duration = s.duration;
-  m.start_pose = toPose(s.start_pose);
-  m.end_pose = toPose(s.end_pose);
-  m.vx = s.vx;
-  m.vy = s.vy;
-  m.omega = s.omega;
-  m.mean_power = s.power;
-  m.energy = s.energy;
-  return m;
-}
-
-StrideSample fromMsg(const llama_msgs::StrideReport& m) {
-  StrideSample s;
-  s.stamp = m.header.stamp.toSec();
-  s.index = m.index;
-  s.startup = m.startup;
-  s.strides_since_change = m.strides_since_change;
-  s.f = m.f;
-  s.dy = m.dy;
-  s.duration = m.duration;
-  s.start_pose = fromPose(m.start_pose);
-  s.end_pose = fromPose(m.end_pose);
-  s.vx = m.vx;
-  s.vy = m.vy;
-  s.omega = m.omega;
-  s.power = m.mean_power;
-  s.energy = m.energy;
-  return s;
-}
-
 Status readStrideBag(const std::string& file, StrideBagContents* out) {
   if (!fileExists(file)) return Status::failure("cannot read bag " + file + ": no such file");
   StrideBagContents read;
@@ -98,7 +48,7 @@ Status readStrideBag(const std::string& file, StrideBagContents* out) {
       if (m.getDataType() == stride_type) {
         const auto msg = m.instantiate<llama_msgs::StrideReport>();
         if (!msg) return Status::failure("bag " + file + ": a StrideReport on " + m.getTopic() + " does not match the message definition");
-        read.samples.push_back(fromMsg(*msg));
+        read.samples.push_back(llama_world::fromMsg(*msg));
       } else if (m.getTopic() == kDataSourceTopic && m.getDataType() == string_type) {
         const auto msg = m.instantiate<std_msgs::String>();
         if (msg) read.sources.push_back(msg->data);
@@ -146,14 +96,14 @@ Status StrideBagWriter::open(const std::string& file, const std::string& source,
   return Status::success();
 }
 
-Status StrideBagWriter::write(const StrideSample& sample) {
+Status StrideBagWriter::write(const StrideRecord& sample) {
   if (closed_) return Status::failure("bag " + file_ + " is closed");
   try {
     // Bag time must not go backwards, or a merged bag (whose runs each start at sim time ~0)
     // would read back interleaved; header.stamp keeps the sim time.
-    ros::Time t = bagTime(sample.stamp);
+    ros::Time t = bagTime(sample.endTime());
     if (t <= last_time_) t = last_time_ + ros::Duration(0, 1000);
-    bag_->write(kStrideTopic, t, toMsg(sample));
+    bag_->write(kStrideTopic, t, llama_world::toMsg(sample));
     last_time_ = t;
   } catch (const std::exception& e) {
     return Status::failure("cannot write to bag " + file_ + ".partial: " + e.what());
@@ -181,7 +131,7 @@ namespace {
 class BagRunWriter : public RunWriter {
  public:
   explicit BagRunWriter(std::unique_ptr<StrideBagWriter> bag) : bag_(std::move(bag)) {}
-  Status write(const StrideSample& sample) override { return bag_->write(sample); }
+  Status write(const StrideRecord& sample) override { return bag_->write(sample); }
   Status commit() override { return bag_->close(); }
 
  private:
@@ -220,7 +170,7 @@ Status mergeStrideBags(const std::vector<std::string>& inputs, const std::string
       if (label != source)
         return Status::failure(in + " holds strides from '" + label + "', not '" + source +
                                "'; remove it to record the run again");
-    for (const StrideSample& sample : contents.samples) {
+    for (const StrideRecord& sample : contents.samples) {
       s = writer->write(sample);
       if (!s.ok()) return s;
     }

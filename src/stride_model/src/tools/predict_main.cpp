@@ -1,7 +1,7 @@
 // predict [--model FILE] F DY [--json]: one stride prediction of the stride model.
 #include <cstdio>
 
-#include "cli_common.h"
+#include "stride_model/cli.h"
 #include "stride_model/stride_model.h"
 
 int main(int argc, char** argv) {

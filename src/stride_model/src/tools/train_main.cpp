@@ -6,7 +6,7 @@
 #include <fstream>
 #include <set>
 
-#include "cli_common.h"
+#include "stride_model/cli.h"
 #include "stride_model/json_io.h"
 #include "stride_model/ros/stride_bag.h"
 #include "stride_model/training.h"

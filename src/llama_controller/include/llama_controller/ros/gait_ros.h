@@ -13,11 +13,10 @@ namespace llama_controller {
 /// the installed config/gait.yaml).
 Status loadParams(const ros::NodeHandle& nh, GaitParams* params);
 
-/// Converts a GaitCommand into a StrideCommand clamped into the control domain.
+/// Converts a llama_msgs/GaitCommand into a GaitCommand clamped into the control domain.
 /// @p warning (may be null) says what was clamped, empty when nothing was.
 /// Fails, leaving @p command unchanged, when f or dy is NaN (such a message is
 /// dropped rather than guessed at).
-Status toStrideCommand(const llama_msgs::GaitCommand& msg, StrideCommand* command,
-                       std::string* warning);
+Status fromMsg(const llama_msgs::GaitCommand& msg, GaitCommand* command, std::string* warning);
 
 }  // namespace llama_controller

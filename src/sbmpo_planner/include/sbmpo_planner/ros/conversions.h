@@ -11,15 +11,14 @@
 #include <string>
 #include <vector>
 
+#include "llama_world/ros/conversions.h"
 #include "sbmpo_planner/costmap.h"
 #include "sbmpo_planner/planner.h"
 
 namespace sbmpo_planner {
 
-/// nav_msgs/OccupancyGrid -> our grid; the map's origin must not be rotated.
-Status fromMsg(const nav_msgs::OccupancyGrid& msg, OccupancyGrid* grid);
-/// Our grid -> nav_msgs/OccupancyGrid (header left to the caller).
-nav_msgs::OccupancyGrid toMsg(const OccupancyGrid& grid);
+using llama_world::fromMsg;
+using llama_world::toMsg;
 
 State stateFromPose(const geometry_msgs::Pose& pose);
 geometry_msgs::PoseStamped poseStamped(const State& s, const std::string& frame, const ros::Time& stamp);

@@ -8,6 +8,7 @@
 
 #include "stride_model/collector.h"
 #include "stride_model/stride_sample.h"
+#include "llama_world/ros/conversions.h"
 
 namespace rosbag {
 class Bag;
@@ -20,12 +21,9 @@ constexpr const char* kStrideTopic = "/llama/stride";
 /// std_msgs/String written once by StrideBagWriter: where the strides came from.
 constexpr const char* kDataSourceTopic = "/stride_model/data_source";
 
-llama_msgs::StrideReport toMsg(const StrideSample& sample);
-StrideSample fromMsg(const llama_msgs::StrideReport& msg);
-
 /// What a bag holds for training.
 struct StrideBagContents {
-  std::vector<StrideSample> samples;  //!< every llama_msgs/StrideReport, any topic, in bag time order
+  std::vector<StrideRecord> samples;  //!< every llama_msgs/StrideReport, any topic, in bag time order
   std::vector<std::string> sources;   //!< kDataSourceTopic values (empty for e.g. `rosbag record` bags)
 };
 
@@ -44,7 +42,7 @@ class StrideBagWriter {
   StrideBagWriter(const StrideBagWriter&) = delete;
   StrideBagWriter& operator=(const StrideBagWriter&) = delete;
 
-  Status write(const StrideSample& sample);
+  Status write(const StrideRecord& sample);
   /// Closes the bag (writing its index) and renames FILE.partial to FILE.
   Status close();
   const std::string& file() const { return file_; }

@@ -1,0 +1,116 @@
+// gait_sweep: the range-of-motion grid of the paper (Fig. 4, Fig. 5): one run per
+// (f, DY), 1 s standing, straight at f, then turning at (f, DY); writes
+// sweep.csv, trajectories.csv and summary.json into --out-dir and plots them
+// with plot_gait_sweep.py (installed beside this executable).
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+
+#include "gait_tools.h"
+
+namespace fs = std::filesystem;
+using llama_experiments::Status;
+using llama_experiments::SweepPoint;
+using llama_experiments::tools::fail;
+
+namespace {
+
+Status writeCsv(const fs::path& dir, const std::vector<SweepPoint>& points) {
+  std::ofstream sweep(dir / "sweep.csv");
+  sweep.precision(10);
+  sweep << "f,dy,fell,fall_time_s,window_start_s,window_end_s,strides,forward_speed_mps,lateral_speed_mps,"
+           "yaw_rate_radps,power_W,energy_J,cost_of_transport,lateral_drift_m,max_tilt_rad\n";
+  std::ofstream traj(dir / "trajectories.csv");
+  traj.precision(8);
+  traj << "f,dy,t,x,y,yaw\n";
+  for (const SweepPoint& p : points) {
+    const llama_experiments::GaitMetrics& m = p.result.metrics;
+    const bool down = m.fell || !m.window_reached;
+    sweep << p.f << "," << p.dy << "," << (down ? 1 : 0) << "," << m.fall_time << "," << m.window_start << ","
+          << m.window_end << "," << m.strides << "," << m.forward_speed << "," << m.lateral_speed << ","
+          << m.yaw_rate << "," << m.power << "," << m.energy << ","
+          << (std::isfinite(m.cost_of_transport) ? std::to_string(m.cost_of_transport) : std::string("nan")) << ","
+          << m.lateral_drift << "," << m.max_tilt << "\n";
+    for (const auto& t : p.result.trace) traj << p.f << "," << p.dy << "," << t.t << "," << t.x << "," << t.y << "," << t.yaw << "\n";
+  }
+  if (!sweep || !traj) return Status::failure((dir / "sweep.csv").string() + ": cannot write");
+  return Status::success();
+}
+
+fs::path selfDirectory() {
+  std::error_code ec;
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  return ec ? fs::path() : exe.parent_path();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Runs the range-of-motion grid (f x DY) headless and plots Fig. 4 and Fig. 5."};
+  llama_experiments::tools::CommonOptions common;
+  common.add(&app, 30.0);
+  std::string out_dir;
+  int jobs = 1;
+  double straight = 3.0, trace_period = 0.05;
+  std::vector<double> frequencies = llama_experiments::rangeOfMotionFrequencies();
+  std::vector<double> turn_gains = llama_experiments::rangeOfMotionTurnGains();
+  bool no_plot = false, json = false;
+  std::string plot_script = (selfDirectory() / "plot_gait_sweep.py").string();
+  app.add_option("--out-dir", out_dir, "directory for sweep.csv, trajectories.csv, summary.json and the PNGs")->required();
+  app.add_option("--jobs", jobs, "runs in parallel")->capture_default_str();
+  app.add_option("--straight", straight, "seconds of straight trotting after the start-up before the turn")->capture_default_str();
+  app.add_option("--trace-period", trace_period, "trajectory sampling [s]")->capture_default_str();
+  app.add_option("--f", frequencies, "frequencies (comma separated; default: the paper's six)")->delimiter(',');
+  app.add_option("--dy", turn_gains, "turn gains (comma separated; default: -0.12:0.02:0.12)")->delimiter(',');
+  app.add_flag("--no-plot", no_plot, "write the CSV files only");
+  app.add_option("--plot-script", plot_script, "plot script (default: plot_gait_sweep.py beside this executable)");
+  app.add_flag("--json", json, "print the summary as JSON");
+  if (const int code = llama_experiments::tools::parse(&app, argc, argv, "gait_sweep"); code >= 0) return code;
+  llama_experiments::GaitExperiment base;
+  Status s = common.experiment(&base);
+  if (!s.ok()) return fail("gait_sweep", s.error);
+  base.straight_duration = straight;
+  base.trace_period = trace_period;
+  std::error_code ec;
+  fs::create_directories(out_dir, ec);
+  if (ec) return fail("gait_sweep", out_dir + ": " + ec.message());
+
+  std::vector<SweepPoint> points;
+  auto progress = [](const SweepPoint& p, int done, int total) {
+    const auto& m = p.result.metrics;
+    std::cerr << "gait_sweep: [" << done << "/" << total << "] f " << p.f << " dy " << p.dy << ": "
+              << (m.fell ? "FELL at " + std::to_string(m.fall_time) + " s (" + m.fall_reason + ")"
+                         : "v " + std::to_string(m.forward_speed) + " m/s, omega " + std::to_string(m.yaw_rate) +
+                               " rad/s, P " + std::to_string(m.power) + " W")
+              << "\n";
+  };
+  s = llama_experiments::runGaitSweep(base, frequencies, turn_gains, jobs, progress, &points);
+  if (!s.ok()) return fail("gait_sweep", s.error);
+  s = writeCsv(out_dir, points);
+  if (!s.ok()) return fail("gait_sweep", s.error);
+
+  const llama_experiments::SweepTrends t = llama_experiments::checkSweepTrends(points);
+  nlohmann::json summary = {{"runs", t.runs},
+                            {"falls", t.falls},
+                            {"sign_violations", t.sign_violations},
+                            {"monotony_violations", t.monotony_violations},
+                            {"pairs", t.pairs},
+                            {"speed_violations", t.speed_violations},
+                            {"power_violations", t.power_violations},
+                            {"duration_s", common.duration},
+                            {"straight_s", straight}};
+  std::ofstream(fs::path(out_dir) / "summary.json") << summary.dump(2) << "\n";
+  if (!no_plot) {
+    const std::string cmd = "/usr/bin/python3 '" + plot_script + "' '" + out_dir + "' > /dev/null";
+    if (std::system(cmd.c_str()) != 0) return fail("gait_sweep", "plotting failed: " + cmd);
+  }
+  if (json) {
+    std::cout << summary.dump(2) << "\n";
+  } else {
+    for (const auto& [key, value] : summary.items()) std::cout << key << ": " << value << "\n";
+  }
+  return 0;
+}
