@@ -1,11 +1,9 @@
 #include "llama_description/params.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
-#include <functional>
-#include <map>
 #include <sstream>
+
+#include "llama_description/yaml_reader.h"
 
 namespace llama_description {
 namespace {
@@ -30,40 +28,6 @@ Status nonNegative(const char* key, double value) {
     return Status::failure(os.str());
   }
   return Status::success();
-}
-
-/// Reads a flat YAML map whose keys must all be known and all be present.
-using Setter = std::function<Status(const YAML::Node&)>;
-
-Status readMap(const std::string& file, const std::map<std::string, Setter>& setters) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    return Status::failure(file + ": " + e.what());
-  }
-  if (!root.IsMap()) return Status::failure(file + ": expected a map of parameters");
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    if (!setters.count(key)) return Status::failure(file + ": unknown key '" + key + "'");
-  }
-  for (const auto& [key, set] : setters) {
-    if (!root[key]) return Status::failure(file + ": missing key '" + key + "'");
-    try {
-      Status s = set(root[key]);
-      if (!s.ok()) return Status::failure(file + ": " + s.error);
-    } catch (const YAML::Exception&) {
-      return Status::failure(file + ": key '" + key + "' has a value of the wrong type");
-    }
-  }
-  return Status::success();
-}
-
-Setter number(double* out) {
-  return [out](const YAML::Node& n) {
-    *out = n.as<double>();
-    return Status::success();
-  };
 }
 
 }  // namespace
@@ -103,32 +67,33 @@ Status ContactParams::validate() const {
 }
 
 Status loadMotorParams(const std::string& yaml_file, MotorParams* params) {
+  YamlReader r;
+  LLAMA_RETURN_IF_ERROR(YamlReader::open(yaml_file, &r));
   MotorParams p;
-  Status s = readMap(yaml_file, {{"stall_torque", number(&p.stall_torque)},
-                                 {"no_load_speed_rpm", number(&p.no_load_speed_rpm)},
-                                 {"gear_ratio", number(&p.gear_ratio)},
-                                 {"torque_constant", number(&p.torque_constant)},
-                                 {"winding_resistance", number(&p.winding_resistance)},
-                                 {"regeneration", [&p](const YAML::Node& n) {
-                                    p.regeneration = n.as<bool>();
-                                    return Status::success();
-                                  }}});
-  if (!s.ok()) return s;
-  s = p.validate();
+  LLAMA_RETURN_IF_ERROR(r.required("stall_torque", &p.stall_torque));
+  LLAMA_RETURN_IF_ERROR(r.required("no_load_speed_rpm", &p.no_load_speed_rpm));
+  LLAMA_RETURN_IF_ERROR(r.required("gear_ratio", &p.gear_ratio));
+  LLAMA_RETURN_IF_ERROR(r.required("torque_constant", &p.torque_constant));
+  LLAMA_RETURN_IF_ERROR(r.required("winding_resistance", &p.winding_resistance));
+  LLAMA_RETURN_IF_ERROR(r.required("regeneration", &p.regeneration));
+  LLAMA_RETURN_IF_ERROR(r.finish());
+  const Status s = p.validate();
   if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);
   *params = p;
   return s;
 }
 
 Status loadContactParams(const std::string& yaml_file, ContactParams* params) {
+  YamlReader r;
+  LLAMA_RETURN_IF_ERROR(YamlReader::open(yaml_file, &r));
   ContactParams p;
-  Status s = readMap(yaml_file, {{"stiffness", number(&p.stiffness)},
-                                 {"damping", number(&p.damping)},
-                                 {"static_friction", number(&p.static_friction)},
-                                 {"kinetic_friction", number(&p.kinetic_friction)},
-                                 {"stick_velocity", number(&p.stick_velocity)}});
-  if (!s.ok()) return s;
-  s = p.validate();
+  LLAMA_RETURN_IF_ERROR(r.required("stiffness", &p.stiffness));
+  LLAMA_RETURN_IF_ERROR(r.required("damping", &p.damping));
+  LLAMA_RETURN_IF_ERROR(r.required("static_friction", &p.static_friction));
+  LLAMA_RETURN_IF_ERROR(r.required("kinetic_friction", &p.kinetic_friction));
+  LLAMA_RETURN_IF_ERROR(r.required("stick_velocity", &p.stick_velocity));
+  LLAMA_RETURN_IF_ERROR(r.finish());
+  const Status s = p.validate();
   if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);
   *params = p;
   return s;

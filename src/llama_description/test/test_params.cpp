@@ -72,7 +72,7 @@ TEST(MotorParams, RejectsNaN) {
   MotorParams p;
   Status s = loadMotorParams(writeTemp("m3.yaml", text), &p);
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.error.find("gear_ratio is not a finite number"), std::string::npos) << s.error;
+  EXPECT_NE(s.error.find("'gear_ratio' is not a finite number"), std::string::npos) << s.error;
 }
 
 TEST(MotorParams, RejectsUnknownKeyAndWrongType) {
@@ -82,7 +82,7 @@ TEST(MotorParams, RejectsUnknownKeyAndWrongType) {
   std::string text = kMotors;
   text.replace(text.find("1.95"), 4, "abc");
   s = loadMotorParams(writeTemp("m5.yaml", text), &p);
-  EXPECT_NE(s.error.find("'torque_constant' has a value of the wrong type"), std::string::npos)
+  EXPECT_NE(s.error.find("'torque_constant' must be a number, got 'abc'"), std::string::npos)
       << s.error;
   s = loadMotorParams("/nonexistent.yaml", &p);
   EXPECT_FALSE(s.ok());
@@ -101,7 +101,7 @@ TEST(ContactParams, RejectsMissingKeyNegativeAndNaN) {
   text = kContact;
   text.replace(text.find("1.0e6"), 5, ".nan");
   s = loadContactParams(writeTemp("c3.yaml", text), &p);
-  EXPECT_NE(s.error.find("stiffness is not a finite number"), std::string::npos) << s.error;
+  EXPECT_NE(s.error.find("'stiffness' is not a finite number"), std::string::npos) << s.error;
 }
 
 TEST(ContactParams, KineticAboveStaticIsRejected) {

@@ -2,15 +2,9 @@
 
 #include <string>
 
-namespace llama_description {
+#include "llama_description/status.h"
 
-/// Outcome of loading or validating parameters: empty error means success.
-struct Status {
-  std::string error;  //!< one-line description of the problem, empty on success
-  bool ok() const { return error.empty(); }
-  static Status success() { return {}; }
-  static Status failure(std::string message) { return {std::move(message)}; }
-};
+namespace llama_description {
 
 /// DC motor of Table I (identical for all 12 joints). Motor-side quantities.
 struct MotorParams {
@@ -39,7 +33,7 @@ struct ContactParams {
   Status validate() const;
 };
 
-/// Loads a YAML file into @p params. Every key must be present; unknown keys,
+/// Loads a YAML file into @p params (YamlReader's rules). Every key is required; unknown keys,
 /// missing keys and non-finite or out-of-range values are errors naming the key.
 /// @p params is left unchanged on failure.
 Status loadMotorParams(const std::string& yaml_file, MotorParams* params);
