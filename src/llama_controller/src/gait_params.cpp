@@ -1,12 +1,11 @@
 #include "llama_controller/gait_params.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <set>
 #include <sstream>
+
+#include "llama_description/yaml_reader.h"
 
 #ifndef LLAMA_CONTROLLER_SHARE_DIR
 #error "LLAMA_CONTROLLER_SHARE_DIR must be defined by the build"
@@ -14,6 +13,8 @@
 
 namespace llama_controller {
 namespace {
+
+using llama_description::YamlReader;
 
 std::string describe(const Bounds& b) {
   std::ostringstream os;
@@ -51,28 +52,15 @@ double clampReport(const char* key, double value, const Bounds& bounds, double f
 }
 
 /// Reads `{value, min, max}` of one key; all three sub-keys, nothing else.
-Status readEntry(const std::string& key, const YAML::Node& node, double* value, Bounds* bounds) {
-  if (!node.IsMap()) return Status::failure(key + ": expected {value: V, min: A, max: B}");
-  for (const auto& sub : node) {
-    const std::string name = sub.first.as<std::string>();
-    if (name != "value" && name != "min" && name != "max") {
-      return Status::failure(key + ": unknown key '" + name + "'");
-    }
-  }
-  double* outputs[3] = {value, &bounds->min, &bounds->max};
-  const char* names[3] = {"value", "min", "max"};
-  for (int i = 0; i < 3; ++i) {
-    if (!node[names[i]]) return Status::failure(key + ": missing key '" + names[i] + "'");
-    try {
-      *outputs[i] = node[names[i]].as<double>();
-    } catch (const YAML::Exception&) {
-      return Status::failure(key + "." + names[i] + " is not a number");
-    }
-    if (!std::isfinite(*outputs[i])) {
-      return Status::failure(key + "." + names[i] + " is not a finite number");
-    }
-  }
-  return Status::success();
+Status readEntry(YamlReader& r, const std::string& key, double* value, Bounds* bounds) {
+  if (!r.node(key).IsMap()) return r.fail(key + ": expected {value: V, min: A, max: B}");
+  YamlReader entry;
+  bool present;
+  LLAMA_RETURN_IF_ERROR(r.child(key, &entry, &present));
+  LLAMA_RETURN_IF_ERROR(entry.required("value", value));
+  LLAMA_RETURN_IF_ERROR(entry.required("min", &bounds->min));
+  LLAMA_RETURN_IF_ERROR(entry.required("max", &bounds->max));
+  return entry.finish();
 }
 
 }  // namespace
@@ -143,26 +131,14 @@ Status loadGaitParams(const std::string& yaml_file, GaitParams* params) {
 }
 
 Status loadGaitParams(const std::string& yaml_file, GaitParams* params, GaitBounds* bounds) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_file);
-  } catch (const YAML::Exception& e) {
-    return Status::failure(yaml_file + ": " + e.what());
-  }
-  if (!root.IsMap()) return Status::failure(yaml_file + ": expected a map of gait parameters");
-  std::set<std::string> known;
-  for (const GaitParamInfo& info : gaitParamTable()) known.insert(info.key);
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    if (!known.count(key)) return Status::failure(yaml_file + ": unknown key '" + key + "'");
-  }
+  YamlReader r;
+  LLAMA_RETURN_IF_ERROR(YamlReader::open(yaml_file, &r, "a map of gait parameters"));
   GaitParams p;
   GaitBounds b;
   for (int i = 0; i < kNumGaitParams; ++i) {
     const GaitParamInfo& info = gaitParamTable()[i];
-    if (!root[info.key]) return Status::failure(yaml_file + ": missing key '" + info.key + "'");
-    Status s = readEntry(info.key, root[info.key], &(p.*info.member), &b[i]);
-    if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);
+    if (!r.has(info.key)) return r.fail(std::string("missing key '") + info.key + "'");
+    LLAMA_RETURN_IF_ERROR(readEntry(r, info.key, &(p.*info.member), &b[i]));
     if (b[i].min > b[i].max) {
       return Status::failure(yaml_file + ": " + info.key + " has min > max " + describe(b[i]));
     }
@@ -170,9 +146,10 @@ Status loadGaitParams(const std::string& yaml_file, GaitParams* params, GaitBoun
       return Status::failure(yaml_file + ": " + info.key + " bounds " + describe(b[i]) +
                              " exceed the allowed " + describe(info.bounds));
     }
-    s = checkValue(info.key, p.*info.member, b[i]);
+    const Status s = checkValue(info.key, p.*info.member, b[i]);
     if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);
   }
+  LLAMA_RETURN_IF_ERROR(r.finish());
   *params = p;
   *bounds = b;
   return Status::success();
