@@ -1,98 +1,44 @@
 #include "llama_bullet_sim/scenario.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <fstream>
-#include <set>
 #include <sstream>
+
+#include "llama_description/yaml_reader.h"
 
 namespace llama_bullet_sim {
 namespace {
 
-/// Reads keys of one YAML map, remembering which were used so that unknown
-/// keys can be reported. Errors carry a context prefix ("obstacles[2]").
-class MapReader {
- public:
-  MapReader(const YAML::Node& node, std::string context) : node_(node), context_(std::move(context)) {}
+using llama_description::YamlReader;
 
-  Status number(const std::string& key, double* out, bool required = true) {
-    used_.insert(key);
-    if (!node_[key]) return required ? fail("missing key '" + key + "'") : Status::success();
-    try {
-      *out = node_[key].as<double>();
-    } catch (const YAML::Exception&) {
-      return fail("'" + key + "' must be a number");
-    }
-    if (!std::isfinite(*out)) return fail("'" + key + "' is not a finite number");
-    return Status::success();
-  }
-  Status text(const std::string& key, std::string* out, bool required = true) {
-    used_.insert(key);
-    if (!node_[key]) return required ? fail("missing key '" + key + "'") : Status::success();
-    try {
-      *out = node_[key].as<std::string>();
-    } catch (const YAML::Exception&) {
-      return fail("'" + key + "' must be a string");
-    }
-    return Status::success();
-  }
-  YAML::Node child(const std::string& key) {
-    used_.insert(key);
-    return node_[key];
-  }
-  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
-  Status noUnknownKeys() const {
-    for (const auto& entry : node_) {
-      const std::string key = entry.first.as<std::string>();
-      if (!used_.count(key)) return fail("unknown key '" + key + "'");
-    }
-    return Status::success();
-  }
-  Status fail(const std::string& what) const {
-    return Status::failure(context_.empty() ? what : context_ + ": " + what);
-  }
-
- private:
-  YAML::Node node_;
-  std::string context_;
-  std::set<std::string> used_;
-};
-
-#define LLAMA_RETURN_IF_ERROR(expr)    \
-  do {                                 \
-    const Status _status = (expr);     \
-    if (!_status.ok()) return _status; \
-  } while (0)
-
-Status positive(const MapReader& r, const std::string& key, double v) {
+Status positive(const YamlReader& r, const std::string& key, double v) {
   return v > 0.0 ? Status::success() : r.fail("'" + key + "' must be positive");
 }
 
 Status readObstacle(const YAML::Node& node, const std::string& context, Obstacle* o) {
-  if (!node.IsMap()) return Status::failure(context + ": expected a map");
-  MapReader r(node, context);
+  YamlReader r;
+  LLAMA_RETURN_IF_ERROR(YamlReader::of(node, context, &r));
   std::string type;
-  LLAMA_RETURN_IF_ERROR(r.text("type", &type));
-  LLAMA_RETURN_IF_ERROR(r.number("x", &o->x));
-  LLAMA_RETURN_IF_ERROR(r.number("y", &o->y));
-  LLAMA_RETURN_IF_ERROR(r.number("height", &o->height, false));
+  LLAMA_RETURN_IF_ERROR(r.required("type", &type));
+  LLAMA_RETURN_IF_ERROR(r.required("x", &o->x));
+  LLAMA_RETURN_IF_ERROR(r.required("y", &o->y));
+  LLAMA_RETURN_IF_ERROR(r.optional("height", &o->height));
   LLAMA_RETURN_IF_ERROR(positive(r, "height", o->height));
   if (type == "box") {
     o->type = ObstacleType::kBox;
-    LLAMA_RETURN_IF_ERROR(r.number("yaw", &o->yaw, false));
-    LLAMA_RETURN_IF_ERROR(r.number("size_x", &o->size_x));
-    LLAMA_RETURN_IF_ERROR(r.number("size_y", &o->size_y));
+    LLAMA_RETURN_IF_ERROR(r.optional("yaw", &o->yaw));
+    LLAMA_RETURN_IF_ERROR(r.required("size_x", &o->size_x));
+    LLAMA_RETURN_IF_ERROR(r.required("size_y", &o->size_y));
     LLAMA_RETURN_IF_ERROR(positive(r, "size_x", o->size_x));
     LLAMA_RETURN_IF_ERROR(positive(r, "size_y", o->size_y));
   } else if (type == "cylinder") {
     o->type = ObstacleType::kCylinder;
-    LLAMA_RETURN_IF_ERROR(r.number("radius", &o->radius));
+    LLAMA_RETURN_IF_ERROR(r.required("radius", &o->radius));
     LLAMA_RETURN_IF_ERROR(positive(r, "radius", o->radius));
   } else {
     return r.fail("unknown obstacle type '" + type + "' (box or cylinder)");
   }
-  return r.noUnknownKeys();
+  return r.finish();
 }
 
 Status readPgm(const std::string& file, int* width, int* height, std::vector<int>* pixels, int* max_value) {
@@ -149,30 +95,22 @@ bool OccupancyGrid::blocked(double x, double y) const {
 }
 
 Status loadMap(const std::string& yaml_file, OccupancyGrid* grid) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_file);
-  } catch (const YAML::Exception& e) {
-    return Status::failure(yaml_file + ": " + e.what());
-  }
-  if (!root.IsMap()) return Status::failure(yaml_file + ": expected a map_server map description");
-  MapReader r(root, yaml_file);
+  YamlReader r;
+  LLAMA_RETURN_IF_ERROR(YamlReader::open(yaml_file, &r, "a map_server map description"));
   std::string image;
   double resolution = 0, occupied = 0.65, free_thresh = 0.196, negate = 0;
-  LLAMA_RETURN_IF_ERROR(r.text("image", &image));
-  LLAMA_RETURN_IF_ERROR(r.number("resolution", &resolution));
+  LLAMA_RETURN_IF_ERROR(r.required("image", &image));
+  LLAMA_RETURN_IF_ERROR(r.required("resolution", &resolution));
   LLAMA_RETURN_IF_ERROR(positive(r, "resolution", resolution));
-  LLAMA_RETURN_IF_ERROR(r.number("occupied_thresh", &occupied, false));
-  LLAMA_RETURN_IF_ERROR(r.number("free_thresh", &free_thresh, false));
-  LLAMA_RETURN_IF_ERROR(r.number("negate", &negate, false));
+  LLAMA_RETURN_IF_ERROR(r.optional("occupied_thresh", &occupied));
+  LLAMA_RETURN_IF_ERROR(r.optional("free_thresh", &free_thresh));
+  LLAMA_RETURN_IF_ERROR(r.optional("negate", &negate));
   std::string mode;
-  LLAMA_RETURN_IF_ERROR(r.text("mode", &mode, false));
+  LLAMA_RETURN_IF_ERROR(r.optional("mode", &mode));
   if (!mode.empty() && mode != "trinary") return r.fail("only mode 'trinary' is supported");
-  YAML::Node origin = r.child("origin");
-  if (!origin || !origin.IsSequence() || origin.size() != 3) {
-    return r.fail("'origin' must be [x, y, yaw]");
-  }
-  LLAMA_RETURN_IF_ERROR(r.noUnknownKeys());
+  std::vector<double> origin;
+  if (!r.required("origin", &origin).ok() || origin.size() != 3) return r.fail("'origin' must be [x, y, yaw]");
+  LLAMA_RETURN_IF_ERROR(r.finish());
   if (!(free_thresh < occupied)) return r.fail("free_thresh must be below occupied_thresh");
   if (image.empty() || image[0] != '/') {
     const size_t slash = yaml_file.find_last_of('/');
@@ -183,8 +121,8 @@ Status loadMap(const std::string& yaml_file, OccupancyGrid* grid) {
   LLAMA_RETURN_IF_ERROR(readPgm(image, &w, &h, &pixels, &max_value));
   OccupancyGrid g;
   g.resolution = resolution;
-  g.origin_x = origin[0].as<double>();
-  g.origin_y = origin[1].as<double>();
+  g.origin_x = origin[0];
+  g.origin_y = origin[1];
   g.width = w;
   g.height = h;
   g.data.resize(pixels.size());
@@ -203,27 +141,20 @@ Status loadMap(const std::string& yaml_file, OccupancyGrid* grid) {
 
 Status loadScenario(const std::string& file, Scenario* scenario) {
   if (!std::ifstream(file)) return Status::failure(file + ": cannot open scenario file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    return Status::failure(file + ": " + e.what());
-  }
-  if (!root.IsMap()) return Status::failure(file + ": expected a scenario map");
+  YamlReader r;
+  LLAMA_RETURN_IF_ERROR(YamlReader::open(file, &r, "a scenario map"));
   Scenario s;
   s.file = file;
-  MapReader r(root, file);
-  LLAMA_RETURN_IF_ERROR(r.text("name", &s.name));
-  LLAMA_RETURN_IF_ERROR(r.text("frame_id", &s.frame_id, false));
-  auto sub = [&](const std::string& key, bool required) -> std::optional<MapReader> {
-    YAML::Node n = r.child(key);
-    if (!n) return std::nullopt;
-    (void)required;
-    return MapReader(n, file + ": " + key);
+  LLAMA_RETURN_IF_ERROR(r.required("name", &s.name));
+  LLAMA_RETURN_IF_ERROR(r.optional("frame_id", &s.frame_id));
+  auto sub = [&](const std::string& key, YamlReader* out) -> Status {
+    bool present;
+    LLAMA_RETURN_IF_ERROR(r.child(key, out, &present));
+    return present ? Status::success() : r.fail("missing key '" + key + "'");
   };
   if (r.has("map")) {
     std::string map_file;
-    LLAMA_RETURN_IF_ERROR(r.text("map", &map_file));
+    LLAMA_RETURN_IF_ERROR(r.required("map", &map_file));
     if (map_file.empty() || map_file[0] != '/') {
       const size_t slash = file.find_last_of('/');
       map_file = (slash == std::string::npos ? std::string() : file.substr(0, slash + 1)) + map_file;
@@ -238,36 +169,36 @@ Status loadScenario(const std::string& file, Scenario* scenario) {
       return r.fail("a scenario with 'map' takes its bounds and resolution from the map");
     }
   } else {
-    auto b = sub("bounds", true);
-    if (!b) return r.fail("missing key 'bounds'");
-    LLAMA_RETURN_IF_ERROR(b->number("x_min", &s.bounds.x_min));
-    LLAMA_RETURN_IF_ERROR(b->number("x_max", &s.bounds.x_max));
-    LLAMA_RETURN_IF_ERROR(b->number("y_min", &s.bounds.y_min));
-    LLAMA_RETURN_IF_ERROR(b->number("y_max", &s.bounds.y_max));
-    LLAMA_RETURN_IF_ERROR(b->noUnknownKeys());
+    YamlReader b;
+    LLAMA_RETURN_IF_ERROR(sub("bounds", &b));
+    LLAMA_RETURN_IF_ERROR(b.required("x_min", &s.bounds.x_min));
+    LLAMA_RETURN_IF_ERROR(b.required("x_max", &s.bounds.x_max));
+    LLAMA_RETURN_IF_ERROR(b.required("y_min", &s.bounds.y_min));
+    LLAMA_RETURN_IF_ERROR(b.required("y_max", &s.bounds.y_max));
+    LLAMA_RETURN_IF_ERROR(b.finish());
     if (!(s.bounds.x_min < s.bounds.x_max) || !(s.bounds.y_min < s.bounds.y_max)) {
       return r.fail("bounds must have x_min < x_max and y_min < y_max");
     }
-    LLAMA_RETURN_IF_ERROR(r.number("resolution", &s.resolution));
+    LLAMA_RETURN_IF_ERROR(r.required("resolution", &s.resolution));
     LLAMA_RETURN_IF_ERROR(positive(r, "resolution", s.resolution));
   }
-  auto st = sub("start", true);
-  if (!st) return r.fail("missing key 'start'");
-  LLAMA_RETURN_IF_ERROR(st->number("x", &s.start.x));
-  LLAMA_RETURN_IF_ERROR(st->number("y", &s.start.y));
-  LLAMA_RETURN_IF_ERROR(st->number("yaw", &s.start.yaw, false));
-  LLAMA_RETURN_IF_ERROR(st->noUnknownKeys());
-  auto g = sub("goal", true);
-  if (!g) return r.fail("missing key 'goal'");
-  LLAMA_RETURN_IF_ERROR(g->number("x", &s.goal.x));
-  LLAMA_RETURN_IF_ERROR(g->number("y", &s.goal.y));
-  LLAMA_RETURN_IF_ERROR(g->number("tolerance", &s.goal.tolerance, false));
-  LLAMA_RETURN_IF_ERROR(positive(*g, "tolerance", s.goal.tolerance));
-  LLAMA_RETURN_IF_ERROR(g->noUnknownKeys());
+  YamlReader st;
+  LLAMA_RETURN_IF_ERROR(sub("start", &st));
+  LLAMA_RETURN_IF_ERROR(st.required("x", &s.start.x));
+  LLAMA_RETURN_IF_ERROR(st.required("y", &s.start.y));
+  LLAMA_RETURN_IF_ERROR(st.optional("yaw", &s.start.yaw));
+  LLAMA_RETURN_IF_ERROR(st.finish());
+  YamlReader g;
+  LLAMA_RETURN_IF_ERROR(sub("goal", &g));
+  LLAMA_RETURN_IF_ERROR(g.required("x", &s.goal.x));
+  LLAMA_RETURN_IF_ERROR(g.required("y", &s.goal.y));
+  LLAMA_RETURN_IF_ERROR(g.optional("tolerance", &s.goal.tolerance));
+  LLAMA_RETURN_IF_ERROR(positive(g, "tolerance", s.goal.tolerance));
+  LLAMA_RETURN_IF_ERROR(g.finish());
   if (!s.bounds.contains(s.start.x, s.start.y)) return r.fail("start lies outside the bounds");
   if (!s.bounds.contains(s.goal.x, s.goal.y)) return r.fail("goal lies outside the bounds");
 
-  YAML::Node obstacles = r.child("obstacles");
+  YAML::Node obstacles = r.node("obstacles");
   if (obstacles) {
     if (!obstacles.IsSequence()) return r.fail("'obstacles' must be a list");
     for (size_t i = 0; i < obstacles.size(); ++i) {
@@ -277,7 +208,7 @@ Status loadScenario(const std::string& file, Scenario* scenario) {
       s.obstacles.push_back(o);
     }
   }
-  LLAMA_RETURN_IF_ERROR(r.noUnknownKeys());
+  LLAMA_RETURN_IF_ERROR(r.finish());
   *scenario = std::move(s);
   return Status::success();
 }
