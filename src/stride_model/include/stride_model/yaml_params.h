@@ -7,14 +7,16 @@
 #include <vector>
 
 #include "llama_description/params.h"
+#include "llama_description/yaml_reader.h"
 #include "stride_model/stride_model.h"
 
 namespace stride_model {
 
 using llama_description::Status;
 
-/// Binds keys of a flat YAML map to variables. read() fails, naming the key, on unknown keys,
-/// values of the wrong type and non-finite numbers; keys absent from the file keep their value.
+/// Binds keys of a flat YAML map to variables, all optional (llama_description::YamlReader's
+/// rules): read() fails, naming the key, on unknown keys, values of the wrong type and non-finite
+/// numbers; keys absent from the file keep their value.
 class YamlFields {
  public:
   void number(const std::string& key, double* target);
@@ -39,13 +41,10 @@ class YamlFields {
   }
 
  private:
-  /// Parses the scalar texts of a key (one for a scalar key) into its target.
-  struct Field {
-    bool list = false;
-    std::function<Status(const std::string& key, const std::vector<std::string>& texts)> set;
-  };
-  void scalar(const std::string& key, std::function<Status(const std::string&, const std::string&)> parse);
-  std::map<std::string, Field> fields_;
+  template <class T>
+  void bind(const std::string& key, T* target);
+  /// Per key: reads it from the file's map into its target.
+  std::map<std::string, std::function<Status(llama_description::YamlReader&)>> fields_;
 };
 
 }  // namespace stride_model
