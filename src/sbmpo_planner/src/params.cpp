@@ -1,46 +1,22 @@
 #include "sbmpo_planner/params.h"
 
-#include <yaml-cpp/yaml.h>
-
+#include <algorithm>
 #include <cmath>
-#include <set>
+#include <filesystem>
+#include <vector>
+
+#include "llama_description/yaml_reader.h"
 
 #include "sbmpo_planner/cost.h"
 #include "sbmpo_planner/model.h"
 
 namespace sbmpo_planner {
-namespace {
 
-template <typename T>
-Status readKey(const YAML::Node& node, const std::string& key, const std::string& context, T* out) {
-  if (!node[key]) return Status::success();
-  try {
-    *out = node[key].as<T>();
-  } catch (const YAML::Exception&) {
-    return Status::failure(context + "'" + key + "' has the wrong type");
-  }
-  return Status::success();
-}
-
-Status unknownKeys(const YAML::Node& node, const std::set<std::string>& known, const std::string& context) {
-  for (const auto& entry : node) {
-    const std::string key = entry.first.as<std::string>();
-    if (!known.count(key)) return Status::failure(context + "unknown key '" + key + "'");
-  }
-  return Status::success();
-}
-
-#define SBMPO_RETURN_IF_ERROR(expr) \
-  do {                              \
-    const Status _s = (expr);       \
-    if (!_s.ok()) return _s;        \
-  } while (0)
-
-}  // namespace
+using llama_description::YamlReader;
 
 Status PlannerParams::validate() const {
   std::unique_ptr<CostFunction> c;
-  SBMPO_RETURN_IF_ERROR(makeCostFunction(cost, &c));
+  LLAMA_RETURN_IF_ERROR(makeCostFunction(cost, &c));
   if (sampler != "halton" && sampler != "grid" && sampler != "random" && sampler != "turns") {
     return Status::failure("sampler must be 'halton', 'grid', 'random' or 'turns', got '" + sampler + "'");
   }
@@ -55,7 +31,7 @@ Status PlannerParams::validate() const {
   if (fine_xy_factor < 1 || fine_xy_factor > 16) return Status::failure("fine_xy_factor must be in [1, 16]");
   if (!(std::isfinite(fine_clearance) && fine_clearance >= 0.0)) return Status::failure("fine_clearance must be a non-negative number");
   Propagation p;
-  SBMPO_RETURN_IF_ERROR(parsePropagation(propagation, &p));
+  LLAMA_RETURN_IF_ERROR(parsePropagation(propagation, &p));
   if (heuristic != "geodesic" && heuristic != "euclidean" && heuristic != "none") {
     return Status::failure("heuristic must be 'geodesic', 'euclidean' or 'none', got '" + heuristic + "'");
   }
@@ -64,7 +40,7 @@ Status PlannerParams::validate() const {
   if (wall_selection != "on_the_way" && wall_selection != "all") {
     return Status::failure("wall_selection must be 'on_the_way' or 'all', got '" + wall_selection + "'");
   }
-  SBMPO_RETURN_IF_ERROR(footprint.validate());
+  LLAMA_RETURN_IF_ERROR(footprint.validate());
   if (max_expansions < 1) return Status::failure("max_expansions must be at least 1");
   if (!(std::isfinite(time_limit) && time_limit > 0.0)) return Status::failure("time_limit must be positive");
   if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0)) return Status::failure("goal_tolerance must be positive");
@@ -86,61 +62,73 @@ Status PlannerParams::validate() const {
   return Status::success();
 }
 
+namespace {
+
+/// Reads @p file's keys over @p p, after its base's (the `base` key, a path relative to the file's
+/// directory); @p chain holds the files being read, so that a cycle is an error.
+Status readPlannerParams(const std::string& file, std::vector<std::string>* chain, PlannerParams* p) {
+  std::error_code ec;
+  const std::string id = std::filesystem::weakly_canonical(file, ec).string();
+  if (std::find(chain->begin(), chain->end(), id) != chain->end()) {
+    return Status::failure(file + ": 'base' makes a cycle of files");
+  }
+  YamlReader r;
+  LLAMA_RETURN_IF_ERROR(YamlReader::open(file, &r, "a map of planner parameters"));
+  std::string base;
+  LLAMA_RETURN_IF_ERROR(r.optional("base", &base));
+  if (!base.empty()) {
+    const std::filesystem::path path = std::filesystem::path(file).parent_path() / base;
+    if (!std::filesystem::is_regular_file(path, ec)) return r.fail("base '" + base + "' not found (" + path.string() + ")");
+    chain->push_back(id);
+    LLAMA_RETURN_IF_ERROR(readPlannerParams(path.string(), chain, p));
+    chain->pop_back();
+  }
+  LLAMA_RETURN_IF_ERROR(r.optional("cost", &p->cost));
+  LLAMA_RETURN_IF_ERROR(r.optional("sampler", &p->sampler));
+  LLAMA_RETURN_IF_ERROR(r.optional("samples_per_expansion", &p->samples_per_expansion));
+  LLAMA_RETURN_IF_ERROR(r.optional("turn_frequency", &p->turn_frequency));
+  LLAMA_RETURN_IF_ERROR(r.optional("seed", &p->seed));
+  LLAMA_RETURN_IF_ERROR(r.optional("xy_resolution", &p->xy_resolution));
+  LLAMA_RETURN_IF_ERROR(r.optional("heading_cells", &p->heading_cells));
+  LLAMA_RETURN_IF_ERROR(r.optional("fine_xy_factor", &p->fine_xy_factor));
+  LLAMA_RETURN_IF_ERROR(r.optional("fine_clearance", &p->fine_clearance));
+  LLAMA_RETURN_IF_ERROR(r.optional("propagation", &p->propagation));
+  LLAMA_RETURN_IF_ERROR(r.optional("heuristic", &p->heuristic));
+  LLAMA_RETURN_IF_ERROR(r.optional("wall_min_length", &p->wall_min_length));
+  LLAMA_RETURN_IF_ERROR(r.optional("max_walls", &p->max_walls));
+  LLAMA_RETURN_IF_ERROR(r.optional("wall_selection", &p->wall_selection));
+  LLAMA_RETURN_IF_ERROR(r.optional("max_expansions", &p->max_expansions));
+  LLAMA_RETURN_IF_ERROR(r.optional("time_limit", &p->time_limit));
+  LLAMA_RETURN_IF_ERROR(r.optional("allow_approximate", &p->allow_approximate));
+  LLAMA_RETURN_IF_ERROR(r.optional("goal_tolerance", &p->goal_tolerance));
+  LLAMA_RETURN_IF_ERROR(r.optional("transition_energy_per_hz", &p->transition_energy_per_hz));
+  LLAMA_RETURN_IF_ERROR(r.optional("start_energy_per_hz", &p->start_energy_per_hz));
+  LLAMA_RETURN_IF_ERROR(r.optional("transition_distance_per_hz", &p->transition_distance_per_hz));
+  LLAMA_RETURN_IF_ERROR(r.optional("turn_margin", &p->turn_margin));
+  LLAMA_RETURN_IF_ERROR(r.optional("refine_on_exhaustion", &p->refine_on_exhaustion));
+  LLAMA_RETURN_IF_ERROR(r.optional("shift_on_exhaustion", &p->shift_on_exhaustion));
+  LLAMA_RETURN_IF_ERROR(r.optional("soft_inflation", &p->soft_inflation));
+  LLAMA_RETURN_IF_ERROR(r.optional("soft_penalty", &p->soft_penalty));
+  YamlReader fp;
+  bool has_footprint;
+  LLAMA_RETURN_IF_ERROR(r.child("footprint", &fp, &has_footprint));
+  if (has_footprint) {
+    LLAMA_RETURN_IF_ERROR(fp.optional("length", &p->footprint.length));
+    LLAMA_RETURN_IF_ERROR(fp.optional("width", &p->footprint.width));
+    LLAMA_RETURN_IF_ERROR(fp.optional("inflation", &p->footprint.inflation));
+    LLAMA_RETURN_IF_ERROR(fp.finish());
+  }
+  return r.finish();
+}
+
+}  // namespace
+
 Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_file);
-  } catch (const YAML::Exception& e) {
-    return Status::failure(yaml_file + ": " + e.what());
-  }
-  if (!root.IsMap()) return Status::failure(yaml_file + ": expected a map of planner parameters");
-  const std::string ctx = yaml_file + ": ";
-  SBMPO_RETURN_IF_ERROR(unknownKeys(root,
-                                    {"cost", "sampler", "samples_per_expansion", "turn_frequency", "seed", "xy_resolution",
-                                     "heading_cells", "fine_xy_factor", "fine_clearance", "propagation", "heuristic", "wall_min_length", "max_walls",
-                                     "wall_selection", "footprint", "max_expansions",
-                                     "time_limit", "allow_approximate", "goal_tolerance", "transition_energy_per_hz", "start_energy_per_hz",
-                                     "transition_distance_per_hz", "turn_margin", "refine_on_exhaustion", "shift_on_exhaustion",
-                                     "soft_inflation", "soft_penalty"},
-                                    ctx));
   PlannerParams p = *params;
-  SBMPO_RETURN_IF_ERROR(readKey(root, "cost", ctx, &p.cost));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "sampler", ctx, &p.sampler));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "samples_per_expansion", ctx, &p.samples_per_expansion));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "turn_frequency", ctx, &p.turn_frequency));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "seed", ctx, &p.seed));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "xy_resolution", ctx, &p.xy_resolution));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "heading_cells", ctx, &p.heading_cells));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "fine_xy_factor", ctx, &p.fine_xy_factor));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "fine_clearance", ctx, &p.fine_clearance));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "propagation", ctx, &p.propagation));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "heuristic", ctx, &p.heuristic));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "wall_min_length", ctx, &p.wall_min_length));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "max_walls", ctx, &p.max_walls));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "wall_selection", ctx, &p.wall_selection));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "max_expansions", ctx, &p.max_expansions));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "time_limit", ctx, &p.time_limit));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "allow_approximate", ctx, &p.allow_approximate));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "goal_tolerance", ctx, &p.goal_tolerance));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "transition_energy_per_hz", ctx, &p.transition_energy_per_hz));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "start_energy_per_hz", ctx, &p.start_energy_per_hz));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "transition_distance_per_hz", ctx, &p.transition_distance_per_hz));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "turn_margin", ctx, &p.turn_margin));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "refine_on_exhaustion", ctx, &p.refine_on_exhaustion));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "shift_on_exhaustion", ctx, &p.shift_on_exhaustion));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "soft_inflation", ctx, &p.soft_inflation));
-  SBMPO_RETURN_IF_ERROR(readKey(root, "soft_penalty", ctx, &p.soft_penalty));
-  if (root["footprint"]) {
-    const YAML::Node fp = root["footprint"];
-    if (!fp.IsMap()) return Status::failure(ctx + "'footprint' must be a map");
-    const std::string fctx = ctx + "footprint: ";
-    SBMPO_RETURN_IF_ERROR(unknownKeys(fp, {"length", "width", "inflation"}, fctx));
-    SBMPO_RETURN_IF_ERROR(readKey(fp, "length", fctx, &p.footprint.length));
-    SBMPO_RETURN_IF_ERROR(readKey(fp, "width", fctx, &p.footprint.width));
-    SBMPO_RETURN_IF_ERROR(readKey(fp, "inflation", fctx, &p.footprint.inflation));
-  }
+  std::vector<std::string> chain;
+  LLAMA_RETURN_IF_ERROR(readPlannerParams(yaml_file, &chain, &p));
   const Status valid = p.validate();
-  if (!valid.ok()) return Status::failure(ctx + valid.error);
+  if (!valid.ok()) return Status::failure(yaml_file + ": " + valid.error);
   *params = p;
   return Status::success();
 }

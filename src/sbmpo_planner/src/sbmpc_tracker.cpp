@@ -1,14 +1,17 @@
 #include "sbmpo_planner/sbmpc_tracker.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
+#include <initializer_list>
+#include <utility>
+
+#include "llama_description/yaml_reader.h"
 
 namespace sbmpo_planner {
 namespace {
+
+using llama_description::YamlReader;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -56,44 +59,29 @@ GoalRegion planningRegion(const GoalRegion& goal, double margin) {
 }
 
 Status loadTrackerParams(const std::string& yaml_file, TrackerParams* params) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_file);
-  } catch (const YAML::Exception& e) {
-    return Status::failure(yaml_file + ": " + e.what());
-  }
-  if (!root.IsMap()) return Status::failure(yaml_file + ": expected a map of tracker parameters");
+  YamlReader r;
+  LLAMA_RETURN_IF_ERROR(YamlReader::open(yaml_file, &r, "a map of tracker parameters"));
   TrackerParams p = *params;
-  const std::map<std::string, double*> reals = {
-      {"position_tolerance", &p.position_tolerance}, {"heading_tolerance", &p.heading_tolerance},
-      {"heading_weight", &p.heading_weight},         {"along_track_weight", &p.along_track_weight},
-      {"cost_weight", &p.cost_weight},               {"turn_change_weight", &p.turn_change_weight},
-      {"frequency_change_weight", &p.frequency_change_weight},
-      {"rejoin_distance", &p.rejoin_distance},
-      {"rejoin_heading", &p.rejoin_heading},         {"stall_distance", &p.stall_distance},
-      {"stand_margin", &p.stand_margin},             {"goal_margin", &p.goal_margin}};
-  const std::map<std::string, int*> ints = {{"horizon", &p.horizon},
-                                            {"samples", &p.samples},
-                                            {"deep_samples", &p.deep_samples},
-                                            {"refine_samples", &p.refine_samples},
-                                            {"lookahead_strides", &p.lookahead_strides},
-                                            {"stall_strides", &p.stall_strides}};
-  for (const auto& entry : root) {
-    const std::string key = entry.first.as<std::string>();
-    try {
-      if (reals.count(key)) {
-        *reals.at(key) = entry.second.as<double>();
-      } else if (ints.count(key)) {
-        *ints.at(key) = entry.second.as<int>();
-      } else if (key == "repair") {
-        p.repair = entry.second.as<bool>();
-      } else {
-        return Status::failure(yaml_file + ": unknown key '" + key + "'");
-      }
-    } catch (const YAML::Exception&) {
-      return Status::failure(yaml_file + ": '" + key + "' has the wrong type");
-    }
+  for (const auto& [key, value] : std::initializer_list<std::pair<const char*, double*>>{
+           {"position_tolerance", &p.position_tolerance}, {"heading_tolerance", &p.heading_tolerance},
+           {"heading_weight", &p.heading_weight},         {"along_track_weight", &p.along_track_weight},
+           {"cost_weight", &p.cost_weight},               {"turn_change_weight", &p.turn_change_weight},
+           {"frequency_change_weight", &p.frequency_change_weight},
+           {"rejoin_distance", &p.rejoin_distance},
+           {"rejoin_heading", &p.rejoin_heading},         {"stall_distance", &p.stall_distance},
+           {"stand_margin", &p.stand_margin},             {"goal_margin", &p.goal_margin}}) {
+    LLAMA_RETURN_IF_ERROR(r.optional(key, value));
   }
+  for (const auto& [key, value] : std::initializer_list<std::pair<const char*, int*>>{{"horizon", &p.horizon},
+                                                                                      {"samples", &p.samples},
+                                                                                      {"deep_samples", &p.deep_samples},
+                                                                                      {"refine_samples", &p.refine_samples},
+                                                                                      {"lookahead_strides", &p.lookahead_strides},
+                                                                                      {"stall_strides", &p.stall_strides}}) {
+    LLAMA_RETURN_IF_ERROR(r.optional(key, value));
+  }
+  LLAMA_RETURN_IF_ERROR(r.optional("repair", &p.repair));
+  LLAMA_RETURN_IF_ERROR(r.finish());
   const Status s = p.validate();
   if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);
   *params = p;

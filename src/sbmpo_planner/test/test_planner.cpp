@@ -1048,5 +1048,25 @@ TEST(PlannerParams, InstalledConfigHoldsTheDefaults) {
   EXPECT_EQ(q.footprint.length, 0.7);  // unchanged on failure
 }
 
+TEST(PlannerParams, OverlaysReadTheirBaseFirst) {
+  const std::string dir = ::testing::TempDir();
+  std::ofstream(dir + "/base_a.yaml") << "samples_per_expansion: 9\nheading_cells: 64\nfootprint: {length: 0.8}\n";
+  std::ofstream(dir + "/overlay_a.yaml") << "base: base_a.yaml\nheading_cells: 32\nfootprint: {width: 0.5}\n";
+  PlannerParams p;
+  Status s = loadPlannerParams(dir + "/overlay_a.yaml", &p);
+  ASSERT_TRUE(s.ok()) << s.error;
+  EXPECT_EQ(p.samples_per_expansion, 9);  // from the base
+  EXPECT_EQ(p.heading_cells, 32);         // the overlay's
+  EXPECT_EQ(p.footprint.length, 0.8);
+  EXPECT_EQ(p.footprint.width, 0.5);
+  std::ofstream(dir + "/cycle_a.yaml") << "base: cycle_b.yaml\n";
+  std::ofstream(dir + "/cycle_b.yaml") << "base: cycle_a.yaml\n";
+  s = loadPlannerParams(dir + "/cycle_a.yaml", &p);
+  EXPECT_NE(s.error.find("cycle"), std::string::npos) << s.error;
+  std::ofstream(dir + "/orphan.yaml") << "base: nowhere.yaml\n";
+  s = loadPlannerParams(dir + "/orphan.yaml", &p);
+  EXPECT_NE(s.error.find("orphan.yaml: base 'nowhere.yaml' not found"), std::string::npos) << s.error;
+}
+
 }  // namespace
 }  // namespace sbmpo_planner

@@ -443,7 +443,7 @@ TEST(TrackerParams, ValidateAndLoad) {
   const Status s = loadTrackerParams(file, &loaded);
   EXPECT_NE(s.error.find("unknown key 'samples_per_stride'"), std::string::npos) << s.error;
   std::ofstream(file) << "horizon: two\n";
-  EXPECT_NE(loadTrackerParams(file, &loaded).error.find("'horizon' has the wrong type"), std::string::npos);
+  EXPECT_NE(loadTrackerParams(file, &loaded).error.find("'horizon' must be an integer"), std::string::npos);
 }
 
 }  // namespace

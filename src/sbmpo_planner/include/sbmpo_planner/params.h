@@ -87,8 +87,11 @@ struct PlannerParams {
 };
 
 /// Reads a YAML file with the keys of PlannerParams (footprint as a map with length, width,
-/// inflation). Missing keys keep their defaults; unknown keys and bad values are errors naming the
-/// key. The result is validated. @p params is unchanged on failure.
+/// inflation) under llama_description::YamlReader's rules: every key is optional (missing keys keep
+/// @p params' values); unknown keys and bad values are errors naming the key. `base: <file>` (a
+/// path relative to the file's directory) reads that file first and this one's keys over it; a
+/// missing base or a cycle is an error naming the file. The result is validated. @p params is
+/// unchanged on failure.
 Status loadPlannerParams(const std::string& yaml_file, PlannerParams* params);
 
 /// The installed config/sbmpo.yaml.
