@@ -1,42 +1,11 @@
 # SBMPO planner parameters for the closest plans: 0.1 m cells near obstacles (clearance-adaptive
 # merging), 128 heading cells, 40 samples per expansion. Within 1.3 % of the 10x/4x reference on
 # the bundled problems at 3-18x the planning time (docs/planner.md "Results"). For planning
-# studies; navigate.launch uses sbmpo.yaml. Same keys as sbmpo.yaml.
-cost: energy                # energy (Eq. 1) or distance
-sampler: halton             # halton, grid, random or turns (DY values at one frequency)
-samples_per_expansion: 40   # controls (f, DY) propagated per expansion
-turn_frequency: 0           # [Hz] the turns sampler's f; 0: the cheapest per metre (ignored by the others)
-seed: 0                     # Halton skip / random seed
-xy_resolution: 0.3          # implicit grid cell in x and y [m]
-heading_cells: 128          # implicit grid cells over 2 pi of heading
-fine_xy_factor: 3           # x/y cells this many times smaller near obstacles (1: off)
-fine_clearance: 0.1         # [m] "near": clearance below the footprint's reach plus this
-propagation: paper          # paper (Eq. 6-8) or arc (exact constant-twist integration)
-heuristic: geodesic         # geodesic (around large walls), euclidean (straight line) or none;
-                            # both distances are to the goal region, times the cost-per-metre bound
-wall_min_length: 2.0        # [m] shortest wall the geodesic heuristic goes around
-max_walls: 4                # walls the geodesic heuristic uses at most
-wall_selection: on_the_way   # on_the_way: the walls the start's shortest path to the goal runs into (first the
-                            # straight line, then the path around those); all: every wall (docs/planner.md)
-footprint: {length: 0.7, width: 0.4, inflation: 0.1}   # [m]
-max_expansions: 200000
-time_limit: 1.0             # [s] per solve / replan
-allow_approximate: false    # on a limit, return the path to the node nearest the goal
-goal_tolerance: 0.5         # [m] goal radius when a request gives none
-transition_energy_per_hz: 107.3  # [J/Hz] energy of a change of f between strides, fitted on the data set:
-                            # rosrun stride_model fit_transients.py --bag strides.bag (docs/navigation.md)
-start_energy_per_hz: 132.0  # [J/Hz] energy of the start from a stand (times the first stride's f), fitted
-                            # on the main job's navigation bags: fit_transients.py --bag results/runs/<s>_<c>.bag ...
-transition_distance_per_hz: 0  # [m/Hz] a change of f in the distance cost (not in its predicted distance); 0 is the
-                            # paper's cost. 0.149 (the transition energy in metres, 111.1 J/Hz / 747 J/m) holds
-                            # the distance plan's f, but its gap plan then turns at the limit for 10 strides
-                            # and the tracker drifts 0.6-0.8 m off it (docs/navigation.md)
-turn_margin: 0              # [m] the plan's DY this far inside the model's range, the tracker keeps the whole
-                            # range; 0 is the paper's planner. 0.01-0.03 moved plans into the scattered field
-                            # or found none (merging); measured in docs/navigation.md
-refine_on_exhaustion: 2     # a search that runs out of graph without reaching the goal (merging lost the way
-                            # through) is repeated on cells half and a quarter as large (docs/planner.md)
-shift_on_exhaustion: true   # before that, the same search on cells shifted by half a cell in x and y (where the start
-                            # lies against the cell boundaries decides what merging keeps; docs/planner.md)
-soft_inflation: 0           # [m] keep-clear zone (sbmpo.yaml): off here, the plans compared with the reference
-soft_penalty: 0             # are the closest ones
+# studies; navigate.launch uses sbmpo.yaml.
+base: sbmpo.yaml
+samples_per_expansion: 40   # more controls per expansion: closer plans
+heading_cells: 128          # finer headings
+fine_xy_factor: 3           # 0.1 m cells near obstacles, so that states threading a passage are not merged away
+turn_margin: 0              # 0.01-0.03 moved plans into the scattered field or found none (merging; docs/navigation.md)
+soft_inflation: 0           # no keep-clear zone: the plans compared with the reference are the closest ones
+soft_penalty: 0             # (either 0 turns the zone off)

@@ -118,21 +118,22 @@ std::map<std::string, std::string> yamlPairs(const std::string& file) {
   return pairs;
 }
 
-/// The keys whose values differ between the shipped parameter file and config/@p name (either
-/// side's value, "(none)" where a key is missing), and the file's parameters in @p params.
+/// The keys config/@p name, an overlay on the shipped parameter file (base: sbmpo.yaml), sets, with
+/// the shipped value and its own (each must differ: an overlay states only what differs), and the
+/// file's parameters in @p params.
 std::map<std::string, std::pair<std::string, std::string>> differencesFromShipped(const std::string& name,
                                                                                   PlannerParams* params) {
   const std::string file = defaultParamsFile().substr(0, defaultParamsFile().rfind('/')) + "/" + name;
   const std::map<std::string, std::string> shipped = yamlPairs(defaultParamsFile()), other = yamlPairs(file);
   EXPECT_GT(shipped.size(), 20u);
+  EXPECT_EQ(other.count("base") ? other.at("base") : "(none)", "sbmpo.yaml") << name;
   std::map<std::string, std::pair<std::string, std::string>> diff;
-  for (const auto& kv : shipped) {
-    const auto it = other.find(kv.first);
-    const std::string theirs = it == other.end() ? "(none)" : it->second;
-    if (theirs != kv.second) diff[kv.first] = {kv.second, theirs};
-  }
   for (const auto& kv : other) {
-    if (!shipped.count(kv.first)) diff[kv.first] = {"(none)", kv.second};
+    if (kv.first == "base") continue;
+    const auto it = shipped.find(kv.first);
+    const std::string ours = it == shipped.end() ? "(none)" : it->second;
+    EXPECT_NE(ours, kv.second) << name << " repeats " << kv.first;
+    diff[kv.first] = {ours, kv.second};
   }
   const Status s = loadPlannerParams(file, params);
   EXPECT_TRUE(s.ok()) << s.error;
