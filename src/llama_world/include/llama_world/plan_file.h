@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "llama_description/params.h"
+#include "llama_description/status.h"
 #include "llama_world/gait_command.h"
 #include "llama_world/goal_region.h"
 #include "llama_world/pose.h"

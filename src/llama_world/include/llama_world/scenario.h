@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "llama_description/params.h"
+#include "llama_description/status.h"
 #include "llama_world/goal_region.h"
 #include "llama_world/pose.h"
 
