@@ -21,7 +21,7 @@ set(SHARE_DIR "${CMAKE_INSTALL_PREFIX}/${CATKIN_PACKAGE_SHARE_DESTINATION}")
 # ROS-free core: SBMPO, LPA*, samplers, costs, collision checking, plan I/O.
 llama_core_libraries(CORE_DEPS llama_world llama_description stride_model)
 set(CORE_SOURCES
-  src/model.cpp src/sampler.cpp src/collision.cpp src/cost.cpp src/params.cpp src/planner.cpp src/primitives.cpp
+  src/model.cpp src/options.cpp src/sampler.cpp src/collision.cpp src/cost.cpp src/params.cpp src/planner.cpp src/primitives.cpp
   src/planner_heuristic.cpp src/request_checks.cpp src/plan_extraction.cpp src/planner_invariants.cpp src/planner_sampler.cpp
   src/heuristic.cpp src/plan_io.cpp src/stride_model_adapter.cpp src/sbmpc_tracker.cpp
   src/goal_result.cpp)

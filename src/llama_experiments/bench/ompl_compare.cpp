@@ -33,10 +33,10 @@
 
 namespace ob = ompl::base;
 namespace oc = ompl::control;
-using sbmpo_planner::Control;
+using sbmpo_planner::GaitCommand;
 using sbmpo_planner::Planner;
 using sbmpo_planner::PlanningProblem;
-using sbmpo_planner::State;
+using sbmpo_planner::Pose2D;
 
 namespace {
 
@@ -85,12 +85,12 @@ class StridePropagator : public oc::StatePropagator {
   StridePropagator(const oc::SpaceInformationPtr& si, const Planner& planner) : oc::StatePropagator(si), planner_(planner) {}
   void propagate(const ob::State* from, const oc::Control* control, double /*duration*/, ob::State* to) const override {
     const double* u = control->as<oc::RealVectorControlSpace::ControlType>()->values;
-    const State s{pose(from).getX(), pose(from).getY(), pose(from).getYaw()};
-    const Control c{u[0], u[1]};
+    const Pose2D s{pose(from).getX(), pose(from).getY(), pose(from).getYaw()};
+    const GaitCommand c{u[0], u[1]};
     const sbmpo_planner::Stride st = planner_.model().propagate(s, c);
     auto* p = to->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0);
     p->setXY(st.end.x, st.end.y);
-    p->setYaw(st.end.theta);
+    p->setYaw(st.end.yaw);
     strideCost(to) = planner_.strideCollisionFree(s, c) ? planner_.costFunction().stepCost(st) : -1.0;
   }
   bool canPropagateBackward() const override { return false; }
@@ -160,7 +160,7 @@ double runOmpl(const std::string& name, const PlanningProblem& pr, const Planner
   ob::ScopedState<> start(space);
   auto* sp = start->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0);
   sp->setXY(pr.start.x, pr.start.y);
-  sp->setYaw(pr.start.theta);
+  sp->setYaw(pr.start.yaw);
   strideCost(start.get()) = 0.0;
   ss.setStartState(start);
   ss.setGoal(std::make_shared<DiscGoal>(si, pr.goal));
@@ -253,7 +253,7 @@ int main(int argc, char** argv) {
     for (const std::string cost : {"energy", "distance"}) {
       sbmpo_planner::PlannerParams params;
       sbmpo_planner::loadPlannerParams(sbmpo_planner::defaultParamsFile(), &params);
-      params.cost = cost;
+      parseCostKind(cost, &params.cost);  // "energy" or "distance", given here
       std::unique_ptr<Planner> planner;
       s = Planner::create(params, model, &planner);
       if (s.ok()) s = planner->setMap(pr.grid);

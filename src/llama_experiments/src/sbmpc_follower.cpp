@@ -20,18 +20,15 @@ Status SbmpcFollower::initialize(const llama_bullet_sim::PlanFile& plan, const l
   const std::string params_file = options.params_file.empty() ? defaultParamsFile() : options.params_file;
   Status s = loadPlannerParams(params_file, &planner_params);
   if (!s.ok()) return s;
-  if (plan.cost == "energy" || plan.cost == "distance") planner_params.cost = plan.cost;
+  (void)parseCostKind(plan.cost, &planner_params.cost);  // a plan of an unknown cost keeps the config's
   TrackerParams tracker_params;
   const std::string tracker_file =
       options.tracker_params_file.empty() ? defaultTrackerParamsFile() : options.tracker_params_file;
   s = loadTrackerParams(tracker_file, &tracker_params);
   if (!s.ok()) return s;
-  Propagation propagation;
-  s = parsePropagation(planner_params.propagation, &propagation);
-  if (!s.ok()) return s;
   std::shared_ptr<const StrideModelAdapter> model;
-  s = StrideModelAdapter::load(options.model_file.empty() ? defaultStrideModelFile() : options.model_file, propagation,
-                               &model);
+  s = StrideModelAdapter::load(options.model_file.empty() ? defaultStrideModelFile() : options.model_file,
+                               planner_params.propagation, &model);
   if (!s.ok()) return s;
   s = SbmpcTracker::create(planner_params, tracker_params, model, &tracker_);
   if (!s.ok()) return s;
@@ -46,7 +43,7 @@ Status SbmpcFollower::initialize(const llama_bullet_sim::PlanFile& plan, const l
 }
 
 std::array<llama_bullet_sim::GaitCommand, 2> SbmpcFollower::begin(const llama_bullet_sim::Pose2D& /*pose*/) {
-  std::array<Control, 2> first;
+  std::array<GaitCommand, 2> first;
   const Status s = tracker_->start(plan_, &first);
   if (!s.ok()) {
     status_.failed = true;

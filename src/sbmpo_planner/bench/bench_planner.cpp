@@ -67,7 +67,7 @@ PlannerParams defaults(const std::string& cost) {
   PlannerParams p;
   const Status s = loadPlannerParams(paramsFile(), &p);
   if (!s.ok()) throw std::runtime_error(s.error);
-  p.cost = cost;
+  parseCostKind(cost, &p.cost);  // "energy" or "distance", given here
   return p;
 }
 
@@ -130,7 +130,7 @@ void BM_Replan(benchmark::State& state, const std::string& scenario, const std::
   llama_world::Obstacle box;
   box.x = at.end.x;
   box.y = at.end.y;
-  box.yaw = at.end.theta;
+  box.yaw = at.end.yaw;
   box.size_x = 0.3;
   box.size_y = 1.0;
   sc.obstacles.push_back(box);

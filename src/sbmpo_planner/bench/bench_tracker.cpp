@@ -45,7 +45,7 @@ const Case& problemCase(const std::string& scenario, const std::string& cost) {
     Status s = llama_world::loadScenario(scenariosDir() + "/" + scenario + ".yaml", &sc);
     if (s.ok()) s = loadPlannerParams(defaultParamsFile(), &c.params);
     if (!s.ok()) throw std::runtime_error(s.error);
-    c.params.cost = cost;
+    parseCostKind(cost, &c.params.cost);  // "energy" or "distance", given here
     c.problem = problemFromScenario(sc);
     std::unique_ptr<Planner> planner;
     s = Planner::create(c.params, model(), &planner);
@@ -85,13 +85,13 @@ void BM_TrackerDecision(benchmark::State& state, const std::string& scenario, co
     s = SbmpcTracker::create(c.params, tp, model(), &tracker);
     if (s.ok()) s = tracker->setMap(c.problem.grid);
     if (!s.ok()) throw std::runtime_error(s.error);
-    std::array<Control, 2> first;
+    std::array<GaitCommand, 2> first;
     s = tracker->start(c.plan, &first);
     if (!s.ok()) throw std::runtime_error(s.error);
     double total = 0.0;
     const test::LoopResult r = test::runStrideLoop(
         plant, c.plan.start, first,
-        [&](const State& measured, const Control& executed) -> std::optional<Control> {
+        [&](const Pose2D& measured, const GaitCommand& executed) -> std::optional<GaitCommand> {
           const auto t0 = std::chrono::steady_clock::now();
           const TrackerDecision d = tracker->next(measured, executed);
           const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();

@@ -105,7 +105,7 @@ int main(int argc, char** argv) {
     for (const Scenario& sc : problems) {
       for (const char* cost : {"energy", "distance"}) {
         PlannerParams p = base;
-        p.cost = cost;
+        parseCostKind(cost, &p.cost);  // "energy" or "distance", given here
         std::unique_ptr<Planner> planner;
         const Status made = Planner::create(p, model, &planner);
         if (!made.ok()) {

@@ -209,7 +209,7 @@ std::uint64_t CollisionChecker::cellMask(int ix, int iy) const {
   return mask_[static_cast<size_t>(iy) * width_ + ix];
 }
 
-bool footprintCollidesExact(const OccupancyGrid& grid, const FootprintParams& footprint, const State& pose) {
+bool footprintCollidesExact(const OccupancyGrid& grid, const FootprintParams& footprint, const Pose2D& pose) {
   const double a = footprint.halfLength(), b = footprint.halfWidth();
   const double reach = std::hypot(a, b);
   int ix0, iy0, ix1, iy1;
@@ -221,7 +221,7 @@ bool footprintCollidesExact(const OccupancyGrid& grid, const FootprintParams& fo
       if (!cellBlocked(grid, ix, iy)) continue;
       const double cx = grid.origin_x + (ix + 0.5) * grid.resolution - pose.x;
       const double cy = grid.origin_y + (iy + 0.5) * grid.resolution - pose.y;
-      if (rectangleMeetsSquare(a, b, pose.theta, cx, cy, h)) return true;
+      if (rectangleMeetsSquare(a, b, pose.yaw, cx, cy, h)) return true;
     }
   }
   return false;

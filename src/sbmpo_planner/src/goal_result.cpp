@@ -28,9 +28,9 @@ bool TotalsHistory::at(double time, TotalsSample* out) const {
 }
 
 namespace {
-nlohmann::json points(const std::vector<State>& poses) {
+nlohmann::json points(const std::vector<Pose2D>& poses) {
   nlohmann::json list = nlohmann::json::array();
-  for (const State& s : poses) list.push_back({s.x, s.y});
+  for (const Pose2D& s : poses) list.push_back({s.x, s.y});
   return list;
 }
 }  // namespace

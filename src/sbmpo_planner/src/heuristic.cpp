@@ -556,7 +556,7 @@ double GeodesicHeuristic::distanceToGoalExact(double x, double y) const {
   return std::isfinite(best) ? best : direct;
 }
 
-double GeodesicHeuristic::costToGo(const State& s) const {
+double GeodesicHeuristic::costToGo(const Pose2D& s) const {
   const double d = distanceToGoal(s.x, s.y) - goal_.tolerance;
   return d > 0.0 ? w_ * d : 0.0;
 }

@@ -51,9 +51,9 @@ Eigen::Vector3d strideOffset(const Prediction& p, double duration, double s, Pro
   return {sin_w * p.vx - one_minus_cos_w * p.vy, one_minus_cos_w * p.vx + sin_w * p.vy, wt};
 }
 
-Stride Model::propagate(const State& s, const Control& u) const { return propagate(s, u, predict(u)); }
+Stride Model::propagate(const Pose2D& s, const GaitCommand& u) const { return propagate(s, u, predict(u)); }
 
-Stride Model::propagate(const State& s, const Control& u, const Prediction& p) const {
+Stride Model::propagate(const Pose2D& s, const GaitCommand& u, const Prediction& p) const {
   Stride out;
   out.control = u;
   out.prediction = p;
@@ -61,10 +61,10 @@ Stride Model::propagate(const State& s, const Control& u, const Prediction& p) c
   out.energy = p.power * out.duration;
   out.length = p.speed() * out.duration;
   const Eigen::Vector3d d = strideOffset(p, out.duration, 1.0, propagation_);
-  const double c = std::cos(s.theta), sn = std::sin(s.theta);
+  const double c = std::cos(s.yaw), sn = std::sin(s.yaw);
   out.end.x = s.x + c * d.x() - sn * d.y();
   out.end.y = s.y + sn * d.x() + c * d.y();
-  out.end.theta = wrapAngle(s.theta + d.z());
+  out.end.yaw = wrapAngle(s.yaw + d.z());
   return out;
 }
 
@@ -102,7 +102,7 @@ double Model::energyPerMetreLowerBound() const {
   return std::max(0.0, lo - margin);
 }
 
-Prediction AnalyticModel::predict(const Control& u) const {
+Prediction AnalyticModel::predict(const GaitCommand& u) const {
   const AnalyticModelParams& m = params_;
   Prediction p;
   p.vx = m.a * u.f * (1.0 - m.b * u.dy * u.dy);

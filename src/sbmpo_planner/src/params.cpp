@@ -15,11 +15,6 @@ namespace sbmpo_planner {
 using llama_description::YamlReader;
 
 Status PlannerParams::validate() const {
-  std::unique_ptr<CostFunction> c;
-  LLAMA_RETURN_IF_ERROR(makeCostFunction(cost, &c));
-  if (sampler != "halton" && sampler != "grid" && sampler != "random" && sampler != "turns") {
-    return Status::failure("sampler must be 'halton', 'grid', 'random' or 'turns', got '" + sampler + "'");
-  }
   if (!(std::isfinite(turn_frequency) && turn_frequency >= 0.0)) {
     return Status::failure("turn_frequency must be a non-negative number (0: the cheapest per metre)");
   }
@@ -30,16 +25,8 @@ Status PlannerParams::validate() const {
   if (heading_cells < 1 || heading_cells > 4096) return Status::failure("heading_cells must be in [1, 4096]");
   if (fine_xy_factor < 1 || fine_xy_factor > 16) return Status::failure("fine_xy_factor must be in [1, 16]");
   if (!(std::isfinite(fine_clearance) && fine_clearance >= 0.0)) return Status::failure("fine_clearance must be a non-negative number");
-  Propagation p;
-  LLAMA_RETURN_IF_ERROR(parsePropagation(propagation, &p));
-  if (heuristic != "geodesic" && heuristic != "euclidean" && heuristic != "none") {
-    return Status::failure("heuristic must be 'geodesic', 'euclidean' or 'none', got '" + heuristic + "'");
-  }
   if (!(std::isfinite(wall_min_length) && wall_min_length > 0.0)) return Status::failure("wall_min_length must be positive");
   if (max_walls < 0 || max_walls > 64) return Status::failure("max_walls must be in [0, 64]");  // 256 corners at most
-  if (wall_selection != "on_the_way" && wall_selection != "all") {
-    return Status::failure("wall_selection must be 'on_the_way' or 'all', got '" + wall_selection + "'");
-  }
   LLAMA_RETURN_IF_ERROR(footprint.validate());
   if (max_expansions < 1) return Status::failure("max_expansions must be at least 1");
   if (!(std::isfinite(time_limit) && time_limit > 0.0)) return Status::failure("time_limit must be positive");
@@ -83,8 +70,8 @@ Status readPlannerParams(const std::string& file, std::vector<std::string>* chai
     LLAMA_RETURN_IF_ERROR(readPlannerParams(path.string(), chain, p));
     chain->pop_back();
   }
-  LLAMA_RETURN_IF_ERROR(r.optional("cost", &p->cost));
-  LLAMA_RETURN_IF_ERROR(r.optional("sampler", &p->sampler));
+  LLAMA_RETURN_IF_ERROR(r.optional("cost", &p->cost, parseCostKind));
+  LLAMA_RETURN_IF_ERROR(r.optional("sampler", &p->sampler, parseSamplerKind));
   LLAMA_RETURN_IF_ERROR(r.optional("samples_per_expansion", &p->samples_per_expansion));
   LLAMA_RETURN_IF_ERROR(r.optional("turn_frequency", &p->turn_frequency));
   LLAMA_RETURN_IF_ERROR(r.optional("seed", &p->seed));
@@ -92,11 +79,11 @@ Status readPlannerParams(const std::string& file, std::vector<std::string>* chai
   LLAMA_RETURN_IF_ERROR(r.optional("heading_cells", &p->heading_cells));
   LLAMA_RETURN_IF_ERROR(r.optional("fine_xy_factor", &p->fine_xy_factor));
   LLAMA_RETURN_IF_ERROR(r.optional("fine_clearance", &p->fine_clearance));
-  LLAMA_RETURN_IF_ERROR(r.optional("propagation", &p->propagation));
-  LLAMA_RETURN_IF_ERROR(r.optional("heuristic", &p->heuristic));
+  LLAMA_RETURN_IF_ERROR(r.optional("propagation", &p->propagation, parsePropagation));
+  LLAMA_RETURN_IF_ERROR(r.optional("heuristic", &p->heuristic, parseHeuristicKind));
   LLAMA_RETURN_IF_ERROR(r.optional("wall_min_length", &p->wall_min_length));
   LLAMA_RETURN_IF_ERROR(r.optional("max_walls", &p->max_walls));
-  LLAMA_RETURN_IF_ERROR(r.optional("wall_selection", &p->wall_selection));
+  LLAMA_RETURN_IF_ERROR(r.optional("wall_selection", &p->wall_selection, parseWallSelection));
   LLAMA_RETURN_IF_ERROR(r.optional("max_expansions", &p->max_expansions));
   LLAMA_RETURN_IF_ERROR(r.optional("time_limit", &p->time_limit));
   LLAMA_RETURN_IF_ERROR(r.optional("allow_approximate", &p->allow_approximate));

@@ -35,7 +35,7 @@ nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const s
   if (!model.empty()) j["model"] = model;
   j["planning_time_ms"] = plan.planning_time_ms;
   j["expansions"] = plan.expansions;
-  j["start"] = {{"x", plan.start.x}, {"y", plan.start.y}, {"yaw", plan.start.theta}};
+  j["start"] = {{"x", plan.start.x}, {"y", plan.start.y}, {"yaw", plan.start.yaw}};
   j["goal"] = {{"x", plan.goal.x}, {"y", plan.goal.y}, {"tolerance", plan.goal.tolerance}};
   double transitions = 0.0;
   for (const PlannedStride& s : plan.strides) transitions += s.transition_energy;
@@ -49,7 +49,7 @@ nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const s
                        {"duration_s", s.duration},
                        {"x", s.end.x},
                        {"y", s.end.y},
-                       {"yaw", s.end.theta},
+                       {"yaw", s.end.yaw},
                        {"energy_J", s.energy},
                        {"distance_m", s.length}});
   }
@@ -80,7 +80,9 @@ Status planFromPlanFile(const llama_world::PlanFile& file, const llama_world::Sc
     st.end = {e.end.x, e.end.y, wrapAngle(e.end.yaw)};
     p.strides.push_back(st);
   }
-  p.cost = file.cost == "distance" ? p.distance : p.energy;
+  CostKind kind = CostKind::kEnergy;
+  (void)parseCostKind(file.cost, &kind);  // another cost's plan is taken as an energy plan
+  p.cost = kind == CostKind::kDistance ? p.distance : p.energy;
   *plan = std::move(p);
   return Status::success();
 }

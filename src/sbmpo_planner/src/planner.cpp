@@ -47,10 +47,8 @@ Status Planner::create(const PlannerParams& params, std::shared_ptr<const Model>
   const Status valid = params.validate();
   if (!valid.ok()) return valid;
   if (!model) return Status::failure("planner needs a model");
-  Propagation mode;
-  parsePropagation(params.propagation, &mode);
-  if (mode != model->propagation()) {
-    return Status::failure(std::string("params.propagation is '") + params.propagation + "' but the model propagates '" +
+  if (params.propagation != model->propagation()) {
+    return Status::failure(std::string("params.propagation is '") + toString(params.propagation) + "' but the model propagates '" +
                            toString(model->propagation()) + "'");
   }
   // The plan's controls: the model's domain with DY turn_margin inside its bounds.
@@ -61,11 +59,9 @@ Status Planner::create(const PlannerParams& params, std::shared_ptr<const Model>
     return Status::failure("turn_margin " + std::to_string(params.turn_margin) + " leaves no DY of the model's range [" +
                            std::to_string(model->domain().dy_min) + ", " + std::to_string(model->domain().dy_max) + "]");
   }
-  std::unique_ptr<CostFunction> cost;
-  Status s = makeCostFunction(params.cost, &cost);
-  if (!s.ok()) return s;
+  std::unique_ptr<CostFunction> cost = makeCostFunction(params.cost);
   std::unique_ptr<Sampler> sampler;
-  s = makePlannerSampler(params, *model, *cost, domain, params.samples_per_expansion, &sampler);
+  const Status s = makePlannerSampler(params, *model, *cost, domain, params.samples_per_expansion, &sampler);
   if (!s.ok()) return s;
   *out = std::make_unique<Planner>(std::move(model), std::move(sampler), std::move(cost), params);
   return Status::success();
@@ -102,11 +98,11 @@ void Planner::clear() { impl_->resetSearch(); }
 bool Planner::hasSearch() const { return impl_->has_search; }
 const CollisionChecker& Planner::collisionChecker() const { return impl_->checker; }
 
-Plan Planner::solve(const State& start, const GoalRegion& goal) {
+Plan Planner::solve(const Pose2D& start, const GoalRegion& goal) {
   return solve(start, goal, Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit)));
 }
 
-Plan Planner::solve(const State& start_in, const GoalRegion& goal, Clock::time_point deadline) {
+Plan Planner::solve(const Pose2D& start_in, const GoalRegion& goal, Clock::time_point deadline) {
   const Clock::time_point t0 = Clock::now();
   Impl& m = *impl_;
   stats_ = SearchStats();
@@ -137,13 +133,13 @@ Plan Planner::solve(const State& start_in, const GoalRegion& goal, Clock::time_p
   return plan;
 }
 
-Plan Planner::startSearch(const State& start_in, const GoalRegion& goal, Clock::time_point deadline,
+Plan Planner::startSearch(const Pose2D& start_in, const GoalRegion& goal, Clock::time_point deadline,
                           Clock::time_point t0) {
   Impl& m = *impl_;
   m.resetSearch();
   m.last_end = SearchEnd::kConverged;  // a refused request ends no search
-  State start = start_in;
-  start.theta = wrapAngle(start.theta);
+  Pose2D start = start_in;
+  start.yaw = wrapAngle(start.yaw);
   Plan plan;
   if (refuse(start, goal, t0, &plan)) return plan;
   if (sampler_->fixedSet()) {
@@ -153,7 +149,7 @@ Plan Planner::startSearch(const State& start_in, const GoalRegion& goal, Clock::
   }
   m.start = start;
   m.goal = goal;
-  stats_.heuristic_cost_per_metre = params_.heuristic == "none" ? 0.0 : m.costPerMetre();
+  stats_.heuristic_cost_per_metre = params_.heuristic == HeuristicKind::kNone ? 0.0 : m.costPerMetre();
   m.makeHeuristic(stats_.heuristic_cost_per_metre);
   m.findOrCreate(kGoalKey);            // node kGoalNode
   m.findOrCreate(m.cellKey(start));    // node kStartNode
@@ -215,7 +211,7 @@ Plan Planner::replan(Clock::time_point deadline) {
       // (An unchecked stride has not been used: it is checked against the new map when it is.)
       if (!ed.alive || ed.prim < 0 || !ed.checked) continue;
       const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
-      const State from = m.nodes[ed.from].state;
+      const Pose2D from = m.nodes[ed.from].state;
       const Box2 swept{from.x - p.reach, from.y - p.reach, from.x + p.reach, from.y + p.reach};
       if (!swept.intersects(region)) continue;
       ++stats_.edges_rechecked;
@@ -267,7 +263,7 @@ Plan Planner::runSearch(Clock::time_point deadline, Clock::time_point t0) {
   return plan;
 }
 
-bool Planner::refuse(const State& start, const GoalRegion& goal, Clock::time_point t0, Plan* plan) const {
+bool Planner::refuse(const Pose2D& start, const GoalRegion& goal, Clock::time_point t0, Plan* plan) const {
   plan->start = start;
   plan->goal = goal;
   std::string why;
@@ -286,13 +282,13 @@ bool Planner::refuse(const State& start, const GoalRegion& goal, Clock::time_poi
   return true;
 }
 
-bool Planner::strideCollisionFree(const State& from, const Control& u) const {
+bool Planner::strideCollisionFree(const Pose2D& from, const GaitCommand& u) const {
   if (!impl_->has_map || !model_->domain().contains(u)) return false;
   // Build the primitive in a scratch copy so the planner's caches stay untouched.
   Impl& m = *impl_;
   const std::size_t samples_before = m.samples.size();
   Primitive p;
-  const bool ok = m.buildPrimitive(u, &p) && m.strideFree(from, std::cos(from.theta), std::sin(from.theta), p);
+  const bool ok = m.buildPrimitive(u, &p) && m.strideFree(from, std::cos(from.yaw), std::sin(from.yaw), p);
   m.samples.resize(samples_before);
   return ok;
 }

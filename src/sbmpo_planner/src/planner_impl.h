@@ -29,9 +29,11 @@ namespace sbmpo_planner {
 constexpr int kDeadlineCheckPeriod = 32;
 
 struct Planner::Impl {
-  Impl(Planner& owner) : self(owner), checker(owner.params_.footprint), soft_checker(softFootprint(owner.params_)) {
-    parsePropagation(owner.params_.propagation, &mode);
-  }
+  Impl(Planner& owner)
+      : self(owner),
+        mode(owner.params_.propagation),
+        checker(owner.params_.footprint),
+        soft_checker(softFootprint(owner.params_)) {}
   static FootprintParams softFootprint(const PlannerParams& p) {
     FootprintParams f = p.footprint;
     f.inflation += p.soft_inflation;
@@ -53,20 +55,20 @@ struct Planner::Impl {
   std::vector<PoseSample> samples;
   std::size_t fixed_count = 0;
   double prims_resolution = 0.0;
-  std::vector<Control> controls;
+  std::vector<GaitCommand> controls;
   double model_bound = -1.0;  // lazily computed Model/CostFunction bound
 
   std::vector<Node, HugePageAllocator<Node>> nodes;
   std::vector<Edge, HugePageAllocator<Edge>> edges;
   std::vector<HeapEntry> heap;
-  /// Cosine and sine of each node's heading (state.theta), turned from its predecessor's by its
+  /// Cosine and sine of each node's heading (state.yaw), turned from its predecessor's by its
   /// stride's dtheta when the state is set (headingOf()): one multiply-add where a call to sincos
   /// cost 3 % of a search. Every test of a node's strides uses these.
   std::vector<std::array<double, 2>> heading_cs;
   CellIndex index;
 
   bool has_search = false;
-  State start;
+  Pose2D start;
   GoalRegion goal;
   // The heuristic h serves as a potential that reduces stride costs: c' = c + h(end) - h(start of
   // the stride) >= 0 (h is consistent). Node values g and rhs are reduced costs-to-come (true cost
@@ -140,7 +142,7 @@ struct Planner::Impl {
     return changed.grown(checker.maskReach() + checker.reach() + params().fine_clearance + checker.grid().resolution);
   }
   Box2 pending_fine;  // where the fine region may have changed since the last search (updateMap())
-  std::uint64_t cellKey(const State& s) const {
+  std::uint64_t cellKey(const Pose2D& s) const {
     const OccupancyGrid& g = checker.grid();
     const bool fine = inFineRegion(s.x, s.y);
     const double inv = fine ? inv_xy_fine : inv_xy;
@@ -148,37 +150,37 @@ struct Planner::Impl {
     // Fine cells are a key space of their own (bit 54; coarse keys stay below 2^54).
     const std::int64_t iy = floorToInt((s.y - g.origin_y) * inv + xy_shift) + (1 << 20) + (fine ? kFineFlag : 0);
     // Heading 0 lies at a cell centre, so straight runs do not straddle two cells.
-    std::int64_t it = static_cast<std::int64_t>((s.theta + M_PI) * inv_heading + 0.5);
+    std::int64_t it = static_cast<std::int64_t>((s.yaw + M_PI) * inv_heading + 0.5);
     if (it >= heading_cells) it -= heading_cells;
     return (static_cast<std::uint64_t>(ix) << 33) | (static_cast<std::uint64_t>(iy) << 12) | static_cast<std::uint64_t>(it);
   }
 
   // ---- primitives ----
-  bool buildPrimitive(const Control& u, Primitive* p);
+  bool buildPrimitive(const GaitCommand& u, Primitive* p);
 
   void buildFixedPrimitives();
 
   std::size_t fixedSampleCount() const;
 
-  bool strideFree(const State& from, double c, double s, const Primitive& p) const {
+  bool strideFree(const Pose2D& from, double c, double s, const Primitive& p) const {
     return strideFreeOf(checker, from, c, s, p);
   }
-  bool strideFreeOf(const CollisionChecker& ch, const State& from, double c, double s, const Primitive& p) const {
+  bool strideFreeOf(const CollisionChecker& ch, const Pose2D& from, double c, double s, const Primitive& p) const {
     const PoseSample* smp = samples.data() + p.samples_begin;
     for (std::int32_t k = 0; k < p.samples_count; ++k) {
       const double x = from.x + c * smp[k].x - s * smp[k].y;
       const double y = from.y + s * smp[k].x + c * smp[k].y;
-      if (ch.blocked(x, y, from.theta + smp[k].theta)) return false;
+      if (ch.blocked(x, y, from.yaw + smp[k].yaw)) return false;
     }
     return true;
   }
   /// True when the (free) stride enters the keep-clear zone; @p soft_clearance is the zone
   /// checker's clearance at the stride's start less a cell diagonal (open space: one lookup).
-  bool strideNear(const State& from, double c, double s, const Primitive& p, double soft_clearance) const {
+  bool strideNear(const Pose2D& from, double c, double s, const Primitive& p, double soft_clearance) const {
     if (!softZone() || p.reach < soft_clearance) return false;
     return !strideFreeOf(soft_checker, from, c, s, p);
   }
-  double softClearance(const State& from) const {
+  double softClearance(const Pose2D& from) const {
     return softZone() ? soft_checker.clearance(from.x, from.y) - soft_checker.cellDiagonal() : kInf;
   }
 
@@ -188,7 +190,7 @@ struct Planner::Impl {
     std::int32_t node = -1;  //!< the node these belong to (-1: none)
     double c = 1.0, s = 0.0, clearance = 0.0, soft_clearance = 0.0;
     static StrideCheck at(const Impl& m, std::int32_t n) {
-      const State& from = m.nodes[n].state;
+      const Pose2D& from = m.nodes[n].state;
       StrideCheck k;
       k.node = n;
       k.c = m.heading_cs[static_cast<size_t>(n)][0];
@@ -213,7 +215,7 @@ struct Planner::Impl {
   /// {free, near} of a stride on the current map, from its node's current state.
   std::pair<bool, bool> strideStatus(const Edge& ed, const StrideCheck& k) const {
     const Primitive& p = prims[static_cast<size_t>(ed.prim)];
-    const State& from = nodes[ed.from].state;
+    const Pose2D& from = nodes[ed.from].state;
     if (softZone() && p.reach >= k.clearance && p.reach >= k.soft_clearance) {
       // Both tests needed: one pass over the poses, both masks from one line.
       const PoseSample* smp = samples.data() + p.samples_begin;
@@ -224,7 +226,7 @@ struct Planner::Impl {
         const std::ptrdiff_t i = checker.cellIndex(x, y);
         if (i < 0) return {false, false};  // outside the map: blocked
         const std::array<std::uint64_t, 2>& m = zone_masks.cells[static_cast<size_t>(i)];
-        const int bin = CollisionChecker::headingBin(from.theta + smp[j].theta);
+        const int bin = CollisionChecker::headingBin(from.yaw + smp[j].yaw);
         if ((m[0] >> bin) & 1u) return {false, false};
         near |= (m[1] >> bin) & 1u;
       }
@@ -501,14 +503,14 @@ struct Planner::Impl {
   }
 
   void generateOutEdges(std::int32_t u) {
-    const State from = nodes[u].state;
+    const Pose2D from = nodes[u].state;
     std::int32_t pbegin = 0, pcount = static_cast<std::int32_t>(fixed_count);
     if (!self.sampler_->fixedSet()) {
       if (nodes[u].prim_begin < 0) {
         // The controls depend on the cell only, so a re-expansion reuses them.
         nodes[u].prim_begin = static_cast<std::int32_t>(prims.size());
         self.sampler_->sample(nodes[u].key, &controls);
-        for (const Control& c : controls) {
+        for (const GaitCommand& c : controls) {
           Primitive p;
           if (!buildPrimitive(c, &p)) ++self.stats_.dropped_controls;
           prims.push_back(p);
@@ -535,9 +537,9 @@ struct Planner::Impl {
       Edge& ed = edges.back();
       ed.end.x = from.x + c * p.ex - s * p.ey;
       ed.end.y = from.y + s * p.ex + c * p.ey;
-      double th = from.theta + p.dtheta;
+      double th = from.yaw + p.dtheta;
       if (th > M_PI) th -= 2.0 * M_PI; else if (th <= -M_PI) th += 2.0 * M_PI;
-      ed.end.theta = th;
+      ed.end.yaw = th;
       const std::uint64_t key = cellKey(ed.end);
       index.prefetch(key);
       end_keys.push_back(key);
@@ -583,8 +585,8 @@ struct Planner::Impl {
 
   /// Cosine and sine of the heading of @p end, the end of stride @p e (-1: the start): the stride's
   /// start node's turned by its dtheta (a live stride starts at its node's current state).
-  std::array<double, 2> headingOf(std::int32_t e, const State& end) const {
-    if (e < 0) return {std::cos(end.theta), std::sin(end.theta)};
+  std::array<double, 2> headingOf(std::int32_t e, const Pose2D& end) const {
+    if (e < 0) return {std::cos(end.yaw), std::sin(end.yaw)};
     const Edge& ed = edges[static_cast<size_t>(e)];
     const Primitive& p = prims[static_cast<size_t>(ed.prim)];
     const std::array<double, 2>& f = heading_cs[static_cast<size_t>(ed.from)];
@@ -612,7 +614,7 @@ struct Planner::Impl {
         if (ed.alive && ed.to >= 0 && !ed.blocked) relax(e);
       }
     }
-    const State& st = nodes[u].state;
+    const Pose2D& st = nodes[u].state;
     const double d_sq = (st.x - goal.x) * (st.x - goal.x) + (st.y - goal.y) * (st.y - goal.y);
     if (d_sq < best_partial_distance_sq) {
       best_partial_distance_sq = d_sq;
@@ -675,7 +677,7 @@ struct Planner::Impl {
     return std::isfinite(nodes[kGoalNode].g) ? SearchEnd::kConverged : SearchEnd::kExhausted;
   }
 
-  double pot(const State& s) const { return heuristic->costToGo(s); }
+  double pot(const Pose2D& s) const { return heuristic->costToGo(s); }
   static double reducedCost(double cost, double h_from, double h_to) {
     return std::max(0.0, cost + h_to - h_from);  // >= 0 up to rounding: h is consistent
   }
@@ -706,7 +708,7 @@ struct Planner::Impl {
   }
 
   // ---- validity of the request ----
-  bool validStart(const State& s, std::string* why) const;
+  bool validStart(const Pose2D& s, std::string* why) const;
   bool validGoal(const GoalRegion& goal_region, std::string* why) const;
 
   Plan extract(std::int32_t last, PlanStatus status, std::string message) const;

@@ -22,7 +22,7 @@ Status Planner::checkInvariants() const {
     if (ed.prim >= 0) {
       // The status the search uses (checked on demand, both masks in one pass) is what the two
       // checkers answer pose by pose.
-      const State& from = m.nodes[ed.from].state;
+      const Pose2D& from = m.nodes[ed.from].state;
       const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
       const double c = m.heading_cs[static_cast<size_t>(ed.from)][0], sn = m.heading_cs[static_cast<size_t>(ed.from)][1];
       const bool free = m.strideFree(from, c, sn, p);
@@ -41,7 +41,7 @@ Status Planner::checkInvariants() const {
     if (ed.prim >= 0) {
       const Primitive& p = m.prims[static_cast<size_t>(ed.prim)];
       const double c = m.heading_cs[static_cast<size_t>(ed.from)][0], sn = m.heading_cs[static_cast<size_t>(ed.from)][1];
-      if (std::abs(c - std::cos(from.state.theta)) > 1e-12 || std::abs(sn - std::sin(from.state.theta)) > 1e-12) {
+      if (std::abs(c - std::cos(from.state.yaw)) > 1e-12 || std::abs(sn - std::sin(from.state.yaw)) > 1e-12) {
         return fail(static_cast<size_t>(ed.from), "the heading's cosine and sine have drifted from the heading");
       }
       if (std::abs(from.state.x + c * p.ex - sn * p.ey - ed.end.x) > 1e-9 ||

@@ -12,9 +12,9 @@ double cheapestStraightFrequency(const Model& model, const CostFunction& cost, c
   const double dy = 0.5 * (domain.dy_min + domain.dy_max);
   double best_f = domain.f_max, best_cost = kInf, best_energy = kInf;
   for (int i = 0; i <= kSteps; ++i) {
-    const Control u{domain.f_min + (domain.f_max - domain.f_min) * i / kSteps, dy};
+    const GaitCommand u{domain.f_min + (domain.f_max - domain.f_min) * i / kSteps, dy};
     if (!model.domain().contains(u)) continue;
-    const Stride st = model.propagate(State{}, u);
+    const Stride st = model.propagate(Pose2D{}, u);
     const double chord = std::hypot(st.end.x, st.end.y);
     if (!(chord > 0.0)) continue;
     const double c = cost.stepCost(st) / chord, e = st.energy / chord;
@@ -33,7 +33,7 @@ double cheapestStraightFrequency(const Model& model, const CostFunction& cost, c
 Status makePlannerSampler(const PlannerParams& params, const Model& model, const CostFunction& cost,
                           const ControlDomain& domain, int n, std::unique_ptr<Sampler>* out) {
   double f = 0.0;
-  if (params.sampler == "turns") {
+  if (params.sampler == SamplerKind::kTurns) {
     f = params.turn_frequency > 0.0 ? params.turn_frequency : cheapestStraightFrequency(model, cost, domain);
   }
   return makeSampler(params.sampler, domain, n, params.seed, out, f);

@@ -9,7 +9,7 @@ namespace sbmpo_planner {
 
 /// A control with everything an expansion needs, in the frame of the stride's start pose.
 struct Primitive {
-  Control u;
+  GaitCommand u;
   Prediction prediction;
   double duration, energy, length, cost;
   double ex, ey, dtheta;  //!< end offset (dtheta not wrapped)
@@ -20,7 +20,7 @@ struct Primitive {
 };
 
 struct PoseSample {
-  double x, y, theta;
+  double x, y, yaw;  // offset from the stride start, heading relative to it
 };
 
 }  // namespace sbmpo_planner

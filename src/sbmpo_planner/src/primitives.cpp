@@ -7,14 +7,14 @@
 
 namespace sbmpo_planner {
 
-bool Planner::Impl::buildPrimitive(const Control& u, Primitive* p) {
+bool Planner::Impl::buildPrimitive(const GaitCommand& u, Primitive* p) {
   p->u = u;
   p->valid = false;
   p->samples_begin = static_cast<std::int32_t>(samples.size());
   p->samples_count = 0;
   if (!self.model_->domain().contains(u)) return false;
   p->prediction = self.model_->predict(u);
-  const Stride st = self.model_->propagate(State{}, u, p->prediction);
+  const Stride st = self.model_->propagate(Pose2D{}, u, p->prediction);
   p->duration = st.duration;
   p->energy = st.energy;
   p->length = st.length;
@@ -50,7 +50,7 @@ void Planner::Impl::buildFixedPrimitives() {
   prims.clear();
   samples.clear();
   self.sampler_->sample(0, &controls);
-  for (const Control& u : controls) {
+  for (const GaitCommand& u : controls) {
     Primitive p;
     buildPrimitive(u, &p);
     prims.push_back(p);

@@ -6,14 +6,14 @@
 
 namespace sbmpo_planner {
 
-bool Planner::Impl::validStart(const State& s, std::string* why) const {
+bool Planner::Impl::validStart(const Pose2D& s, std::string* why) const {
   const OccupancyGrid& g = checker.grid();
-  if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.theta)) return *why = "start pose is not finite", false;
+  if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.yaw)) return *why = "start pose is not finite", false;
   int ix, iy;
   g.worldToCell(s.x, s.y, &ix, &iy);
   if (!g.cellInMap(ix, iy)) return *why = "start lies outside the map", false;
   if (g.at(ix, iy) != 0) return *why = "start lies inside an obstacle", false;
-  if (checker.blocked(s.x, s.y, s.theta)) return *why = "the footprint at the start touches an obstacle or leaves the map", false;
+  if (checker.blocked(s.x, s.y, s.yaw)) return *why = "the footprint at the start touches an obstacle or leaves the map", false;
   return true;
 }
 

@@ -26,7 +26,7 @@ HaltonSampler::HaltonSampler(const ControlDomain& domain, int n, std::uint64_t s
   }
 }
 
-void HaltonSampler::sample(std::uint64_t /*node_key*/, std::vector<Control>* out) { *out = set_; }
+void HaltonSampler::sample(std::uint64_t /*node_key*/, std::vector<GaitCommand>* out) { *out = set_; }
 
 GridSampler::GridSampler(const ControlDomain& domain, int n) {
   const int nf = std::max(2, static_cast<int>(std::lround(std::sqrt(std::max(n, 1)))));
@@ -40,7 +40,7 @@ GridSampler::GridSampler(const ControlDomain& domain, int n) {
   }
 }
 
-void GridSampler::sample(std::uint64_t /*node_key*/, std::vector<Control>* out) { *out = set_; }
+void GridSampler::sample(std::uint64_t /*node_key*/, std::vector<GaitCommand>* out) { *out = set_; }
 
 TurnSampler::TurnSampler(const ControlDomain& domain, int n, double frequency) : frequency_(frequency) {
   const int count = std::max(n, 1);
@@ -51,12 +51,12 @@ TurnSampler::TurnSampler(const ControlDomain& domain, int n, double frequency) :
   }
 }
 
-void TurnSampler::sample(std::uint64_t /*node_key*/, std::vector<Control>* out) { *out = set_; }
+void TurnSampler::sample(std::uint64_t /*node_key*/, std::vector<GaitCommand>* out) { *out = set_; }
 
 RandomSampler::RandomSampler(const ControlDomain& domain, int n, std::uint64_t seed)
     : domain_(domain), n_(n), seed_(seed) {}
 
-void RandomSampler::sample(std::uint64_t node_key, std::vector<Control>* out) {
+void RandomSampler::sample(std::uint64_t node_key, std::vector<GaitCommand>* out) {
   // splitmix64 finaliser: nearby keys give unrelated streams.
   std::uint64_t z = seed_ + 0x9E3779B97F4A7C15ull * (node_key + 1);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
@@ -64,22 +64,22 @@ void RandomSampler::sample(std::uint64_t node_key, std::vector<Control>* out) {
   rng_.seed(z ^ (z >> 31));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   out->resize(static_cast<size_t>(n_));
-  for (Control& u : *out) {
+  for (GaitCommand& u : *out) {
     const double a = unit(rng_);
     u = domain_.fromUnit(a, unit(rng_));
   }
 }
 
-Status makeSampler(const std::string& kind, const ControlDomain& domain, int n, std::uint64_t seed,
+Status makeSampler(SamplerKind kind, const ControlDomain& domain, int n, std::uint64_t seed,
                    std::unique_ptr<Sampler>* out, double frequency) {
   if (n < 1) return Status::failure("samples_per_expansion must be at least 1");
-  if (kind == "halton") {
+  if (kind == SamplerKind::kHalton) {
     *out = std::make_unique<HaltonSampler>(domain, n, seed);
-  } else if (kind == "grid") {
+  } else if (kind == SamplerKind::kGrid) {
     *out = std::make_unique<GridSampler>(domain, n);
-  } else if (kind == "random") {
+  } else if (kind == SamplerKind::kRandom) {
     *out = std::make_unique<RandomSampler>(domain, n, seed);
-  } else if (kind == "turns") {
+  } else {
     if (!(frequency >= domain.f_min && frequency <= domain.f_max)) {
       char text[160];
       std::snprintf(text, sizeof(text), "turns sampler: frequency %.3g Hz outside the domain's [%.3g, %.3g] Hz", frequency,
@@ -87,8 +87,6 @@ Status makeSampler(const std::string& kind, const ControlDomain& domain, int n, 
       return Status::failure(text);
     }
     *out = std::make_unique<TurnSampler>(domain, n, frequency);
-  } else {
-    return Status::failure("sampler must be 'halton', 'grid', 'random' or 'turns', got '" + kind + "'");
   }
   return Status::success();
 }

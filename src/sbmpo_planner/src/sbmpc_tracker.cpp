@@ -15,7 +15,7 @@ using llama_description::YamlReader;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool sameControl(const Control& a, const Control& b) { return a.f == b.f && a.dy == b.dy; }
+bool sameControl(const GaitCommand& a, const GaitCommand& b) { return a.f == b.f && a.dy == b.dy; }
 
 using Clock = std::chrono::steady_clock;
 double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
@@ -106,7 +106,7 @@ const char* toString(TrackerAction action) {
 
 /// A first-stride control with the total cost of its best continuation.
 struct SbmpcTracker::Candidate {
-  Control control;
+  GaitCommand control;
   double cost = kInf;
 };
 
@@ -133,7 +133,7 @@ SbmpcTracker::SbmpcTracker(std::unique_ptr<Planner> planner, std::unique_ptr<Sam
   // A fixed set (Halton, grid) is predicted once; the deeper levels use its first deep_samples.
   if (sampler_->fixedSet()) {
     sampler_->sample(0, &set_);
-    for (const Control& u : set_) set_predictions_.push_back(planner_->model().predict(u));
+    for (const GaitCommand& u : set_) set_predictions_.push_back(planner_->model().predict(u));
     const std::size_t n = std::min(set_.size(), static_cast<std::size_t>(params_.deep_samples));
     deep_set_.assign(set_.begin(), set_.begin() + static_cast<std::ptrdiff_t>(n));
     deep_predictions_.assign(set_predictions_.begin(), set_predictions_.begin() + static_cast<std::ptrdiff_t>(n));
@@ -165,7 +165,7 @@ void SbmpcTracker::setPlan(const Plan& plan) {
   plan_predictions_.clear();
   plan_costs_.clear();
   for (const PlannedStride& st : plan.strides) {
-    const State& from = nodes_.back();
+    const Pose2D& from = nodes_.back();
     arc_.push_back(arc_.back() + std::hypot(st.end.x - from.x, st.end.y - from.y));
     const Prediction p = model.predict(st.control);
     plan_predictions_.push_back(p);
@@ -182,16 +182,16 @@ int SbmpcTracker::strideAt(double s) const {
   return std::clamp(k, 0, static_cast<int>(plan_.strides.size()) - 1);
 }
 
-State SbmpcTracker::poseAt(double s) const {
+Pose2D SbmpcTracker::poseAt(double s) const {
   const int k = strideAt(s);
-  const State& a = nodes_[static_cast<size_t>(k)];
-  const State& b = nodes_[static_cast<size_t>(k) + 1];
+  const Pose2D& a = nodes_[static_cast<size_t>(k)];
+  const Pose2D& b = nodes_[static_cast<size_t>(k) + 1];
   const double len = arc_[static_cast<size_t>(k) + 1] - arc_[static_cast<size_t>(k)];
   const double t = len > 0.0 ? std::clamp((s - arc_[static_cast<size_t>(k)]) / len, 0.0, 1.0) : 1.0;
-  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrapAngle(a.theta + t * wrapAngle(b.theta - a.theta))};
+  return {a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), wrapAngle(a.yaw + t * wrapAngle(b.yaw - a.yaw))};
 }
 
-double SbmpcTracker::locate(const State& q, bool whole_plan, double* cross_track, double* heading_error) const {
+double SbmpcTracker::locate(const Pose2D& q, bool whole_plan, double* cross_track, double* heading_error) const {
   const int n = static_cast<int>(plan_.strides.size());
   int first = 0, last = n - 1;
   if (!whole_plan) {
@@ -201,8 +201,8 @@ double SbmpcTracker::locate(const State& q, bool whole_plan, double* cross_track
   }
   double best = kInf, best_s = 0.0;
   for (int k = first; k <= last; ++k) {
-    const State& a = nodes_[static_cast<size_t>(k)];
-    const State& b = nodes_[static_cast<size_t>(k) + 1];
+    const Pose2D& a = nodes_[static_cast<size_t>(k)];
+    const Pose2D& b = nodes_[static_cast<size_t>(k) + 1];
     const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
     const double t = len2 > 0.0 ? std::clamp(((q.x - a.x) * dx + (q.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
     const double d = std::hypot(a.x + t * dx - q.x, a.y + t * dy - q.y);
@@ -212,16 +212,16 @@ double SbmpcTracker::locate(const State& q, bool whole_plan, double* cross_track
     }
   }
   *cross_track = best;
-  *heading_error = wrapAngle(q.theta - poseAt(best_s).theta);
+  *heading_error = wrapAngle(q.yaw - poseAt(best_s).yaw);
   return best_s;
 }
 
-double SbmpcTracker::poseCost(const State& end, const State& target) const {
+double SbmpcTracker::poseCost(const Pose2D& end, const Pose2D& target) const {
   const double dx = end.x - target.x, dy = end.y - target.y;
-  const double c = std::cos(target.theta), s = std::sin(target.theta);
+  const double c = std::cos(target.yaw), s = std::sin(target.yaw);
   const double along = params_.along_track_weight * (c * dx + s * dy);
   const double cross = -s * dx + c * dy;
-  const double heading = params_.heading_weight * wrapAngle(end.theta - target.theta);
+  const double heading = params_.heading_weight * wrapAngle(end.yaw - target.yaw);
   return along * along + cross * cross + heading * heading;
 }
 
@@ -229,19 +229,19 @@ double SbmpcTracker::stepCost(const Stride& st, int stride) const {
   return params_.cost_weight * planner_->costFunction().stepCost(st) / plan_costs_[static_cast<size_t>(stride)];
 }
 
-int SbmpcTracker::blockedPoses(const State& from, const Control& u) const {
+int SbmpcTracker::blockedPoses(const Pose2D& from, const GaitCommand& u) const {
   const Model& model = planner_->model();
   const CollisionChecker& checker = planner_->collisionChecker();
   const Prediction p = model.predict(u);
   const Stride st = model.propagate(from, u, p);
   // Poses as dense as the planner checks them: one cell apart, half a heading bin.
-  const double turn = std::abs(wrapAngle(st.end.theta - from.theta));
+  const double turn = std::abs(wrapAngle(st.end.yaw - from.yaw));
   const int n = std::max(1, static_cast<int>(std::ceil(std::max(st.length / checker.positionStep(), turn / checker.headingStep()))));
-  const double c = std::cos(from.theta), sn = std::sin(from.theta);
+  const double c = std::cos(from.yaw), sn = std::sin(from.yaw);
   int blocked = 0;
   for (int k = 1; k <= n; ++k) {
     const Eigen::Vector3d o = strideOffset(p, st.duration, static_cast<double>(k) / n, model.propagation());
-    blocked += checker.blocked(from.x + c * o.x() - sn * o.y(), from.y + sn * o.x() + c * o.y(), from.theta + o.z());
+    blocked += checker.blocked(from.x + c * o.x() - sn * o.y(), from.y + sn * o.x() + c * o.y(), from.yaw + o.z());
   }
   return blocked;
 }
@@ -252,20 +252,20 @@ double SbmpcTracker::turnChangeCost(double from, double to) const {
   return params_.turn_change_weight * r * r;
 }
 
-double SbmpcTracker::changeCost(const Control& from, const Control& to, int stride) const {
+double SbmpcTracker::changeCost(const GaitCommand& from, const GaitCommand& to, int stride) const {
   return turnChangeCost(from.dy, to.dy) + params_.frequency_change_weight * std::abs(to.f - from.f) +
          params_.cost_weight * planner_->transitionCost(from.f, to.f) / plan_costs_[static_cast<size_t>(stride)];
 }
 
-double SbmpcTracker::searchDeeper(const State& from, double s, int stride, int level, const Control& previous) const {
+double SbmpcTracker::searchDeeper(const Pose2D& from, double s, int stride, int level, const GaitCommand& previous) const {
   if (level > params_.horizon) return 0.0;
   const int n = static_cast<int>(plan_.strides.size());
   const int k = std::min(stride, n - 1);
   const double target_s = s + (arc_[static_cast<size_t>(k) + 1] - arc_[static_cast<size_t>(k)]);
-  const State target = poseAt(target_s);
+  const Pose2D target = poseAt(target_s);
   const Model& model = planner_->model();
   double best = kInf;
-  auto consider = [&](const Control& u, const Prediction& p) {
+  auto consider = [&](const GaitCommand& u, const Prediction& p) {
     const Stride st = model.propagate(from, u, p);
     const double c = poseCost(st.end, target) + stepCost(st, k) + changeCost(previous, u, k);
     if (c >= best) return;  // the deeper levels only add cost: prune
@@ -276,23 +276,23 @@ double SbmpcTracker::searchDeeper(const State& from, double s, int stride, int l
   return best;
 }
 
-TrackerDecision SbmpcTracker::correct(const State& from, double s, int stride, const Control& previous) {
+TrackerDecision SbmpcTracker::correct(const Pose2D& from, double s, int stride, const GaitCommand& previous) {
   const Model& model = planner_->model();
   const PlannedStride& nominal = plan_.strides[static_cast<size_t>(stride)];
   const double target_s = s + (arc_[static_cast<size_t>(stride) + 1] - arc_[static_cast<size_t>(stride)]);
-  const State target = poseAt(target_s);
+  const Pose2D target = poseAt(target_s);
   if (!sampler_->fixedSet()) {
     // A seeded sampler reseeded per decision: the same run gives the same corrections.
     sampler_->sample(static_cast<std::uint64_t>(stats_.decisions), &set_);
     set_predictions_.clear();
-    for (const Control& u : set_) set_predictions_.push_back(model.predict(u));
+    for (const GaitCommand& u : set_) set_predictions_.push_back(model.predict(u));
     const std::size_t n = std::min(set_.size(), static_cast<std::size_t>(params_.deep_samples));
     deep_set_.assign(set_.begin(), set_.begin() + static_cast<std::ptrdiff_t>(n));
     deep_predictions_.assign(set_predictions_.begin(), set_predictions_.begin() + static_cast<std::ptrdiff_t>(n));
   }
   std::vector<Candidate> candidates;
   candidates.reserve(set_.size() + static_cast<std::size_t>(params_.refine_samples) + 1);
-  auto evaluate = [&](const Control& u, const Prediction& p) {
+  auto evaluate = [&](const GaitCommand& u, const Prediction& p) {
     Candidate c;
     c.control = u;
     const Stride st = model.propagate(from, u, p);
@@ -315,9 +315,9 @@ TrackerDecision SbmpcTracker::correct(const State& from, double s, int stride, c
     box.dy_min = std::max(d.dy_min, best->control.dy - hdy);
     box.dy_max = std::min(d.dy_max, best->control.dy + hdy);
     HaltonSampler refine(box, params_.refine_samples);
-    std::vector<Control> fine;
+    std::vector<GaitCommand> fine;
     refine.sample(0, &fine);
-    for (const Control& u : fine) evaluate(u, model.predict(u));
+    for (const GaitCommand& u : fine) evaluate(u, model.predict(u));
   }
   std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
   TrackerDecision d;
@@ -351,7 +351,7 @@ TrackerDecision SbmpcTracker::correct(const State& from, double s, int stride, c
   return d;
 }
 
-TrackerDecision SbmpcTracker::track(const State& predicted, double s, double cross_track, double heading_error) {
+TrackerDecision SbmpcTracker::track(const Pose2D& predicted, double s, double cross_track, double heading_error) {
   // The plan stride for the stretch the next stride covers: the one holding its middle.
   const int here = strideAt(s);
   const int stride = strideAt(s + 0.5 * (arc_[static_cast<size_t>(here) + 1] - arc_[static_cast<size_t>(here)]));
@@ -371,7 +371,7 @@ TrackerDecision SbmpcTracker::track(const State& predicted, double s, double cro
   return d;
 }
 
-TrackerDecision SbmpcTracker::resolve(const State& from, const std::string& why) {
+TrackerDecision SbmpcTracker::resolve(const Pose2D& from, const std::string& why) {
   const auto t0 = Clock::now();
   const Plan p = planner_->solve(from, planningRegion(goal_, params_.goal_margin));
   stats_.last_replan_ms = msSince(t0);
@@ -407,7 +407,7 @@ bool SbmpcTracker::remainingPlanBlocked() const {
   return false;
 }
 
-TrackerDecision SbmpcTracker::repair(const State& from) {
+TrackerDecision SbmpcTracker::repair(const Pose2D& from) {
   if (!params_.repair || !planner_->hasSearch()) return resolve(from, "the map change blocks the plan");
   const auto t0 = Clock::now();
   const Plan p = planner_->replan();
@@ -428,7 +428,7 @@ TrackerDecision SbmpcTracker::repair(const State& from) {
   return d;
 }
 
-Status SbmpcTracker::start(const Plan& plan, std::array<Control, 2>* first) {
+Status SbmpcTracker::start(const Plan& plan, std::array<GaitCommand, 2>* first) {
   if (!plan.found() || plan.strides.empty()) return Status::failure("the plan has no strides to follow");
   for (const PlannedStride& st : plan.strides) {
     if (!planner_->model().domain().contains(st.control)) {
@@ -444,7 +444,7 @@ Status SbmpcTracker::start(const Plan& plan, std::array<Control, 2>* first) {
   last_measured_.reset();
   stalled_ = 0;
   failed_resolves_ = 0;
-  const Control second = plan.strides.size() > 1 ? plan.strides[1].control : plan.strides[0].control;
+  const GaitCommand second = plan.strides.size() > 1 ? plan.strides[1].control : plan.strides[0].control;
   queue_.assign({plan.strides[0].control, second});
   // Progress starts one stride in: the first decision comes at the end of stride 1.
   progress_ = arc_[1];
@@ -478,13 +478,13 @@ TrackerDecision SbmpcTracker::finish(TrackerDecision d) {
   return d;
 }
 
-TrackerDecision SbmpcTracker::next(const State& measured, const Control& executed) {
+TrackerDecision SbmpcTracker::next(const Pose2D& measured, const GaitCommand& executed) {
   // The report names what the finished stride ran; the front of the queue is what was chosen for it.
   if (!sameControl(queue_.front(), executed)) ++stats_.late_commands;
   if (queue_.size() > 1) queue_.pop_front();
   TrackerDecision d;
-  const Control running = queue_.back();
-  const State predicted = planner_->model().domain().contains(running)
+  const GaitCommand running = queue_.back();
+  const Pose2D predicted = planner_->model().domain().contains(running)
                               ? planner_->model().propagate(measured, running).end
                               : measured;
   d.predicted = predicted;

@@ -20,12 +20,12 @@ constexpr std::int32_t kStartNode = 1;
 struct alignas(64) Node {
   double g, rhs;
   double h_rhs;     //!< heuristic of rhs_state
-  State rhs_state;  //!< end state of best_edge
+  Pose2D rhs_state;  //!< end state of best_edge
   std::int32_t best_edge, heap_pos;
   std::int32_t in_head;  //!< first incoming stride (Edge::next_in links the rest)
   bool expanded;
   std::uint64_t key;
-  State state;      //!< the state its strides start from (valid once expanded)
+  Pose2D state;      //!< the state its strides start from (valid once expanded)
   double in_f;      //!< f of the stride that delivered state (-1: none, the start); see Planner::transitionCost()
   double h_state;   //!< heuristic of state
   std::int32_t out_begin, out_count, prim_begin;
@@ -36,7 +36,7 @@ static_assert(sizeof(Node) == 128 && offsetof(Node, key) == 64 && offsetof(Node,
 /// written are a good part of its time (72-byte strides padded to 136 bytes took 15 % longer). Its
 /// cost and cell key are recomputed where needed (the cell is nodes[to].key once linked).
 struct Edge {
-  State end;
+  Pose2D end;
   double h_end;  //!< heuristic of end, NaN until needed
   std::int32_t from, to, prim, next_in;  //!< prim -1: the goal stride (stays in place, costs nothing)
   bool blocked;  //!< the stride collides (false until checked)
@@ -52,7 +52,7 @@ inline std::int64_t floorToInt(double v) {
   return v >= 0.0 ? static_cast<std::int64_t>(v) : static_cast<std::int64_t>(std::floor(v));
 }
 
-inline bool sameState(const State& a, const State& b) { return a.x == b.x && a.y == b.y && a.theta == b.theta; }
+inline bool sameState(const Pose2D& a, const Pose2D& b) { return a.x == b.x && a.y == b.y && a.yaw == b.yaw; }
 
 enum class SearchEnd { kConverged, kExhausted, kExpansionLimit, kDeadline };
 

@@ -71,7 +71,7 @@ Status StrideModelAdapter::load(const std::string& file, Propagation propagation
   return Status::success();
 }
 
-Prediction StrideModelAdapter::predict(const Control& u) const {
+Prediction StrideModelAdapter::predict(const GaitCommand& u) const {
   const stride_model::Prediction p = model_.predict(u.f, u.dy);
   return {p.omega, p.vx, p.vy, p.power};
 }

@@ -26,14 +26,14 @@ TEST(CollisionChecker, FreePosesStayFreeWithinTheSamplingTolerance) {
   std::uniform_real_distribution<double> ux(0.0, 8.0), uy(0.0, 6.0), uth(-M_PI, M_PI), unit(-1.0, 1.0);
   int free_poses = 0;
   for (int i = 0; i < 20000; ++i) {
-    const State s{ux(rng), uy(rng), uth(rng)};
-    if (checker.blocked(s.x, s.y, s.theta)) continue;
+    const Pose2D s{ux(rng), uy(rng), uth(rng)};
+    if (checker.blocked(s.x, s.y, s.yaw)) continue;
     ++free_poses;
     // The guarantee covers every pose within positionStep()/2 and headingStep()/2.
     for (int k = 0; k < 4; ++k) {
       const double r = 0.5 * checker.positionStep() / std::sqrt(2.0);
-      const State q{s.x + r * unit(rng), s.y + r * unit(rng), s.theta + 0.5 * checker.headingStep() * unit(rng)};
-      ASSERT_FALSE(footprintCollidesExact(grid, fp, q)) << "pose (" << q.x << ", " << q.y << ", " << q.theta << ")";
+      const Pose2D q{s.x + r * unit(rng), s.y + r * unit(rng), s.yaw + 0.5 * checker.headingStep() * unit(rng)};
+      ASSERT_FALSE(footprintCollidesExact(grid, fp, q)) << "pose (" << q.x << ", " << q.y << ", " << q.yaw << ")";
     }
   }
   EXPECT_GT(free_poses, 5000);
@@ -49,12 +49,12 @@ TEST(CollisionChecker, BlocksCollidingPosesAndIsNotFarTooConservative) {
   FootprintParams grown = fp;
   grown.inflation += 0.15;  // beyond the checker's cell and heading margins
   for (int i = 0; i < 20000; ++i) {
-    const State s{ux(rng), uy(rng), uth(rng)};
+    const Pose2D s{ux(rng), uy(rng), uth(rng)};
     if (footprintCollidesExact(grid, fp, s)) {
-      EXPECT_TRUE(checker.blocked(s.x, s.y, s.theta));
+      EXPECT_TRUE(checker.blocked(s.x, s.y, s.yaw));
     }
     if (!footprintCollidesExact(grid, grown, s)) {
-      EXPECT_FALSE(checker.blocked(s.x, s.y, s.theta));
+      EXPECT_FALSE(checker.blocked(s.x, s.y, s.yaw));
     }
   }
 }

@@ -1,6 +1,9 @@
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "llama_world/scenario.h"
@@ -8,6 +11,15 @@
 
 namespace sbmpo_planner {
 namespace test {
+
+/// A typed option from its name (e.g. parsed(cost, parseCostKind)); a bad name fails the test.
+template <class E>
+E parsed(const std::string& text, Status (*parse)(const std::string&, E*)) {
+  E e{};
+  const Status s = parse(text, &e);
+  EXPECT_TRUE(s.ok()) << s.error;
+  return e;
+}
 
 /// A scenario of the given bounds and obstacles, rasterised like the simulator does.
 inline OccupancyGrid makeGrid(double x_min, double x_max, double y_min, double y_max, double res,
@@ -42,14 +54,14 @@ inline llama_world::Obstacle cylinder(double x, double y, double r) {
 /// A sampler returning a fixed list (for brute-force comparisons).
 class ListSampler : public Sampler {
  public:
-  explicit ListSampler(std::vector<Control> controls) : controls_(std::move(controls)) {}
-  void sample(std::uint64_t /*key*/, std::vector<Control>* out) override { *out = controls_; }
+  explicit ListSampler(std::vector<GaitCommand> controls) : controls_(std::move(controls)) {}
+  void sample(std::uint64_t /*key*/, std::vector<GaitCommand>* out) override { *out = controls_; }
   bool fixedSet() const override { return true; }
   int samplesPerExpansion() const override { return static_cast<int>(controls_.size()); }
   std::string name() const override { return "list"; }
 
  private:
-  std::vector<Control> controls_;
+  std::vector<GaitCommand> controls_;
 };
 
 inline std::shared_ptr<const Model> analyticModel() { return std::make_shared<AnalyticModel>(); }
@@ -65,12 +77,12 @@ inline std::unique_ptr<Planner> makePlanner(const PlannerParams& params, std::sh
 /// along every stride of @p plan (exact rectangle test, far denser than the planner's checks).
 inline bool planCollides(const Plan& plan, const Model& model, const OccupancyGrid& grid, const FootprintParams& fp,
                          int per_stride = 200) {
-  State from = plan.start;
+  Pose2D from = plan.start;
   for (const PlannedStride& s : plan.strides) {
     for (int k = 0; k <= per_stride; ++k) {
       const Eigen::Vector3d o = strideOffset(s.prediction, s.duration, static_cast<double>(k) / per_stride, model.propagation());
-      const double c = std::cos(from.theta), sn = std::sin(from.theta);
-      const State pose{from.x + c * o.x() - sn * o.y(), from.y + sn * o.x() + c * o.y(), from.theta + o.z()};
+      const double c = std::cos(from.yaw), sn = std::sin(from.yaw);
+      const Pose2D pose{from.x + c * o.x() - sn * o.y(), from.y + sn * o.x() + c * o.y(), from.yaw + o.z()};
       if (footprintCollidesExact(grid, fp, pose)) return true;
     }
     from = s.end;
@@ -80,11 +92,11 @@ inline bool planCollides(const Plan& plan, const Model& model, const OccupancyGr
 
 /// Largest pose error between the plan's stride ends and the model re-propagated from the start.
 inline double repropagationError(const Plan& plan, const Model& model) {
-  State s = plan.start;
+  Pose2D s = plan.start;
   double worst = 0.0;
   for (const PlannedStride& p : plan.strides) {
     s = model.propagate(s, p.control).end;
-    worst = std::max({worst, std::abs(s.x - p.end.x), std::abs(s.y - p.end.y), std::abs(wrapAngle(s.theta - p.end.theta))});
+    worst = std::max({worst, std::abs(s.x - p.end.x), std::abs(s.y - p.end.y), std::abs(wrapAngle(s.yaw - p.end.yaw))});
   }
   return worst;
 }

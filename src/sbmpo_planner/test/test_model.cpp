@@ -10,13 +10,13 @@ namespace {
 
 TEST(Model, PropagationIsEq6To8WithTheNewHeading) {
   AnalyticModel m;
-  const State s{1.0, 2.0, 0.3};
-  const Control u{4.0, 0.05};
+  const Pose2D s{1.0, 2.0, 0.3};
+  const GaitCommand u{4.0, 0.05};
   const Prediction p = m.predict(u);
   const Stride st = m.propagate(s, u);
   const double t = 0.25;
   const double th = 0.3 + p.omega * t;  // Eq. 6
-  EXPECT_NEAR(st.end.theta, th, 1e-12);
+  EXPECT_NEAR(st.end.yaw, th, 1e-12);
   EXPECT_NEAR(st.end.x, 1.0 + (p.vx * std::cos(th) - p.vy * std::sin(th)) * t, 1e-12);  // Eq. 7
   EXPECT_NEAR(st.end.y, 2.0 + (p.vx * std::sin(th) + p.vy * std::cos(th)) * t, 1e-12);  // Eq. 8
   EXPECT_DOUBLE_EQ(st.duration, t);
@@ -30,14 +30,14 @@ TEST(Model, PropagationIsEq6To8WithTheNewHeading) {
 
 TEST(Model, ArcPropagationMatchesNumericalIntegration) {
   AnalyticModel m({}, Propagation::kArc);
-  const State s{0.5, -1.0, 2.9};
-  for (const Control u : {Control{2.5, 0.12}, Control{4.74, -0.07}, Control{3.3, 0.0}}) {
+  const Pose2D s{0.5, -1.0, 2.9};
+  for (const GaitCommand u : {GaitCommand{2.5, 0.12}, GaitCommand{4.74, -0.07}, GaitCommand{3.3, 0.0}}) {
     const Prediction p = m.predict(u);
     const Stride st = m.propagate(s, u);
     // Constant body twist, RK4-free: tiny Euler steps of the exact heading.
     const int n = 20000;
     const double dt = (1.0 / u.f) / n;
-    double x = s.x, y = s.y, th = s.theta;
+    double x = s.x, y = s.y, th = s.yaw;
     for (int i = 0; i < n; ++i) {
       const double mid = th + 0.5 * p.omega * dt;
       x += (p.vx * std::cos(mid) - p.vy * std::sin(mid)) * dt;
@@ -46,21 +46,21 @@ TEST(Model, ArcPropagationMatchesNumericalIntegration) {
     }
     EXPECT_NEAR(st.end.x, x, 1e-9);
     EXPECT_NEAR(st.end.y, y, 1e-9);
-    EXPECT_NEAR(st.end.theta, wrapAngle(th), 1e-10);  // 20000 summed steps
+    EXPECT_NEAR(st.end.yaw, wrapAngle(th), 1e-10);  // 20000 summed steps
     EXPECT_NEAR(st.length, std::hypot(p.vx, p.vy) / u.f, 1e-12);
   }
 }
 
 TEST(Model, StrideOffsetRunsFromZeroToTheEndPose) {
   AnalyticModel m;
-  const Control u{3.0, -0.1};
+  const GaitCommand u{3.0, -0.1};
   const Prediction p = m.predict(u);
   for (Propagation mode : {Propagation::kPaper, Propagation::kArc}) {
     EXPECT_NEAR(strideOffset(p, 1.0 / 3.0, 0.0, mode).norm(), 0.0, 1e-15);
     const Eigen::Vector3d half = strideOffset(p, 1.0 / 3.0, 0.5, mode);
     EXPECT_NEAR(half.z(), 0.5 * p.omega / 3.0, 1e-12);
   }
-  const Stride st = m.propagate(State{}, u);
+  const Stride st = m.propagate(Pose2D{}, u);
   const Eigen::Vector3d end = strideOffset(p, 1.0 / 3.0, 1.0, Propagation::kPaper);
   EXPECT_NEAR(end.x(), st.end.x, 1e-12);
   EXPECT_NEAR(end.y(), st.end.y, 1e-12);
@@ -87,15 +87,15 @@ TEST(Model, EnergyPerMetreBoundIsBelowEveryControlAndTight) {
 
 TEST(CostFunction, EnergyAndDistanceTermsAndBounds) {
   AnalyticModel m;
-  const Stride st = m.propagate(State{}, {3.0, 0.02});
+  const Stride st = m.propagate(Pose2D{}, {3.0, 0.02});
   EnergyCost e;
   DistanceCost d;
   EXPECT_DOUBLE_EQ(e.stepCost(st), st.energy);
   EXPECT_DOUBLE_EQ(d.stepCost(st), st.length);
   EXPECT_DOUBLE_EQ(d.costPerMetreLowerBound(m), 1.0);
   EXPECT_LE(e.costPerMetreLowerBound(m) * std::hypot(st.end.x, st.end.y), st.energy);
-  std::unique_ptr<CostFunction> c;
-  EXPECT_FALSE(makeCostFunction("time", &c).ok());
+  EXPECT_EQ(makeCostFunction(CostKind::kEnergy)->name(), "energy");
+  EXPECT_EQ(makeCostFunction(CostKind::kDistance)->name(), "distance");
 }
 
 TEST(GoalRegionHeuristic, DistanceToTheDiscTimesTheBound) {
@@ -113,7 +113,7 @@ TEST(GoalRegionHeuristic, BelowAgreesWithCostToGoAwayFromTies) {
     std::uniform_real_distribution<double> pos(-20.0, 20.0), room(0.0, 30.0 * std::max(w, 1.0));
     int ties = 0;
     for (int i = 0; i < 20000; ++i) {
-      const State s{pos(rng), pos(rng), 0.0};
+      const Pose2D s{pos(rng), pos(rng), 0.0};
       const double t = i % 2 ? room(rng) : h.costToGo(s) * (1.0 + ((i / 2) % 2 ? 1e-15 : -1e-15)) + 1e-300;
       const double c = h.costToGo(s);
       if (c < t) {

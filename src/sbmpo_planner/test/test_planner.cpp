@@ -25,7 +25,7 @@ OccupancyGrid fieldGrid(const std::vector<llama_world::Obstacle>& extra = {}) {
   return makeGrid(0.0, 12.0, 0.0, 6.0, 0.05, obs);
 }
 
-const State kStart{1.0, 3.0, 0.0};
+const Pose2D kStart{1.0, 3.0, 0.0};
 const GoalRegion kGoal{11.0, 3.0, 0.4};
 
 void expectSamePlan(const Plan& a, const Plan& b) {
@@ -46,7 +46,7 @@ class PlannerContract : public ::testing::TestWithParam<std::string> {
  protected:
   PlannerParams params() const {
     PlannerParams p;
-    p.sampler = GetParam();
+    p.sampler = test::parsed(GetParam(), parseSamplerKind);
     p.seed = 5;
     return p;
   }
@@ -55,7 +55,7 @@ class PlannerContract : public ::testing::TestWithParam<std::string> {
 TEST_P(PlannerContract, SolvesClearsAndSolvesAgainIdentically) {
   for (const std::string cost : {"energy", "distance"}) {
     PlannerParams p = params();
-    p.cost = cost;
+    p.cost = test::parsed(cost, parseCostKind);
     auto planner = makePlanner(p);
     ASSERT_NE(planner, nullptr);
     const OccupancyGrid grid = fieldGrid();
@@ -109,19 +109,18 @@ TEST(TurnSampler, RunsAtTheFrequencyWhoseStraightStrideCostsLeastPerMetre) {
   const double best = std::sqrt(a.p0 / a.p1);
   const double step = (a.domain.f_max - a.domain.f_min) / 1000.0;
   for (const std::string cost : {"energy", "distance"}) {
-    std::unique_ptr<CostFunction> c;
-    ASSERT_TRUE(makeCostFunction(cost, &c).ok());
+    const std::unique_ptr<CostFunction> c = makeCostFunction(test::parsed(cost, parseCostKind));
     EXPECT_NEAR(cheapestStraightFrequency(*model, *c, a.domain), best, step) << cost;
     PlannerParams p;
-    p.cost = cost;
-    p.sampler = "turns";
+    p.cost = test::parsed(cost, parseCostKind);
+    p.sampler = SamplerKind::kTurns;
     p.samples_per_expansion = 7;
     std::unique_ptr<Sampler> sampler;
     ASSERT_TRUE(makePlannerSampler(p, *model, *c, a.domain, 7, &sampler).ok());
-    std::vector<Control> set;
+    std::vector<GaitCommand> set;
     sampler->sample(0, &set);
     ASSERT_EQ(set.size(), 7u);
-    for (const Control& u : set) EXPECT_NEAR(u.f, best, step);
+    for (const GaitCommand& u : set) EXPECT_NEAR(u.f, best, step);
     // The planner's strides all run at it.
     auto planner = makePlanner(p, model);
     ASSERT_NE(planner, nullptr);
@@ -132,15 +131,14 @@ TEST(TurnSampler, RunsAtTheFrequencyWhoseStraightStrideCostsLeastPerMetre) {
   }
   // A frequency set in the parameters is taken as it is, and one outside the domain is refused.
   PlannerParams p;
-  p.sampler = "turns";
+  p.sampler = SamplerKind::kTurns;
   p.turn_frequency = 3.0;
-  std::unique_ptr<CostFunction> c;
-  makeCostFunction("energy", &c);
+  const std::unique_ptr<CostFunction> c = makeCostFunction(CostKind::kEnergy);
   std::unique_ptr<Sampler> sampler;
   ASSERT_TRUE(makePlannerSampler(p, *model, *c, a.domain, 3, &sampler).ok());
-  std::vector<Control> set;
+  std::vector<GaitCommand> set;
   sampler->sample(0, &set);
-  for (const Control& u : set) EXPECT_EQ(u.f, 3.0);
+  for (const GaitCommand& u : set) EXPECT_EQ(u.f, 3.0);
   p.turn_frequency = 6.0;
   std::unique_ptr<Planner> refused;
   const Status s = Planner::create(p, model, &refused);
@@ -153,21 +151,21 @@ TEST(TurnSampler, RunsAtTheFrequencyWhoseStraightStrideCostsLeastPerMetre) {
 
 /// The cheapest control sequence to the goal region by depth-first enumeration; with @p per_hz,
 /// each change of f between consecutive strides adds per_hz |df| (the energy cost's transitions).
-double bruteForce(const Planner& planner, const State& start, const GoalRegion& goal, const std::vector<Control>& controls,
+double bruteForce(const Planner& planner, const Pose2D& start, const GoalRegion& goal, const std::vector<GaitCommand>& controls,
                   int max_depth, int* deepest, double per_hz = 0.0, double start_per_hz = 0.0) {
   double best = std::numeric_limits<double>::infinity();
   double min_step = std::numeric_limits<double>::infinity();
-  for (const Control& u : controls) {
-    min_step = std::min(min_step, planner.costFunction().stepCost(planner.model().propagate(State{}, u)));
+  for (const GaitCommand& u : controls) {
+    min_step = std::min(min_step, planner.costFunction().stepCost(planner.model().propagate(Pose2D{}, u)));
   }
-  std::function<void(const State&, double, int, double)> dfs = [&](const State& s, double cost, int depth, double prev_f) {
+  std::function<void(const Pose2D&, double, int, double)> dfs = [&](const Pose2D& s, double cost, int depth, double prev_f) {
     if (goal.contains(s.x, s.y)) {
       best = std::min(best, cost);
       *deepest = std::max(*deepest, depth);
       return;
     }
     if (depth == max_depth || cost + min_step >= best) return;
-    for (const Control& u : controls) {
+    for (const GaitCommand& u : controls) {
       if (!planner.strideCollisionFree(s, u)) continue;
       const Stride st = planner.model().propagate(s, u);
       const double transition = prev_f > 0.0 ? per_hz * std::abs(u.f - prev_f) : start_per_hz * u.f;
@@ -178,31 +176,30 @@ double bruteForce(const Planner& planner, const State& start, const GoalRegion& 
   // Completeness of the depth limit: no sequence longer than max_depth can be cheaper (each one also
   // pays at least the cheapest start).
   double min_start = std::numeric_limits<double>::infinity();
-  for (const Control& u : controls) min_start = std::min(min_start, start_per_hz * u.f);
+  for (const GaitCommand& u : controls) min_start = std::min(min_start, start_per_hz * u.f);
   EXPECT_LT(best, (max_depth + 1) * min_step + min_start);
   return best;
 }
 
 /// A planner on @p p (its cost) over the fixed @p controls, with cells fine enough that no two
 /// sequences of the brute-force tests merge.
-std::unique_ptr<Planner> unmergedPlanner(PlannerParams p, const std::vector<Control>& controls) {
+std::unique_ptr<Planner> unmergedPlanner(PlannerParams p, const std::vector<GaitCommand>& controls) {
   p.xy_resolution = 0.001;
   p.heading_cells = 4096;
-  std::unique_ptr<CostFunction> c;
-  EXPECT_TRUE(makeCostFunction(p.cost, &c).ok());
+  std::unique_ptr<CostFunction> c = makeCostFunction(p.cost);
   return std::make_unique<Planner>(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
 }
 
 TEST(PlannerOptimality, EqualsBruteForceOnASmallProblem) {
-  const std::vector<Control> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}};
+  const std::vector<GaitCommand> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}};
   // The box blocks the straight line: the optimum must steer around it.
   const OccupancyGrid free_grid = makeGrid(0.0, 4.0, 0.0, 3.0, 0.05);
   const OccupancyGrid grid = makeGrid(0.0, 4.0, 0.0, 3.0, 0.05, {box(1.9, 1.1, 0.2, 0.3)});
-  const State start{0.7, 1.5, 0.0};
+  const Pose2D start{0.7, 1.5, 0.0};
   const GoalRegion goal{3.2, 1.5, 0.3};
   for (const std::string cost : {"energy", "distance"}) {
     PlannerParams p;
-    p.cost = cost;
+    p.cost = test::parsed(cost, parseCostKind);
     const auto owned = unmergedPlanner(p, controls);
     Planner& planner = *owned;
     ASSERT_TRUE(planner.setMap(grid).ok());
@@ -224,15 +221,15 @@ TEST(PlannerOptimality, EqualsBruteForceWithTransitionEnergy) {
   // As above, with a transition energy large enough to change the optimum: the plan's cost is the
   // brute-force optimum of stride energies plus per_hz |df| at every change of f, and its
   // predicted energy is that sum.
-  const std::vector<Control> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}, {4.5, 0.1}};
+  const std::vector<GaitCommand> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}, {4.5, 0.1}};
   const OccupancyGrid grid = makeGrid(0.0, 4.0, 0.0, 3.0, 0.05, {box(1.9, 1.1, 0.2, 0.3)});
-  const State start{0.7, 1.5, 0.0};
+  const Pose2D start{0.7, 1.5, 0.0};
   const GoalRegion goal{3.2, 1.5, 0.3};
   double without = 0.0;
   // The last case adds the start from a stand: start_per_hz times the first stride's f.
   for (const auto& [per_hz, start_per_hz] : {std::pair<double, double>{0.0, 0.0}, {400.0, 0.0}, {400.0, 150.0}}) {
     PlannerParams p;
-    p.cost = "energy";
+    p.cost = CostKind::kEnergy;
     p.transition_energy_per_hz = per_hz;
     p.start_energy_per_hz = start_per_hz;
     const auto owned = unmergedPlanner(p, controls);
@@ -266,7 +263,7 @@ TEST(PlannerOptimality, EqualsBruteForceWithTransitionEnergy) {
 
 TEST(PlannerOptimality, TransitionsAddToTheDistancePlansEnergyNotToItsCost) {
   PlannerParams p;
-  p.cost = "distance";
+  p.cost = CostKind::kDistance;
   p.transition_energy_per_hz = 100.0;
   auto with = makePlanner(p);
   p.transition_energy_per_hz = 0.0;
@@ -286,14 +283,14 @@ TEST(PlannerOptimality, DistancePlansPayForChangesOfFInTheirCostOnly) {
   // transition_distance_per_hz: the distance plan's cost is the brute-force optimum of stride
   // lengths plus per_hz |df| at every change of f (none from the stand); its distance stays the sum
   // of its stride lengths, and with the price the plan changes f less.
-  const std::vector<Control> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}, {4.5, 0.1}, {3.0, -0.1}};
+  const std::vector<GaitCommand> controls = {{3.65, 0.0}, {3.0, 0.1}, {4.5, -0.1}, {4.5, 0.1}, {3.0, -0.1}};
   const OccupancyGrid grid = makeGrid(0.0, 4.0, 0.0, 3.0, 0.05, {box(1.9, 1.1, 0.2, 0.3)});
-  const State start{0.7, 1.5, 0.0};
+  const Pose2D start{0.7, 1.5, 0.0};
   const GoalRegion goal{3.2, 1.5, 0.3};
   double changes_without = 0.0;
   for (const double per_hz : {0.0, 0.5}) {
     PlannerParams p;
-    p.cost = "distance";
+    p.cost = CostKind::kDistance;
     p.transition_distance_per_hz = per_hz;
     const auto owned = unmergedPlanner(p, controls);
     Planner& planner = *owned;
@@ -328,7 +325,7 @@ TEST(PlannerParams, TurnMarginKeepsThePlansTurnGainsInsideTheModelsRange) {
     double widest = 0.0;
     for (const double margin : {0.0, 0.02}) {
       PlannerParams p;
-      p.cost = cost;
+      p.cost = test::parsed(cost, parseCostKind);
       p.turn_margin = margin;
       auto planner = makePlanner(p);
       planner->setMap(fieldGrid());
@@ -352,7 +349,7 @@ TEST(PlannerParams, SoftZoneKeepsThePlanClearWhereRoomCostsLittle) {
   // plan's cost holds the penalty of the strides in the zone, its energy and distance do not.
   for (const char* cost : {"energy", "distance"}) {
     PlannerParams p;
-    p.cost = cost;
+    p.cost = test::parsed(cost, parseCostKind);
     auto tight = makePlanner(p);
     tight->setMap(fieldGrid());
     const Plan close = tight->solve(kStart, kGoal);
@@ -410,7 +407,7 @@ TEST(PlannerParams, RefineOnExhaustionSearchesFinerCellsWhenMergingLostTheWay) {
   // With the turn margin of 0.04 the energy search on the field runs out of graph (the merged
   // states cannot turn past the obstacles); on finer cells it finds a collision-free plan.
   PlannerParams p;
-  p.cost = "energy";
+  p.cost = CostKind::kEnergy;
   p.turn_margin = 0.04;
   auto coarse = makePlanner(p);
   coarse->setMap(fieldGrid());
@@ -447,7 +444,7 @@ TEST(PlannerParams, ShiftOnExhaustionFindsTheWayOnHalfShiftedCells) {
   // by half a cell, at the coarse cells' cost, and most find an exact plan (11 of the 17); a
   // search that does not exhaust is not repeated.
   PlannerParams p;
-  p.cost = "energy";
+  p.cost = CostKind::kEnergy;
   p.turn_margin = 0.03;
   auto plain = makePlanner(p);
   p.shift_on_exhaustion = true;
@@ -456,7 +453,7 @@ TEST(PlannerParams, ShiftOnExhaustionFindsTheWayOnHalfShiftedCells) {
   shifted->setMap(fieldGrid());
   int exhausted = 0, recovered = 0;
   for (int k = 0; k < 30; ++k) {
-    const State start{1.0 + 0.01 * k, 3.0, 0.0};
+    const Pose2D start{1.0 + 0.01 * k, 3.0, 0.0};
     const Plan a = plain->solve(start, kGoal);
     const Plan b = shifted->solve(start, kGoal);
     if (a.status == PlanStatus::kExact) {
@@ -493,7 +490,7 @@ TEST(PlannerParams, ShiftOnExhaustionFindsTheWayOnHalfShiftedCells) {
 
 /// The true cost-to-go's stand-in: Dijkstra (no heuristic) on a finer grid, same sampler and cost.
 std::unique_ptr<Planner> uninformedReference(PlannerParams p, const OccupancyGrid& grid) {
-  p.heuristic = "none";
+  p.heuristic = HeuristicKind::kNone;
   p.xy_resolution = 0.1;
   p.heading_cells = 64;
   auto reference = makePlanner(p);
@@ -508,14 +505,14 @@ TEST(PlannerHeuristic, NeverExceedsTheCostToGo) {
   for (const std::string sampler : {"halton", "random"}) {
     for (const std::string cost : {"energy", "distance"}) {
       PlannerParams p;
-      p.cost = cost;
-      p.sampler = sampler;
+      p.cost = test::parsed(cost, parseCostKind);
+      p.sampler = test::parsed(sampler, parseSamplerKind);
       auto informed = makePlanner(p);
       informed->setMap(grid);
       auto reference = uninformedReference(p, grid);
       int tested = 0;
       for (int i = 0; i < 40 && tested < 6; ++i) {
-        const State s{ux(rng), uy(rng), uth(rng)};
+        const Pose2D s{ux(rng), uy(rng), uth(rng)};
         const Plan truth = reference->solve(s, kGoal);
         if (truth.status != PlanStatus::kExact) continue;
         const Plan plan = informed->solve(s, kGoal);  // sets the heuristic's cost per metre
@@ -524,7 +521,7 @@ TEST(PlannerHeuristic, NeverExceedsTheCostToGo) {
         if (!plan.found()) continue;  // the coarser grid may merge away the only way out
         EXPECT_LE(h.costToGo(s), plan.cost);
         // And stride by stride: h(start) - h(end) never exceeds the stride's cost (consistency).
-        State from = s;
+        Pose2D from = s;
         for (const PlannedStride& st : plan.strides) {
           EXPECT_LE(h.costToGo(from) - h.costToGo(st.end), st.cost * (1.0 + 1e-12));
           from = st.end;
@@ -552,13 +549,13 @@ TEST(PlannerHeuristic, GeodesicBoundGoesAroundWallsAndStaysBelowTheCostToGo) {
   std::uniform_real_distribution<double> ux(1.0, 5.0), uy(0.8, 5.2), uth(-M_PI, M_PI);
   for (const std::string cost : {"energy", "distance"}) {
     PlannerParams p;
-    p.cost = cost;
+    p.cost = test::parsed(cost, parseCostKind);
     auto informed = makePlanner(p);
     informed->setMap(grid);
     auto reference = uninformedReference(p, grid);
     int tested = 0;
     for (int i = 0; i < 30 && tested < 5; ++i) {
-      const State s{ux(rng), uy(rng), uth(rng)};
+      const Pose2D s{ux(rng), uy(rng), uth(rng)};
       const Plan truth = reference->solve(s, goal);
       if (truth.status != PlanStatus::kExact) continue;
       informed->solve(s, goal);
@@ -734,14 +731,14 @@ TEST(PlannerHeuristic, WallSelectionOnTheWayPlansLikeAllWallsAroundFewerOfThem) 
   // The gap scenario's shape, with a third wall beside the way behind the first.
   const OccupancyGrid grid = makeGrid(-2.0, 20.0, -8.0, 8.0, 0.05,
                                       {box(8.0, -2.8, 0.4, 10.4), box(8.0, 5.8, 0.4, 4.4), box(12.0, -5.0, 0.4, 4.0)});
-  const State start{0.0, 0.0, 0.0};
+  const Pose2D start{0.0, 0.0, 0.0};
   const GoalRegion goal{16.0, 0.0, 0.5};
   PlannerParams p;
   p.max_walls = 8;
   std::vector<std::size_t> walls;
   std::vector<double> costs;
   for (const std::string selection : {"all", "on_the_way"}) {
-    p.wall_selection = selection;
+    p.wall_selection = test::parsed(selection, parseWallSelection);
     auto planner = makePlanner(p);
     ASSERT_TRUE(planner->setMap(grid).ok());
     const Plan plan = planner->solve(start, goal);
@@ -753,8 +750,7 @@ TEST(PlannerHeuristic, WallSelectionOnTheWayPlansLikeAllWallsAroundFewerOfThem) 
   EXPECT_GE(walls[1], 1u);          // the one across the straight line
   EXPECT_LT(walls[1], walls[0]);    // not the wall above the gap nor the one beside the way
   EXPECT_NEAR(costs[1], costs[0], 0.02 * costs[0]);  // a lower bound either way; merging may differ
-  p.wall_selection = "nearest";
-  EXPECT_NE(p.validate().error.find("wall_selection"), std::string::npos);
+  EXPECT_NE(parseWallSelection("nearest", &p.wall_selection).error.find("wall_selection"), std::string::npos);
 }
 
 // ---- LPA*: incremental replanning ----
@@ -785,8 +781,8 @@ TEST(PlannerReplan, AddingAnObstacleAcrossThePlanMatchesAFreshPlan) {
     const std::string& heuristic = c.heuristic;
     for (const std::string cost : {"energy", "distance"}) {
       PlannerParams p;
-      p.cost = cost;
-      p.heuristic = heuristic;
+      p.cost = test::parsed(cost, parseCostKind);
+      p.heuristic = test::parsed(heuristic, parseHeuristicKind);
       p.fine_xy_factor = fine;
       p.soft_inflation = v.soft;
       p.soft_penalty = 0.5;
@@ -829,7 +825,7 @@ TEST(PlannerReplan, AddingAnObstacleAcrossThePlanMatchesAFreshPlan) {
 
 TEST(PlannerReplan, ANewHeuristicWallMeansAFreshSearch) {
   PlannerParams p;
-  p.cost = "distance";
+  p.cost = CostKind::kDistance;
   auto planner = makePlanner(p);
   planner->setMap(fieldGrid());
   const Plan original = planner->solve(kStart, kGoal);
@@ -863,7 +859,7 @@ TEST(PlannerLazyChecks, StridesAreCheckedOnlyWhenTheyCouldImproveTheirCell) {
   for (const double soft : {0.0, 0.2})
   for (const std::string cost : {"energy", "distance"}) {
     PlannerParams p;
-    p.cost = cost;
+    p.cost = test::parsed(cost, parseCostKind);
     p.soft_inflation = soft;
     p.soft_penalty = 0.5;
     auto planner = makePlanner(p);
@@ -880,7 +876,7 @@ TEST(PlannerLazyChecks, StridesAreCheckedOnlyWhenTheyCouldImproveTheirCell) {
     std::size_t blocked = 0;
     for (const TreeEdge& e : planner->searchTree()) {
       if (e.blocked) ++blocked;
-      else EXPECT_FALSE(planner->collisionChecker().blocked(e.to.x, e.to.y, e.to.theta));
+      else EXPECT_FALSE(planner->collisionChecker().blocked(e.to.x, e.to.y, e.to.yaw));
     }
     EXPECT_GT(blocked, 0u);
   }
@@ -932,7 +928,7 @@ TEST(PlannerStatus, LimitsStopTheSearch) {
   plan = planner->solve(kStart, kGoal);
   ASSERT_EQ(plan.status, PlanStatus::kApproximate);
   ASSERT_FALSE(plan.strides.empty());
-  const State& end = plan.strides.back().end;
+  const Pose2D& end = plan.strides.back().end;
   EXPECT_LT(std::hypot(end.x - kGoal.x, end.y - kGoal.y), std::hypot(kStart.x - kGoal.x, kStart.y - kGoal.y) - 1.0);
 
   planner = makePlanner(PlannerParams());
@@ -956,8 +952,7 @@ TEST(PlannerStatus, StartInsideTheGoalIsAnEmptyExactPlan) {
 TEST(PlannerParams, ValidateNamesTheBadField) {
   EXPECT_TRUE(PlannerParams().validate().ok());
   PlannerParams p;
-  p.cost = "time";
-  EXPECT_NE(p.validate().error.find("cost"), std::string::npos);
+  EXPECT_NE(parseCostKind("time", &p.cost).error.find("cost must be 'energy' or 'distance'"), std::string::npos);
   p = PlannerParams();
   p.xy_resolution = 0.0;
   EXPECT_NE(p.validate().error.find("xy_resolution"), std::string::npos);
@@ -965,8 +960,7 @@ TEST(PlannerParams, ValidateNamesTheBadField) {
   p.footprint.inflation = -0.1;
   EXPECT_NE(p.validate().error.find("inflation"), std::string::npos);
   p = PlannerParams();
-  p.propagation = "euler";
-  EXPECT_FALSE(p.validate().ok());
+  EXPECT_FALSE(parsePropagation("euler", &p.propagation).ok());
   p = PlannerParams();
   p.fine_xy_factor = 0;
   EXPECT_NE(p.validate().error.find("fine_xy_factor"), std::string::npos);
@@ -1001,7 +995,7 @@ TEST(PlannerParams, ValidateNamesTheBadField) {
   EXPECT_NE(refused.error.find("turn_margin"), std::string::npos) << refused.error;
   std::unique_ptr<Planner> planner;
   p = PlannerParams();
-  p.propagation = "arc";  // the analytic model propagates "paper"
+  p.propagation = Propagation::kArc;  // the analytic model propagates "paper"
   EXPECT_FALSE(Planner::create(p, test::analyticModel(), &planner).ok());
 }
 

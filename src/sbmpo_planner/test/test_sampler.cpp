@@ -22,7 +22,7 @@ TEST(RadicalInverse, VanDerCorputValues) {
 TEST(HaltonSampler, FirstPointsScaledToTheDomain) {
   const ControlDomain d;
   HaltonSampler s(d, 4);
-  std::vector<Control> u;
+  std::vector<GaitCommand> u;
   s.sample(123, &u);
   ASSERT_EQ(u.size(), 4u);
   EXPECT_TRUE(s.fixedSet());
@@ -30,7 +30,7 @@ TEST(HaltonSampler, FirstPointsScaledToTheDomain) {
   EXPECT_NEAR(u[0].dy, d.dy_min + (1.0 / 3.0) * (d.dy_max - d.dy_min), 1e-12);
   EXPECT_NEAR(u[1].f, d.f_min + 0.25 * (d.f_max - d.f_min), 1e-12);
   EXPECT_NEAR(u[2].dy, d.dy_min + (1.0 / 9.0) * (d.dy_max - d.dy_min), 1e-12);
-  std::vector<Control> again;
+  std::vector<GaitCommand> again;
   s.sample(7, &again);  // same set for every node
   for (size_t i = 0; i < u.size(); ++i) EXPECT_EQ(u[i].f, again[i].f);
   HaltonSampler skipped(d, 4, 1);
@@ -41,12 +41,12 @@ TEST(HaltonSampler, FirstPointsScaledToTheDomain) {
 TEST(GridSampler, CoversCornersAndStraightStrides) {
   const ControlDomain d;
   GridSampler s(d, 12);
-  std::vector<Control> u;
+  std::vector<GaitCommand> u;
   s.sample(0, &u);
   EXPECT_EQ(static_cast<int>(u.size()), s.samplesPerExpansion());
   EXPECT_EQ(u.size(), 15u);  // 3 frequencies x 5 turn gains (odd, so DY = 0 is present)
   std::set<double> fs, dys;
-  for (const Control& c : u) {
+  for (const GaitCommand& c : u) {
     EXPECT_TRUE(d.contains(c));
     fs.insert(c.f);
     dys.insert(c.dy);
@@ -61,7 +61,7 @@ TEST(GridSampler, CoversCornersAndStraightStrides) {
 TEST(RandomSampler, SeededPerNodeAndOrderIndependent) {
   const ControlDomain d;
   RandomSampler a(d, 10, 42), b(d, 10, 42), c(d, 10, 43);
-  std::vector<Control> a1, a2, b2, b1, c1;
+  std::vector<GaitCommand> a1, a2, b2, b1, c1;
   a.sample(1, &a1);
   a.sample(2, &a2);
   b.sample(2, &b2);  // other order
@@ -84,7 +84,7 @@ TEST(TurnSampler, EvenlySpacedTurnsAtOneFrequencyTheSameForEveryNode) {
   d.dy_min = -0.1;
   d.dy_max = 0.1;
   TurnSampler t(d, 5, 4.2);
-  std::vector<Control> a, b;
+  std::vector<GaitCommand> a, b;
   t.sample(1, &a);
   t.sample(77, &b);
   ASSERT_EQ(a.size(), 5u);
@@ -107,15 +107,16 @@ TEST(TurnSampler, EvenlySpacedTurnsAtOneFrequencyTheSameForEveryNode) {
 
 TEST(MakeSampler, RejectsUnknownKindAndEmptySets) {
   std::unique_ptr<Sampler> s;
-  EXPECT_FALSE(makeSampler("sobol", ControlDomain(), 10, 0, &s).ok());
-  EXPECT_FALSE(makeSampler("halton", ControlDomain(), 0, 0, &s).ok());
-  ASSERT_TRUE(makeSampler("random", ControlDomain(), 5, 1, &s).ok());
+  SamplerKind kind;
+  EXPECT_EQ(parseSamplerKind("sobol", &kind).error, "sampler must be 'halton', 'grid', 'random' or 'turns', got 'sobol'");
+  EXPECT_FALSE(makeSampler(SamplerKind::kHalton, ControlDomain(), 0, 0, &s).ok());
+  ASSERT_TRUE(makeSampler(SamplerKind::kRandom, ControlDomain(), 5, 1, &s).ok());
   EXPECT_EQ(s->name(), "random");
   // The turns sampler needs a frequency inside the domain.
-  const Status outside = makeSampler("turns", ControlDomain(), 5, 0, &s, 5.0);
+  const Status outside = makeSampler(SamplerKind::kTurns, ControlDomain(), 5, 0, &s, 5.0);
   EXPECT_NE(outside.error.find("frequency 5 Hz"), std::string::npos) << outside.error;
-  EXPECT_FALSE(makeSampler("turns", ControlDomain(), 5, 0, &s).ok());  // none given
-  ASSERT_TRUE(makeSampler("turns", ControlDomain(), 5, 0, &s, 4.0).ok());
+  EXPECT_FALSE(makeSampler(SamplerKind::kTurns, ControlDomain(), 5, 0, &s).ok());  // none given
+  ASSERT_TRUE(makeSampler(SamplerKind::kTurns, ControlDomain(), 5, 0, &s, 4.0).ok());
   EXPECT_EQ(s->name(), "turns");
 }
 

@@ -28,7 +28,7 @@ OccupancyGrid fieldGrid(const std::vector<llama_world::Obstacle>& extra = {}) {
   return makeGrid(0.0, 13.0, 0.0, 6.0, 0.05, obs);
 }
 
-const State kStart{1.0, 3.0, 0.0};
+const Pose2D kStart{1.0, 3.0, 0.0};
 const GoalRegion kGoal{11.5, 3.0, 0.4};
 
 struct Fixture {
@@ -41,7 +41,7 @@ struct Fixture {
 
   explicit Fixture(const std::string& cost = "energy", const TrackerParams& tracking = TrackerParams())
       : tracker_params(tracking) {
-    planner_params.cost = cost;
+    planner_params.cost = test::parsed(cost, parseCostKind);
     auto planner = test::makePlanner(planner_params, model);
     EXPECT_TRUE(planner->setMap(grid).ok());
     plan = planner->solve(kStart, kGoal);
@@ -96,7 +96,7 @@ TEST(SbmpcTracker, BiasedModelIsCorrectedAndStillReachesTheGoal) {
   EXPECT_LE(far, static_cast<int>(r.decisions.size()) / 10);
 }
 
-double frequencyChanges(const std::vector<Control>& controls) {
+double frequencyChanges(const std::vector<GaitCommand>& controls) {
   double sum = 0.0;
   for (std::size_t i = 1; i < controls.size(); ++i) sum += std::abs(controls[i].f - controls[i - 1].f);
   return sum;
@@ -114,7 +114,7 @@ TEST(SbmpcTracker, AFrequencyChangeWeightKeepsCorrectionsFromChangingF) {
   EXPECT_TRUE(a.reached_goal);
   EXPECT_TRUE(b.reached_goal);
   EXPECT_FALSE(b.collided);
-  std::vector<Control> planned;
+  std::vector<GaitCommand> planned;
   for (const PlannedStride& st : free_f.plan.strides) planned.push_back(st.control);
   const double plan_df = frequencyChanges(planned), free_df = frequencyChanges(a.executed),
                held_df = frequencyChanges(b.executed);
@@ -171,13 +171,13 @@ TEST(SbmpcTracker, RobotPushedOffThePlanPlansAgainFromItsPose) {
   Fixture fx;
   // A plant that, once, ends a stride 1 m to the side (a push).
   int calls = 0;
-  std::array<Control, 2> first;
+  std::array<GaitCommand, 2> first;
   ASSERT_TRUE(fx.tracker->start(fx.plan, &first).ok());
   std::vector<TrackerDecision> decisions;
   const test::LoopResult r = test::runStrideLoop(
       *fx.model, fx.plan.start, first,
-      [&](const State& measured, const Control& executed) -> std::optional<Control> {
-        State m = measured;
+      [&](const Pose2D& measured, const GaitCommand& executed) -> std::optional<GaitCommand> {
+        Pose2D m = measured;
         if (++calls == 4) m.y -= 1.0;  // what the decision sees; the loop's pose is unchanged
         const TrackerDecision d = fx.tracker->next(m, executed);
         decisions.push_back(d);
@@ -212,20 +212,20 @@ TEST(SbmpcTracker, PlanUsedUpBesideTheGoalRegionPlansAgain) {
   const test::LoopResult plain = test::runTracker(tracker.get(), plan, *model, &open, 200);
   ASSERT_TRUE(plain.reached_goal);
   const std::size_t last = plain.decisions.size();  // its prediction is the plan's end
-  const State end = plan.strides.back().end;
+  const Pose2D end = plan.strides.back().end;
   ASSERT_NEAR(std::hypot(plain.decisions.back().predicted.x - end.x, plain.decisions.back().predicted.y - end.y), 0.0, 1e-9);
   // Again, the last decision seeing the robot 0.5 m to the side (away from the goal's centre) and
   // 0.1 m ahead: its prediction lies beyond the plan's end.
-  const double c = std::cos(end.theta), s = std::sin(end.theta);
+  const double c = std::cos(end.yaw), s = std::sin(end.yaw);
   const double side = (goal.x - end.x) * -s + (goal.y - end.y) * c > 0.0 ? -1.0 : 1.0;
-  std::array<Control, 2> first;
+  std::array<GaitCommand, 2> first;
   ASSERT_TRUE(tracker->start(plan, &first).ok());
   std::size_t calls = 0;
   std::vector<TrackerDecision> decisions;
   test::runStrideLoop(
       *model, plan.start, first,
-      [&](const State& measured, const Control& executed) -> std::optional<Control> {
-        State m = measured;
+      [&](const Pose2D& measured, const GaitCommand& executed) -> std::optional<GaitCommand> {
+        Pose2D m = measured;
         if (++calls == last) {
           m.x += 0.1 * c - side * 0.5 * s;
           m.y += 0.1 * s + side * 0.5 * c;
@@ -244,7 +244,7 @@ TEST(SbmpcTracker, PlanUsedUpBesideTheGoalRegionPlansAgain) {
   EXPECT_NE(d.message.find("used up"), std::string::npos) << d.message;
   EXPECT_EQ(tracker->stats().resolves, 1);
   // The new plan ends in the goal region, goal_margin inside its edge.
-  const State& new_end = tracker->plan().strides.back().end;
+  const Pose2D& new_end = tracker->plan().strides.back().end;
   EXPECT_TRUE(planningRegion(goal, TrackerParams().goal_margin).contains(new_end.x, new_end.y))
       << std::hypot(new_end.x - goal.x, new_end.y - goal.y);
 }
@@ -264,12 +264,12 @@ TEST(SbmpcTracker, PlansEndGoalMarginInsideTheGoalRegion) {
     params.goal_margin = margin;
     Fixture fx("energy", params);
     int calls = 0;
-    std::array<Control, 2> first;
+    std::array<GaitCommand, 2> first;
     ASSERT_TRUE(fx.tracker->start(fx.plan, &first).ok());
     test::runStrideLoop(
         *fx.model, fx.plan.start, first,
-        [&](const State& measured, const Control& executed) -> std::optional<Control> {
-          State m = measured;
+        [&](const Pose2D& measured, const GaitCommand& executed) -> std::optional<GaitCommand> {
+          Pose2D m = measured;
           if (++calls == 4) m.y -= 1.0;  // as in RobotPushedOffThePlanPlansAgainFromItsPose
           const TrackerDecision d = fx.tracker->next(m, executed);
           if (d.stand) return std::nullopt;
@@ -277,7 +277,7 @@ TEST(SbmpcTracker, PlansEndGoalMarginInsideTheGoalRegion) {
         },
         kGoal, &fx.grid, 200);
     ASSERT_GE(fx.tracker->stats().resolves, 1) << margin;
-    const State& end = fx.tracker->plan().strides.back().end;
+    const Pose2D& end = fx.tracker->plan().strides.back().end;
     const double to_goal = std::hypot(end.x - kGoal.x, end.y - kGoal.y);
     EXPECT_LE(to_goal, planningRegion(kGoal, margin).tolerance) << margin;
     if (margin == 0.0) edge_end = to_goal;
@@ -324,7 +324,7 @@ TEST(SbmpcTracker, RefusesPlansWithoutStrides) {
   Fixture fx;
   Plan empty;
   empty.status = PlanStatus::kNoPath;
-  std::array<Control, 2> first;
+  std::array<GaitCommand, 2> first;
   EXPECT_FALSE(fx.tracker->start(empty, &first).ok());
 }
 
@@ -334,7 +334,7 @@ TEST(SbmpcTracker, StandsOnAPredictionDeepInsideTheGoalRegionOnly) {
   // like the odometry, ends the goal when the trunk enters the region), so a robot a little beside
   // its prediction does not stop outside.
   Fixture fx;
-  const State end = fx.plan.strides.back().end;
+  const Pose2D end = fx.plan.strides.back().end;
   const double to_goal = std::hypot(end.x - kGoal.x, end.y - kGoal.y);
   ASSERT_LT(to_goal, kGoal.tolerance);
   ASSERT_GT(to_goal, kGoal.tolerance - 0.15) << "the plan ends deep inside: nothing to test";

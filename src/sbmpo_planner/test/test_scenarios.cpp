@@ -34,7 +34,7 @@ PlanningProblem loadProblem(const std::string& name) {
 }
 
 Plan planWith(const PlanningProblem& problem, const std::string& cost, PlannerParams params = PlannerParams()) {
-  params.cost = cost;
+  params.cost = test::parsed(cost, parseCostKind);
   auto planner = test::makePlanner(params, defaultModel());
   EXPECT_NE(planner, nullptr);
   EXPECT_TRUE(planner->setMap(problem.grid).ok());
@@ -178,7 +178,7 @@ TEST(FastConfig, IsTheShippedConfigWithTheTurnSamplerAndPlansBothScenarios) {
   const auto diff = differencesFromShipped("sbmpo_fast.yaml", &params);
   const std::set<std::string> expected = {"sampler", "samples_per_expansion", "xy_resolution", "heading_cells"};
   ASSERT_EQ(keysOf(diff), expected);
-  EXPECT_EQ(params.sampler, "turns");
+  EXPECT_EQ(params.sampler, SamplerKind::kTurns);
   for (const char* scenario : {"gap", "scattered"}) {
     const PlanningProblem problem = loadProblem(scenario);
     const Plan energy = planWith(problem, "energy", params);

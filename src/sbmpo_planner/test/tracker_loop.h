@@ -16,7 +16,7 @@ class BiasedModel : public Model {
   BiasedModel(std::shared_ptr<const Model> base, double speed_scale, double omega_scale, double omega_offset)
       : Model(base->propagation()), base_(std::move(base)), speed_(speed_scale), omega_scale_(omega_scale),
         omega_offset_(omega_offset) {}
-  Prediction predict(const Control& u) const override {
+  Prediction predict(const GaitCommand& u) const override {
     Prediction p = base_->predict(u);
     p.vx *= speed_;
     p.vy *= speed_;
@@ -36,37 +36,37 @@ struct LoopResult {
   bool reached_goal = false;
   bool collided = false;             //!< the exact footprint touched an obstacle (no inflation)
   int strides = 0;
-  std::vector<Control> executed;     //!< control of every stride, in order
-  std::vector<State> poses;          //!< start and every stride end
+  std::vector<GaitCommand> executed;     //!< control of every stride, in order
+  std::vector<Pose2D> poses;          //!< start and every stride end
   std::vector<TrackerDecision> decisions;
 };
 
 /// Decides the command after the running stride from the measured pose and the finished stride's
 /// control; nullopt stands.
-using Decide = std::function<std::optional<Control>(const State& measured, const Control& executed)>;
+using Decide = std::function<std::optional<GaitCommand>(const Pose2D& measured, const GaitCommand& executed)>;
 
 /// The simulator's stride timing on a stride-level plant: commands take effect at the next stride
 /// boundary, so the decision at the end of stride k is executed as stride k + 2. The plant
 /// propagates with its own model; the goal and the (exact, uninflated) footprint are checked at
 /// @p samples poses per stride; runs until a stand, the goal, or @p max_strides.
-inline LoopResult runStrideLoop(const Model& plant, const State& start, const std::array<Control, 2>& first,
+inline LoopResult runStrideLoop(const Model& plant, const Pose2D& start, const std::array<GaitCommand, 2>& first,
                                 const Decide& decide, const GoalRegion& goal, const OccupancyGrid* grid,
                                 int max_strides, int samples = 20) {
   LoopResult r;
   FootprintParams exact;
   exact.inflation = 0.0;
-  std::vector<std::optional<Control>> queue = {first[0], first[1]};
-  State pose = start;
+  std::vector<std::optional<GaitCommand>> queue = {first[0], first[1]};
+  Pose2D pose = start;
   r.poses.push_back(pose);
   for (std::size_t k = 0; k < queue.size() && r.strides < max_strides; ++k) {
     if (!queue[k]) break;
-    const Control u = *queue[k];
+    const GaitCommand u = *queue[k];
     const Prediction p = plant.predict(u);
     const double duration = 1.0 / u.f;
     for (int i = 1; i <= samples; ++i) {
       const Eigen::Vector3d o = strideOffset(p, duration, static_cast<double>(i) / samples, plant.propagation());
-      const double c = std::cos(pose.theta), s = std::sin(pose.theta);
-      const State q{pose.x + c * o.x() - s * o.y(), pose.y + s * o.x() + c * o.y(), wrapAngle(pose.theta + o.z())};
+      const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+      const Pose2D q{pose.x + c * o.x() - s * o.y(), pose.y + s * o.x() + c * o.y(), wrapAngle(pose.yaw + o.z())};
       if (goal.contains(q.x, q.y)) r.reached_goal = true;
       if (grid && footprintCollidesExact(*grid, exact, q)) r.collided = true;
     }
@@ -83,13 +83,13 @@ inline LoopResult runStrideLoop(const Model& plant, const State& start, const st
 /// runStrideLoop() with the tracker deciding (started on @p plan).
 inline LoopResult runTracker(SbmpcTracker* tracker, const Plan& plan, const Model& plant, const OccupancyGrid* grid,
                              int max_strides, const std::function<void(int stride)>& before_decision = nullptr) {
-  std::array<Control, 2> first;
+  std::array<GaitCommand, 2> first;
   if (!tracker->start(plan, &first).ok()) return {};
   std::vector<TrackerDecision> decisions;
   int stride = 0;
   LoopResult r = runStrideLoop(
       plant, plan.start, first,
-      [&](const State& measured, const Control& executed) -> std::optional<Control> {
+      [&](const Pose2D& measured, const GaitCommand& executed) -> std::optional<GaitCommand> {
         if (before_decision) before_decision(++stride);
         const TrackerDecision d = tracker->next(measured, executed);
         decisions.push_back(d);
@@ -104,14 +104,14 @@ inline LoopResult runTracker(SbmpcTracker* tracker, const Plan& plan, const Mode
 /// runStrideLoop() sending the plan's controls one after the other (open loop).
 inline LoopResult runOpenLoop(const Plan& plan, const Model& plant, const OccupancyGrid* grid) {
   std::size_t next = 2;
-  auto control = [&](std::size_t i) -> std::optional<Control> {
+  auto control = [&](std::size_t i) -> std::optional<GaitCommand> {
     if (i >= plan.strides.size()) return std::nullopt;
     return plan.strides[i].control;
   };
-  const Control second = plan.strides.size() > 1 ? plan.strides[1].control : plan.strides[0].control;
+  const GaitCommand second = plan.strides.size() > 1 ? plan.strides[1].control : plan.strides[0].control;
   return runStrideLoop(
       plant, plan.start, {plan.strides[0].control, second},
-      [&](const State&, const Control&) { return control(next++); }, plan.goal, grid,
+      [&](const Pose2D&, const GaitCommand&) { return control(next++); }, plan.goal, grid,
       static_cast<int>(plan.strides.size()));
 }
 

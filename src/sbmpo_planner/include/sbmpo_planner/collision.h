@@ -132,7 +132,7 @@ class CollisionChecker {
 
 /// Exact test (for verification, not speed): does the inflated footprint at @p pose overlap an
 /// occupied or unknown cell, or leave the map? Cells are closed squares.
-bool footprintCollidesExact(const OccupancyGrid& grid, const FootprintParams& footprint, const State& pose);
+bool footprintCollidesExact(const OccupancyGrid& grid, const FootprintParams& footprint, const Pose2D& pose);
 
 /// True when @p a and @p b have the same size, origin and resolution.
 bool sameGeometry(const OccupancyGrid& a, const OccupancyGrid& b);

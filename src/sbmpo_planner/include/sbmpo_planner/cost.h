@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sbmpo_planner/model.h"
+#include "sbmpo_planner/options.h"
 #include "sbmpo_planner/types.h"
 
 namespace sbmpo_planner {
@@ -40,14 +41,13 @@ class DistanceCost : public CostFunction {
   std::string name() const override { return "distance"; }
 };
 
-/// "energy" or "distance".
-Status makeCostFunction(const std::string& name, std::unique_ptr<CostFunction>* out);
+std::unique_ptr<CostFunction> makeCostFunction(CostKind kind);
 
 /// h of Fig. 2: an optimistic estimate of the cost from a state to the goal region.
 class Heuristic {
  public:
   virtual ~Heuristic() = default;
-  virtual double costToGo(const State& s) const = 0;
+  virtual double costToGo(const Pose2D& s) const = 0;
 };
 
 /// (Euclidean distance to the goal disc) x (a lower bound of cost per metre): the idea of Eq. 2
@@ -58,14 +58,14 @@ class Heuristic {
 class GoalRegionHeuristic : public Heuristic {
  public:
   GoalRegionHeuristic(const GoalRegion& goal, double cost_per_metre) : goal_(goal), w_(cost_per_metre) {}
-  double costToGo(const State& s) const override {
+  double costToGo(const Pose2D& s) const override {
     const double d = std::sqrt((s.x - goal_.x) * (s.x - goal_.x) + (s.y - goal_.y) * (s.y - goal_.y)) - goal_.tolerance;
     return d > 0.0 ? w_ * d : 0.0;
   }
   double costPerMetre() const { return w_; }
   /// costToGo(s) < @p t for @p t > 0, without the square root: the distance to the centre against
   /// radius + t / w, squared. Errs towards true by a relative 1e-12 (callers test the exact value next).
-  bool below(const State& s, double t) const {
+  bool below(const Pose2D& s, double t) const {
     if (!(w_ > 0.0)) return true;
     const double dx = s.x - goal_.x, dy = s.y - goal_.y;
     const double reach = goal_.tolerance + t / w_;
@@ -80,7 +80,7 @@ class GoalRegionHeuristic : public Heuristic {
 /// h = 0 (Dijkstra); a reference for tests and benchmarks.
 class ZeroHeuristic : public Heuristic {
  public:
-  double costToGo(const State& /*s*/) const override { return 0.0; }
+  double costToGo(const Pose2D& /*s*/) const override { return 0.0; }
 };
 
 }  // namespace sbmpo_planner

@@ -86,8 +86,8 @@ struct GoalResult {
   double predicted_duration_s = 0.0;
   int replans = 0;
   int corrections = 0;
-  std::vector<State> planned;       //!< plan start and stride ends
-  std::vector<State> executed;      //!< executed path
+  std::vector<Pose2D> planned;       //!< plan start and stride ends
+  std::vector<Pose2D> executed;      //!< executed path
 };
 
 /// The JSON object: scenario, cost, outcome, reason, reached_goal, collisions, fell, strides,

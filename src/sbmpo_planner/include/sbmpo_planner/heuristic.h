@@ -69,7 +69,7 @@ class GeodesicHeuristic : public Heuristic {
   /// @p region: where queries will come from (the map); empty: no cell cache (every query exact).
   GeodesicHeuristic(const GoalRegion& goal, double cost_per_metre, const std::vector<Box2>& walls,
                     const Box2& region = Box2());
-  double costToGo(const State& s) const override;
+  double costToGo(const Pose2D& s) const override;
   /// Shortest distance around the walls from (x, y) to the goal centre [m]. Bit for bit
   /// distanceToGoalExact(): a query in a cell of the cache whose visibility is certified (below)
   /// only skips the visibility tests.

@@ -34,9 +34,9 @@ const char* toString(Propagation p);
 
 /// One propagated stride: the end pose and the quantities the costs need.
 struct Stride {
-  Control control;
+  GaitCommand control;
   Prediction prediction;
-  State end;
+  Pose2D end;
   double duration = 0.0;  //!< t = 1 / f [s]
   double energy = 0.0;    //!< P t, one term of Eq. 1 [J]
   double length = 0.0;    //!< distance travelled |v| t [m] (arc length for kArc, chord for kPaper)
@@ -54,7 +54,7 @@ class Model {
   virtual ~Model() = default;
 
   /// @pre domain().contains(u) (callers check; never extrapolate).
-  virtual Prediction predict(const Control& u) const = 0;
+  virtual Prediction predict(const GaitCommand& u) const = 0;
   /// The controls the model is valid for.
   virtual const ControlDomain& domain() const = 0;
   /// One line naming the model (file, kind).
@@ -68,9 +68,9 @@ class Model {
   virtual double energyPerMetreLowerBound() const;
 
   /// Eq. 6-8 (or the arc, see Propagation) with stride time t = 1 / f. @pre domain().contains(u).
-  Stride propagate(const State& s, const Control& u) const;
+  Stride propagate(const Pose2D& s, const GaitCommand& u) const;
   /// Same, from a prediction already at hand.
-  Stride propagate(const State& s, const Control& u, const Prediction& p) const;
+  Stride propagate(const Pose2D& s, const GaitCommand& u, const Prediction& p) const;
 
   Propagation propagation() const { return propagation_; }
 
@@ -97,7 +97,7 @@ class AnalyticModel : public Model {
  public:
   explicit AnalyticModel(const AnalyticModelParams& params = {}, Propagation propagation = Propagation::kPaper)
       : Model(propagation), params_(params) {}
-  Prediction predict(const Control& u) const override;
+  Prediction predict(const GaitCommand& u) const override;
   const ControlDomain& domain() const override { return params_.domain; }
   std::string describe() const override { return "analytic test model"; }
   const AnalyticModelParams& params() const { return params_; }

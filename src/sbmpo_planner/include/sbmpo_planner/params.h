@@ -4,14 +4,16 @@
 #include <string>
 
 #include "sbmpo_planner/collision.h"
+#include "sbmpo_planner/model.h"
+#include "sbmpo_planner/options.h"
 #include "sbmpo_planner/types.h"
 
 namespace sbmpo_planner {
 
 /// Everything the planner is configured with (config/sbmpo.yaml holds the same defaults).
 struct PlannerParams {
-  std::string cost = "energy";          //!< "energy" (Eq. 1) or "distance"
-  std::string sampler = "halton";       //!< "halton", "grid", "random" or "turns" (TurnSampler)
+  CostKind cost = CostKind::kEnergy;
+  SamplerKind sampler = SamplerKind::kHalton;
   int samples_per_expansion = 24;       //!< controls propagated per expansion
   /// [Hz] the turns sampler's stride frequency; 0: the one whose straight stride costs least per
   /// metre under the planner's cost (cheapestStraightFrequency()). Ignored by the other samplers.
@@ -24,13 +26,11 @@ struct PlannerParams {
   /// smaller (1: off).
   int fine_xy_factor = 1;
   double fine_clearance = 0.1;          //!< [m] see fine_xy_factor
-  std::string propagation = "paper";    //!< "paper" (Eq. 6-8) or "arc"
-  std::string heuristic = "geodesic";   //!< "geodesic" (around large walls), "euclidean" or "none"
+  Propagation propagation = Propagation::kPaper;   //!< the model's propagation (checked by Planner::create())
+  HeuristicKind heuristic = HeuristicKind::kGeodesic;
   double wall_min_length = 2.0;         //!< [m] shortest wall the geodesic heuristic goes around
   int max_walls = 4;                    //!< walls the geodesic heuristic uses at most
-  /// Which of those walls a search goes around: "on_the_way", the ones the shortest path from the
-  /// start to the goal runs into (wallsOnTheWay(), heuristic.h), or "all".
-  std::string wall_selection = "on_the_way";
+  WallSelection wall_selection = WallSelection::kOnTheWay;  //!< walls a search goes around (wallsOnTheWay())
   FootprintParams footprint;            //!< robot footprint for collision checking
   int max_expansions = 200000;          //!< per solve() / replan() call
   double time_limit = 1.0;              //!< [s] deadline of solve() / replan() when none is given

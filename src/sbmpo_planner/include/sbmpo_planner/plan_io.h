@@ -13,7 +13,7 @@ namespace sbmpo_planner {
 struct PlanningProblem {
   std::string name;
   OccupancyGrid grid;  //!< rasterised like the simulator does
-  State start;
+  Pose2D start;
   GoalRegion goal;
 };
 

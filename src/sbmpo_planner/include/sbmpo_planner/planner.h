@@ -30,21 +30,21 @@ const char* toString(PlanStatus status);
 
 /// One stride of a plan: the control and what the model predicts for it.
 struct PlannedStride {
-  Control control;
+  GaitCommand control;
   Prediction prediction;
   double duration = 0.0;  //!< [s]
   double energy = 0.0;    //!< [J], transition_energy included
   double transition_energy = 0.0;  //!< [J] of the change of f from the previous stride (params)
   double length = 0.0;    //!< [m]
   double cost = 0.0;      //!< stepCost of the planner's cost function (+ transition for energy)
-  State end;              //!< predicted pose at the end of the stride
+  Pose2D end;              //!< predicted pose at the end of the stride
 };
 
 /// A plan: the stride sequence and its predicted totals.
 struct Plan {
   PlanStatus status = PlanStatus::kNoPath;
   std::string message;              //!< one line describing the outcome
-  State start;
+  Pose2D start;
   GoalRegion goal;
   std::vector<PlannedStride> strides;
   double cost = 0.0;                //!< sum of stride costs (J or m)
@@ -77,8 +77,8 @@ struct SearchStats {
 
 /// One branch of the search tree (Fig. 1): a propagated stride.
 struct TreeEdge {
-  State from;
-  State to;
+  Pose2D from;
+  Pose2D to;
   bool blocked = false;  //!< the stride collides
 };
 
@@ -126,8 +126,8 @@ class Planner {
   Status updateMap(const OccupancyGrid& grid);
 
   /// Plans from @p start into @p goal from scratch, by the deadline now + params.time_limit.
-  Plan solve(const State& start, const GoalRegion& goal);
-  Plan solve(const State& start, const GoalRegion& goal, Clock::time_point deadline);
+  Plan solve(const Pose2D& start, const GoalRegion& goal);
+  Plan solve(const Pose2D& start, const GoalRegion& goal, Clock::time_point deadline);
   /// Repairs the last search after updateMap() (same start and goal): same cost as solve() on the
   /// new map, usually far fewer expansions. Without a previous solve() it returns kNoPath.
   Plan replan();
@@ -151,7 +151,7 @@ class Planner {
   }
 
   /// True when the stride from @p from with control @p u stays clear of obstacles at every pose.
-  bool strideCollisionFree(const State& from, const Control& u) const;
+  bool strideCollisionFree(const Pose2D& from, const GaitCommand& u) const;
 
   /// Checks LPA*'s invariants on the whole graph (rhs = min over live incoming strides of g + c,
   /// back-pointers, queue membership and keys, strides start at their node's state). For tests;
@@ -170,11 +170,11 @@ class Planner {
  private:
   struct Impl;
   /// A new search from @p start at the current cells (the body of solve()).
-  Plan startSearch(const State& start, const GoalRegion& goal, Clock::time_point deadline, Clock::time_point t0);
+  Plan startSearch(const Pose2D& start, const GoalRegion& goal, Clock::time_point deadline, Clock::time_point t0);
   /// Runs LPA* to its end or a limit and builds the plan; @p t0 is when the call began.
   Plan runSearch(Clock::time_point deadline, Clock::time_point t0);
   /// Fills @p plan and returns true when the map, @p start or @p goal must be refused.
-  bool refuse(const State& start, const GoalRegion& goal, Clock::time_point t0, Plan* plan) const;
+  bool refuse(const Pose2D& start, const GoalRegion& goal, Clock::time_point t0, Plan* plan) const;
 
   std::shared_ptr<const Model> model_;
   std::unique_ptr<Sampler> sampler_;

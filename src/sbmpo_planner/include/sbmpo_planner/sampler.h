@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sbmpo_planner/options.h"
 #include "sbmpo_planner/types.h"
 
 namespace sbmpo_planner {
@@ -19,7 +20,7 @@ class Sampler {
  public:
   virtual ~Sampler() = default;
   /// Replaces @p out with the controls for expanding the node whose grid cell is @p node_key.
-  virtual void sample(std::uint64_t node_key, std::vector<Control>* out) = 0;
+  virtual void sample(std::uint64_t node_key, std::vector<GaitCommand>* out) = 0;
   /// True when every node gets the same controls (their predictions can then be cached).
   virtual bool fixedSet() const = 0;
   /// Controls returned per call.
@@ -32,13 +33,13 @@ class Sampler {
 class HaltonSampler : public Sampler {
  public:
   HaltonSampler(const ControlDomain& domain, int n, std::uint64_t skip = 0);
-  void sample(std::uint64_t node_key, std::vector<Control>* out) override;
+  void sample(std::uint64_t node_key, std::vector<GaitCommand>* out) override;
   bool fixedSet() const override { return true; }
   int samplesPerExpansion() const override { return static_cast<int>(set_.size()); }
   std::string name() const override { return "halton"; }
 
  private:
-  std::vector<Control> set_;
+  std::vector<GaitCommand> set_;
 };
 
 /// A uniform nf x ndy grid including the domain's corners, nf = max(2, round(sqrt(n))),
@@ -46,13 +47,13 @@ class HaltonSampler : public Sampler {
 class GridSampler : public Sampler {
  public:
   GridSampler(const ControlDomain& domain, int n);
-  void sample(std::uint64_t node_key, std::vector<Control>* out) override;
+  void sample(std::uint64_t node_key, std::vector<GaitCommand>* out) override;
   bool fixedSet() const override { return true; }
   int samplesPerExpansion() const override { return static_cast<int>(set_.size()); }
   std::string name() const override { return "grid"; }
 
  private:
-  std::vector<Control> set_;
+  std::vector<GaitCommand> set_;
 };
 
 /// n controls that differ only in DY, all at one stride frequency: DY evenly spaced over the
@@ -66,7 +67,7 @@ class TurnSampler : public Sampler {
  public:
   /// @pre @p frequency lies in [domain.f_min, domain.f_max], n >= 1.
   TurnSampler(const ControlDomain& domain, int n, double frequency);
-  void sample(std::uint64_t node_key, std::vector<Control>* out) override;
+  void sample(std::uint64_t node_key, std::vector<GaitCommand>* out) override;
   bool fixedSet() const override { return true; }
   int samplesPerExpansion() const override { return static_cast<int>(set_.size()); }
   std::string name() const override { return "turns"; }
@@ -74,7 +75,7 @@ class TurnSampler : public Sampler {
 
  private:
   double frequency_;
-  std::vector<Control> set_;
+  std::vector<GaitCommand> set_;
 };
 
 /// n uniform random controls per node from the sampler's own 64-bit Mersenne twister, reseeded
@@ -83,7 +84,7 @@ class TurnSampler : public Sampler {
 class RandomSampler : public Sampler {
  public:
   RandomSampler(const ControlDomain& domain, int n, std::uint64_t seed);
-  void sample(std::uint64_t node_key, std::vector<Control>* out) override;
+  void sample(std::uint64_t node_key, std::vector<GaitCommand>* out) override;
   bool fixedSet() const override { return false; }
   int samplesPerExpansion() const override { return n_; }
   std::string name() const override { return "random"; }
@@ -98,9 +99,9 @@ class RandomSampler : public Sampler {
 /// Radical inverse of @p index in @p base (the van der Corput sequence), in [0, 1).
 double radicalInverse(std::uint64_t index, int base);
 
-/// "halton", "grid", "random" or "turns"; n >= 1. @p frequency [Hz] is the turns sampler's (inside
-/// the domain's f range; the other kinds ignore it).
-Status makeSampler(const std::string& kind, const ControlDomain& domain, int n, std::uint64_t seed,
+/// n >= 1. @p frequency [Hz] is the turns sampler's (inside the domain's f range; the other kinds
+/// ignore it).
+Status makeSampler(SamplerKind kind, const ControlDomain& domain, int n, std::uint64_t seed,
                    std::unique_ptr<Sampler>* out, double frequency = 0.0);
 
 }  // namespace sbmpo_planner

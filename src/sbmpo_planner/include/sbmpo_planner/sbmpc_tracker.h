@@ -86,9 +86,9 @@ const char* toString(TrackerAction action);
 /// One decision: the command for the stride after the one that is running.
 struct TrackerDecision {
   TrackerAction action = TrackerAction::kFollow;
-  Control control;                //!< the command (meaningless when stand is true)
+  GaitCommand control;                //!< the command (meaningless when stand is true)
   bool stand = false;             //!< stand instead (kStand, kFailed)
-  State predicted;                //!< pose predicted where the command's stride begins
+  Pose2D predicted;                //!< pose predicted where the command's stride begins
   double progress = 0.0;          //!< arc length of the plan at the predicted pose [m]
   int stride = 0;                 //!< index of the plan stride the command stands for
   double cross_track_error = 0.0; //!< predicted pose to the plan [m]
@@ -149,12 +149,12 @@ class SbmpcTracker {
   /// Starts following @p plan (found, with strides) from its start pose, to plan.goal. Writes the
   /// commands of the first and the second stride (the second repeats the first for a one-stride
   /// plan).
-  Status start(const Plan& plan, std::array<Control, 2>* first);
+  Status start(const Plan& plan, std::array<GaitCommand, 2>* first);
   /// At the end of a stride: the robot's measured pose and the control that stride ran. Returns
   /// the command of the stride after the one now running. @pre start() succeeded.
-  TrackerDecision next(const State& measured, const Control& executed);
+  TrackerDecision next(const Pose2D& measured, const GaitCommand& executed);
   /// The command the running stride executes (what the last decision predicted with).
-  const Control& running() const { return queue_.back(); }
+  const GaitCommand& running() const { return queue_.back(); }
   /// True once a decision stood the robot (goal region predicted, or failed).
   bool stopped() const { return stopped_; }
 
@@ -171,35 +171,35 @@ class SbmpcTracker {
   void setPlan(const Plan& plan);
   /// Arc length of the point of the plan's path closest to @p q: near progress_, or anywhere on
   /// the plan when @p whole_plan.
-  double locate(const State& q, bool whole_plan, double* cross_track, double* heading_error) const;
+  double locate(const Pose2D& q, bool whole_plan, double* cross_track, double* heading_error) const;
   /// The plan's pose at arc length @p s (clamped to the path).
-  State poseAt(double s) const;
+  Pose2D poseAt(double s) const;
   /// Index of the plan stride whose chord holds arc length @p s.
   int strideAt(double s) const;
   /// Tracking cost of reaching @p end when the plan's pose @p target was wanted.
-  double poseCost(const State& end, const State& target) const;
+  double poseCost(const Pose2D& end, const Pose2D& target) const;
   /// The short-horizon SBMPO from @p from toward the plan from arc length @p s; @p previous is
   /// the control of the stride before (the running one).
-  TrackerDecision correct(const State& from, double s, int stride, const Control& previous);
+  TrackerDecision correct(const Pose2D& from, double s, int stride, const GaitCommand& previous);
   /// Best cost of the strides after the first (depth-first over the deeper levels).
-  double searchDeeper(const State& from, double s, int stride, int level, const Control& previous) const;
+  double searchDeeper(const Pose2D& from, double s, int stride, int level, const GaitCommand& previous) const;
   /// Poses of the stride from @p from with @p u that touch the inflated obstacles.
-  int blockedPoses(const State& from, const Control& u) const;
+  int blockedPoses(const Pose2D& from, const GaitCommand& u) const;
   /// Smoothness cost of going from DY @p from to @p to.
   double turnChangeCost(double from, double to) const;
   /// Cost of going from control @p from to @p to: turnChangeCost() of DY plus what the change of f
   /// adds to the planner's cost (Planner::transitionCost(): the transition energy, or for the
   /// distance cost PlannerParams::transition_distance_per_hz), weighted like stepCost() of @p stride.
-  double changeCost(const Control& from, const Control& to, int stride) const;
+  double changeCost(const GaitCommand& from, const GaitCommand& to, int stride) const;
   double stepCost(const Stride& st, int stride) const;
   /// True when the remaining plan (from the stride at progress_) collides with the map.
   bool remainingPlanBlocked() const;
   /// New plan from @p from; kResolved or kFailed.
-  TrackerDecision resolve(const State& from, const std::string& why);
+  TrackerDecision resolve(const Pose2D& from, const std::string& why);
   /// LPA* repair after a map change; falls back to resolve().
-  TrackerDecision repair(const State& from);
+  TrackerDecision repair(const Pose2D& from);
   /// Follow or correct from @p predicted at arc length s.
-  TrackerDecision track(const State& predicted, double s, double cross_track, double heading_error);
+  TrackerDecision track(const Pose2D& predicted, double s, double cross_track, double heading_error);
   TrackerDecision finish(TrackerDecision d);
 
   std::unique_ptr<Planner> planner_;
@@ -207,20 +207,20 @@ class SbmpcTracker {
   TrackerParams params_;
   GoalRegion goal_;
   Plan plan_;
-  std::vector<State> nodes_;                 //!< plan start and stride ends
+  std::vector<Pose2D> nodes_;                 //!< plan start and stride ends
   std::vector<double> arc_;                  //!< arc length at each node [m]
   std::vector<Prediction> plan_predictions_; //!< of each plan stride's control
   std::vector<double> plan_costs_;           //!< each plan stride's cost from its node (> 0)
-  std::vector<Control> set_;                 //!< the sampler's first-level controls
+  std::vector<GaitCommand> set_;                 //!< the sampler's first-level controls
   std::vector<Prediction> set_predictions_;
-  std::vector<Control> deep_set_;            //!< deeper levels (a subset of set_)
+  std::vector<GaitCommand> deep_set_;            //!< deeper levels (a subset of set_)
   std::vector<Prediction> deep_predictions_;
-  std::deque<Control> queue_;                //!< commands of the finished-next and running strides
+  std::deque<GaitCommand> queue_;                //!< commands of the finished-next and running strides
   double progress_ = 0.0;                    //!< arc length at the last decision [m]
   bool map_changed_ = false;
   bool has_map_ = false;
   bool stopped_ = false;                     //!< a stand was decided
-  std::optional<State> last_measured_;       //!< the measured pose of the previous decision
+  std::optional<Pose2D> last_measured_;       //!< the measured pose of the previous decision
   int stalled_ = 0;                          //!< strides in a row that hardly moved
   int failed_resolves_ = 0;                  //!< strides in a row whose re-plan from the robot failed
   TrackerStats stats_;

@@ -17,7 +17,7 @@ class StrideModelAdapter : public Model {
   /// Loads a model file (stride_model's JSON format); the error names the file and the problem.
   static Status load(const std::string& file, Propagation propagation, std::shared_ptr<const StrideModelAdapter>* out);
 
-  Prediction predict(const Control& u) const override;
+  Prediction predict(const GaitCommand& u) const override;
   const ControlDomain& domain() const override { return domain_; }
   std::string describe() const override;
 

@@ -37,7 +37,7 @@ std_msgs::ColorRGBA rgba(float r, float g, float b, float a) {
 
 }  // namespace
 
-State stateFromPose(const geometry_msgs::Pose& pose) {
+Pose2D stateFromPose(const geometry_msgs::Pose& pose) {
   return {pose.position.x, pose.position.y, quaternionYaw(pose.orientation)};
 }
 
@@ -60,13 +60,13 @@ Status poseInFrame(const tf2_ros::Buffer& tf, const geometry_msgs::PoseStamped& 
   }
 }
 
-geometry_msgs::PoseStamped poseStamped(const State& s, const std::string& frame, const ros::Time& stamp) {
+geometry_msgs::PoseStamped poseStamped(const Pose2D& s, const std::string& frame, const ros::Time& stamp) {
   geometry_msgs::PoseStamped p;
   p.header.frame_id = frame;
   p.header.stamp = stamp;
   p.pose.position.x = s.x;
   p.pose.position.y = s.y;
-  p.pose.orientation = yawQuaternion(s.theta);
+  p.pose.orientation = yawQuaternion(s.yaw);
   return p;
 }
 
@@ -98,7 +98,7 @@ llama_msgs::StridePlan toStridePlan(const Plan& plan, const std::string& cost, c
   msg.expansions = static_cast<uint32_t>(plan.expansions);
   msg.start.x = plan.start.x;
   msg.start.y = plan.start.y;
-  msg.start.theta = plan.start.theta;
+  msg.start.theta = plan.start.yaw;
   msg.predicted_distance = plan.distance;
   msg.predicted_energy = plan.energy;
   msg.predicted_duration = plan.duration;
@@ -109,7 +109,7 @@ llama_msgs::StridePlan toStridePlan(const Plan& plan, const std::string& cost, c
     e.duration = s.duration;
     e.pose.x = s.end.x;
     e.pose.y = s.end.y;
-    e.pose.theta = s.end.theta;
+    e.pose.theta = s.end.yaw;
     e.energy = s.energy;
     e.distance = s.length;
     msg.strides.push_back(e);

@@ -1,6 +1,18 @@
 #include "sbmpo_planner/ros/params_ros.h"
 
 namespace sbmpo_planner {
+namespace {
+
+// A typed option from its text parameter (default: the current value); the error names the parameter.
+template <class E>
+Status readOption(const ros::NodeHandle& nh, const std::string& key, E* out, Status (*parse)(const std::string&, E*)) {
+  std::string text = toString(*out);
+  nh.param(key, text, text);
+  const Status s = parse(text, out);
+  return s.ok() ? s : Status::failure(nh.resolveName(key) + ": " + s.error);
+}
+
+}  // namespace
 
 Status PlannerRosParams::validate() const {
   const Status s = planner.validate();
@@ -14,8 +26,8 @@ Status PlannerRosParams::validate() const {
 Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   PlannerRosParams p = *params;
   PlannerParams& q = p.planner;
-  nh.param("cost", q.cost, q.cost);
-  nh.param("sampler", q.sampler, q.sampler);
+  LLAMA_RETURN_IF_ERROR(readOption(nh, "cost", &q.cost, parseCostKind));
+  LLAMA_RETURN_IF_ERROR(readOption(nh, "sampler", &q.sampler, parseSamplerKind));
   nh.param("samples_per_expansion", q.samples_per_expansion, q.samples_per_expansion);
   nh.param("turn_frequency", q.turn_frequency, q.turn_frequency);
   int seed = static_cast<int>(q.seed);
@@ -26,11 +38,11 @@ Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   nh.param("heading_cells", q.heading_cells, q.heading_cells);
   nh.param("fine_xy_factor", q.fine_xy_factor, q.fine_xy_factor);
   nh.param("fine_clearance", q.fine_clearance, q.fine_clearance);
-  nh.param("propagation", q.propagation, q.propagation);
-  nh.param("heuristic", q.heuristic, q.heuristic);
+  LLAMA_RETURN_IF_ERROR(readOption(nh, "propagation", &q.propagation, parsePropagation));
+  LLAMA_RETURN_IF_ERROR(readOption(nh, "heuristic", &q.heuristic, parseHeuristicKind));
   nh.param("wall_min_length", q.wall_min_length, q.wall_min_length);
   nh.param("max_walls", q.max_walls, q.max_walls);
-  nh.param("wall_selection", q.wall_selection, q.wall_selection);
+  LLAMA_RETURN_IF_ERROR(readOption(nh, "wall_selection", &q.wall_selection, parseWallSelection));
   nh.param("footprint/length", q.footprint.length, q.footprint.length);
   nh.param("footprint/width", q.footprint.width, q.footprint.width);
   nh.param("footprint/inflation", q.footprint.inflation, q.footprint.inflation);

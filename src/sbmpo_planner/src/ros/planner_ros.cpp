@@ -22,7 +22,7 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   // The services are advertised once the first map is in (onMap()): a client that waits for them
   // (the tracker's auto goal, waitForService) then never gets "no map received yet".
   map_sub_ = nh_.subscribe("map", 1, &PlannerRos::onMap, this);
-  ROS_INFO_STREAM("sbmpo_planner_node: " << params.planner.cost << " cost, " << params.planner.sampler << " sampler ("
+  ROS_INFO_STREAM("sbmpo_planner_node: " << toString(params.planner.cost) << " cost, " << toString(params.planner.sampler) << " sampler ("
                                          << params.planner.samples_per_expansion << " per expansion), waiting for "
                                          << nh_.resolveName("map"));
 }
@@ -44,7 +44,7 @@ void PlannerRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
                                              << msg->info.resolution << " m in '" << frame << "'");
 }
 
-Status PlannerRos::requestStart(const geometry_msgs::PoseStamped& start, bool empty_means_robot, State* out) const {
+Status PlannerRos::requestStart(const geometry_msgs::PoseStamped& start, bool empty_means_robot, Pose2D* out) const {
   const std::string& frame = costmap_->frameId();
   if (start.header.frame_id.empty() && empty_means_robot) {
     geometry_msgs::PoseStamped robot;  // the origin of the robot's frame
@@ -67,13 +67,13 @@ Status PlannerRos::requestGoal(const geometry_msgs::PoseStamped& goal, float tol
   geometry_msgs::Pose pose;
   const Status s = poseInFrame(tf_buffer_, goal, costmap_->frameId(), kPoseTransformTimeout, &pose);
   if (!s.ok()) return Status::failure("goal: " + s.error);
-  const State g = stateFromPose(pose);
+  const Pose2D g = stateFromPose(pose);
   *out = {g.x, g.y, tolerance > 0.0f ? tolerance : planner_.params().planner.goal_tolerance};
   return Status::success();
 }
 
 bool PlannerRos::onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::Response& res) {
-  State start;
+  Pose2D start;
   GoalRegion goal;
   Status s = requestStart(req.start, false, &start);
   if (s.ok()) s = requestGoal(req.goal, req.tolerance, &goal);
@@ -84,12 +84,12 @@ bool PlannerRos::onMakePlan(nav_msgs::GetPlan::Request& req, nav_msgs::GetPlan::
   const Plan plan = planner_.plan(start, goal);
   res.plan = toPath(plan, costmap_->frameId(), ros::Time::now());
   if (!plan.found()) ROS_WARN_STREAM("sbmpo_planner_node: " << toString(plan.status) << ": " << plan.message);
-  publish(plan, planner_.lastCost());
+  publish(plan, toString(planner_.lastCost()));
   return true;
 }
 
 bool PlannerRos::onMakeStridePlan(llama_msgs::MakeStridePlan::Request& req, llama_msgs::MakeStridePlan::Response& res) {
-  State start;
+  Pose2D start;
   GoalRegion goal;
   Status s = requestStart(req.start, true, &start);
   if (s.ok()) s = requestGoal(req.goal, req.tolerance, &goal);
@@ -101,8 +101,8 @@ bool PlannerRos::onMakeStridePlan(llama_msgs::MakeStridePlan::Request& req, llam
   const Plan plan = planner_.plan(start, goal, req.cost);
   res.success = plan.found();
   res.message = std::string(toString(plan.status)) + ": " + plan.message;
-  res.plan = toStridePlan(plan, planner_.lastCost(), costmap_->frameId(), ros::Time::now());
-  publish(plan, planner_.lastCost());
+  res.plan = toStridePlan(plan, toString(planner_.lastCost()), costmap_->frameId(), ros::Time::now());
+  publish(plan, toString(planner_.lastCost()));
   return true;
 }
 

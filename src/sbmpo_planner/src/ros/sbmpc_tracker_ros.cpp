@@ -42,9 +42,9 @@ Status fromStridePlan(const llama_msgs::StridePlan& msg, const GoalRegion& goal,
   return planFromPlanFile(file, llama_world::Scenario(), plan);
 }
 
-State compose(const State& frame, const State& local) {
-  const double c = std::cos(frame.theta), s = std::sin(frame.theta);
-  return {frame.x + c * local.x - s * local.y, frame.y + s * local.x + c * local.y, wrapAngle(frame.theta + local.theta)};
+Pose2D compose(const Pose2D& frame, const Pose2D& local) {
+  const double c = std::cos(frame.yaw), s = std::sin(frame.yaw);
+  return {frame.x + c * local.x - s * local.y, frame.y + s * local.x + c * local.y, wrapAngle(frame.yaw + local.yaw)};
 }
 
 constexpr double kStillSpeed = 0.05;  // [m/s] below this the robot counts as standing still
@@ -53,7 +53,8 @@ constexpr int kMaxPlansPerGoal = 3;  // when the robot stands outside the goal r
 }  // namespace
 
 Status TrackerRosParams::validate() const {
-  if (!cost.empty() && cost != "energy" && cost != "distance") return Status::failure("~cost must be energy, distance or empty");
+  CostKind kind;
+  if (!cost.empty() && !parseCostKind(cost, &kind).ok()) return Status::failure("~cost must be energy, distance or empty");
   if (global_frame.empty()) return Status::failure("~global_frame must not be empty");
   if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0)) return Status::failure("~goal_tolerance must be positive");
   if (!(std::isfinite(stale_strides) && stale_strides > 0.0)) return Status::failure("~stale_strides must be positive");
@@ -95,12 +96,9 @@ Status SbmpcTrackerRos::init() {
   s = loadTrackerParams(params_.tracker_params_file.empty() ? defaultTrackerParamsFile() : params_.tracker_params_file,
                         &tracker_params_);
   if (!s.ok()) return s;
-  Propagation propagation;
-  s = parsePropagation(planner_params_.propagation, &propagation);
-  if (!s.ok()) return s;
   std::shared_ptr<const StrideModelAdapter> model;
-  s = StrideModelAdapter::load(params_.model_file.empty() ? defaultStrideModelFile() : params_.model_file, propagation,
-                               &model);
+  s = StrideModelAdapter::load(params_.model_file.empty() ? defaultStrideModelFile() : params_.model_file,
+                               planner_params_.propagation, &model);
   if (!s.ok()) return s;
   model_ = model;
   if (!params_.scenario_file.empty()) {
@@ -133,7 +131,7 @@ Status SbmpcTrackerRos::init() {
   return Status::success();
 }
 
-State SbmpcTrackerRos::toGlobal(const State& odom_pose) const { return compose(odom_to_global_, odom_pose); }
+Pose2D SbmpcTrackerRos::toGlobal(const Pose2D& odom_pose) const { return compose(odom_to_global_, odom_pose); }
 
 void SbmpcTrackerRos::onSimpleGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
   // Like move_base: a topic goal becomes an action goal of our own server.
@@ -219,7 +217,7 @@ bool SbmpcTrackerRos::startGoal() {
   } catch (const tf2::TransformException& e) {
     ROS_WARN_STREAM("sbmpc_tracker: no " << params_.global_frame << " -> odom transform (" << e.what()
                                          << "), taking them as the same frame");
-    odom_to_global_ = State();
+    odom_to_global_ = Pose2D();
   }
   // A publisher drops what it sends before a subscriber has connected. Launched together with the
   // simulator, a plan can be ready before the simulator's subscription is: the commands were
@@ -270,9 +268,9 @@ bool SbmpcTrackerRos::startGoal() {
     earlier_corrections_ += tracker_->stats().corrections;
   }
   PlannerParams pp = planner_params_;
-  pp.cost = sp.cost;
-  std::array<Control, 2> first;
-  s = SbmpcTracker::create(pp, tracker_params_, model_, &tracker_);
+  s = parseCostKind(sp.cost, &pp.cost);
+  std::array<GaitCommand, 2> first;
+  if (s.ok()) s = SbmpcTracker::create(pp, tracker_params_, model_, &tracker_);
   if (s.ok()) s = tracker_->setMap(*map_);
   if (s.ok()) s = tracker_->start(plan, &first);
   if (!s.ok()) {
@@ -292,7 +290,7 @@ bool SbmpcTrackerRos::startGoal() {
   return true;
 }
 
-void SbmpcTrackerRos::sendCommand(const Control& u, bool stand, const ros::Time& stamp) {
+void SbmpcTrackerRos::sendCommand(const GaitCommand& u, bool stand, const ros::Time& stamp) {
   llama_msgs::GaitCommand msg;
   msg.header.stamp = stamp;
   msg.f = stand ? 0.0 : u.f;  // f = 0: stand (one slowest straight stride, then stand)
@@ -301,7 +299,7 @@ void SbmpcTrackerRos::sendCommand(const Control& u, bool stand, const ros::Time&
 }
 
 void SbmpcTrackerRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
-  const State local{msg->pose.pose.position.x, msg->pose.pose.position.y, tf2::getYaw(msg->pose.pose.orientation)};
+  const Pose2D local{msg->pose.pose.position.x, msg->pose.pose.position.y, tf2::getYaw(msg->pose.pose.orientation)};
   pose_ = toGlobal(local);
   speed_ = std::hypot(msg->twist.twist.linear.x, msg->twist.twist.linear.y);
   odom_time_ = msg->header.stamp.toSec();
@@ -329,10 +327,10 @@ void SbmpcTrackerRos::onStride(const llama_msgs::StrideReport::ConstPtr& msg) {
   if (start < command_time_ - 1e-6) return;  // a stride from before this goal's commands
   if (first_stride_start_ < 0.0) first_stride_start_ = start;
   ++result_.strides;
-  const State measured = toGlobal({msg->end_pose.x, msg->end_pose.y, msg->end_pose.theta});
+  const Pose2D measured = toGlobal({msg->end_pose.x, msg->end_pose.y, msg->end_pose.theta});
   const TrackerDecision d = tracker_->next(measured, {msg->f, msg->dy});
   ROS_DEBUG_STREAM("sbmpc_tracker: stride " << result_.strides << " at (" << measured.x << ", " << measured.y << ", "
-                   << measured.theta << "), predicted (" << d.predicted.x << ", " << d.predicted.y << ", " << d.predicted.theta
+                   << measured.yaw << "), predicted (" << d.predicted.x << ", " << d.predicted.y << ", " << d.predicted.yaw
                    << "), cross-track " << d.cross_track_error << " m, heading error " << d.heading_error << " rad, "
                    << toString(d.action) << " plan stride " << d.stride << ": f " << d.control.f << " DY " << d.control.dy);
   sendCommand(d.control, d.stand, msg->header.stamp);

@@ -19,14 +19,12 @@ Status SbmpoGlobalPlanner::initialize(const PlannerRosParams& params, std::share
   if (!costmap) return Status::failure("no costmap");
   const Status valid = params.validate();
   if (!valid.ok()) return valid;
-  Propagation propagation;
-  parsePropagation(params.planner.propagation, &propagation);
   std::shared_ptr<const StrideModelAdapter> model;
   Status s = StrideModelAdapter::load(params.model_file.empty() ? defaultStrideModelFile() : params.model_file,
-                                      propagation, &model);
+                                      params.planner.propagation, &model);
   if (!s.ok()) return s;
-  std::vector<std::pair<std::string, Slot>> planners;
-  for (const std::string cost : {"energy", "distance"}) {
+  std::vector<std::pair<CostKind, Slot>> planners;
+  for (const CostKind cost : {CostKind::kEnergy, CostKind::kDistance}) {
     PlannerParams p = params.planner;
     p.cost = cost;
     Slot slot;
@@ -40,24 +38,25 @@ Status SbmpoGlobalPlanner::initialize(const PlannerRosParams& params, std::share
   return Status::success();
 }
 
-SbmpoGlobalPlanner::Slot* SbmpoGlobalPlanner::slot(const std::string& cost) {
+SbmpoGlobalPlanner::Slot* SbmpoGlobalPlanner::slot(CostKind cost) {
   for (auto& entry : planners_)
     if (entry.first == cost) return &entry.second;
   return nullptr;
 }
 
-Plan SbmpoGlobalPlanner::plan(const State& start, const GoalRegion& goal, const std::string& cost) {
-  last_cost_ = cost.empty() ? params_.planner.cost : cost;
+Plan SbmpoGlobalPlanner::plan(const Pose2D& start, const GoalRegion& goal, const std::string& cost) {
   Plan out;
   out.start = start;
   out.goal = goal;
-  Slot* s = slot(last_cost_);
+  const bool known = cost.empty() || parseCostKind(cost, &last_cost_).ok();
+  if (cost.empty()) last_cost_ = params_.planner.cost;
+  Slot* s = known ? slot(last_cost_) : nullptr;
   if (!initialized()) {
     out.status = PlanStatus::kInvalidStart;
     out.message = "planner not initialised";
   } else if (s == nullptr) {
     out.status = PlanStatus::kNoPath;
-    out.message = "unknown cost '" + last_cost_ + "' (energy or distance)";
+    out.message = "unknown cost '" + cost + "' (energy or distance)";
   } else if (costmap_->empty()) {
     out.status = PlanStatus::kInvalidStart;
     out.message = "no map received yet";
@@ -79,7 +78,7 @@ Plan SbmpoGlobalPlanner::plan(const State& start, const GoalRegion& goal, const 
     map_changed = true;
   }
   const bool same_request = s->has_request && s->start.x == start.x && s->start.y == start.y &&
-                            s->start.theta == start.theta && s->goal.x == goal.x && s->goal.y == goal.y &&
+                            s->start.yaw == start.yaw && s->goal.x == goal.x && s->goal.y == goal.y &&
                             s->goal.tolerance == goal.tolerance;
   if (same_request && s->planner->hasSearch()) {
     out = s->planner->replan();  // repairs the search after map changes (nothing to do otherwise)
@@ -116,7 +115,7 @@ bool SbmpoGlobalPlanner::makePlan(const geometry_msgs::PoseStamped& start, const
       return false;
     }
   }
-  const State goal_state = stateFromPose(goal.pose);
+  const Pose2D goal_state = stateFromPose(goal.pose);
   const Plan result = this->plan(stateFromPose(start.pose), {goal_state.x, goal_state.y, params_.planner.goal_tolerance});
   if (!result.found()) {
     ROS_WARN_STREAM("SbmpoGlobalPlanner: " << toString(result.status) << ": " << result.message);

@@ -60,11 +60,10 @@ Status run(const Options& o, Result* out) {
   PlannerParams params;
   s = loadPlannerParams(o.params_file, &params);
   if (!s.ok()) return s;
-  params.cost = o.cost;
-  Propagation propagation;
-  parsePropagation(params.propagation, &propagation);
+  s = parseCostKind(o.cost, &params.cost);  // CLI11 checked it
+  if (!s.ok()) return s;
   std::shared_ptr<const StrideModelAdapter> model;
-  s = StrideModelAdapter::load(o.model_file, propagation, &model);
+  s = StrideModelAdapter::load(o.model_file, params.propagation, &model);
   if (!s.ok()) return s;
   std::unique_ptr<Planner> planner;
   s = Planner::create(params, model, &planner);

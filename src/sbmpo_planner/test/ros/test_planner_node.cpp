@@ -42,7 +42,7 @@ class PlannerNodeTest : public ::testing::Test {
     return done();
   }
 
-  nav_msgs::GetPlan request(const State& start, const State& goal) const {
+  nav_msgs::GetPlan request(const Pose2D& start, const Pose2D& goal) const {
     nav_msgs::GetPlan srv;
     srv.request.start = poseStamped(start, "map", ros::Time::now());
     srv.request.goal = poseStamped(goal, "map", ros::Time::now());
@@ -147,7 +147,7 @@ TEST_F(PlannerNodeTest, TakesRequestPosesInOtherFramesThroughTf) {
   site.transform.rotation.z = std::sin(M_PI / 4.0);
   site.transform.rotation.w = std::cos(M_PI / 4.0);
   broadcaster.sendTransform(site);
-  auto in_site = [](const State& m) { return State{m.y + 1.0, 2.0 - m.x, m.theta - M_PI / 2.0}; };
+  auto in_site = [](const Pose2D& m) { return Pose2D{m.y + 1.0, 2.0 - m.x, m.yaw - M_PI / 2.0}; };
   nav_msgs::GetPlan srv = request(problem_.start, {problem_.goal.x, problem_.goal.y, 0.0});
   srv.request.start = poseStamped(in_site(problem_.start), "site", ros::Time::now());
   srv.request.goal = poseStamped(in_site({problem_.goal.x, problem_.goal.y, 0.0}), "site", ros::Time::now());
@@ -157,7 +157,7 @@ TEST_F(PlannerNodeTest, TakesRequestPosesInOtherFramesThroughTf) {
   EXPECT_EQ(srv.response.plan.header.frame_id, "map");  // plans come in the map's frame
   EXPECT_NEAR(poses.front().pose.position.x, problem_.start.x, 1e-9);
   EXPECT_NEAR(poses.front().pose.position.y, problem_.start.y, 1e-9);
-  EXPECT_NEAR(stateFromPose(poses.front().pose).theta, problem_.start.theta, 1e-9);
+  EXPECT_NEAR(stateFromPose(poses.front().pose).yaw, problem_.start.yaw, 1e-9);
   EXPECT_EQ(poses.size(), warmup.response.plan.poses.size());  // the same problem as in the map's frame
   EXPECT_LT(std::hypot(poses.back().pose.position.x - problem_.goal.x, poses.back().pose.position.y - problem_.goal.y),
             problem_.goal.tolerance + 1e-9);

@@ -20,8 +20,8 @@ namespace sbmpo_planner {
 using llama_world::fromMsg;
 using llama_world::toMsg;
 
-State stateFromPose(const geometry_msgs::Pose& pose);
-geometry_msgs::PoseStamped poseStamped(const State& s, const std::string& frame, const ros::Time& stamp);
+Pose2D stateFromPose(const geometry_msgs::Pose& pose);
+geometry_msgs::PoseStamped poseStamped(const Pose2D& s, const std::string& frame, const ros::Time& stamp);
 
 /// [s] how long the nodes wait for tf to transform a request's or goal's pose.
 constexpr double kPoseTransformTimeout = 0.5;

@@ -32,7 +32,7 @@ class PlannerRos {
   bool onMakeStridePlan(llama_msgs::MakeStridePlan::Request& req, llama_msgs::MakeStridePlan::Response& res);
   /// Start pose of a request in the map's frame: its own (through tf when it names another frame),
   /// or the robot's from tf when its frame is empty and @p empty_means_robot.
-  Status requestStart(const geometry_msgs::PoseStamped& start, bool empty_means_robot, State* out) const;
+  Status requestStart(const geometry_msgs::PoseStamped& start, bool empty_means_robot, Pose2D* out) const;
   /// The goal disc of a request in the map's frame (through tf when the goal names another frame):
   /// its tolerance, or goal_tolerance when it gives none (0).
   Status requestGoal(const geometry_msgs::PoseStamped& goal, float tolerance, GoalRegion* out) const;

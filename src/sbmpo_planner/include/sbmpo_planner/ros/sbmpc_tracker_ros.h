@@ -80,13 +80,13 @@ class SbmpcTrackerRos {
 
   /// Plans from the standing robot and starts it; false (goal ended) on failure.
   bool startGoal();
-  void sendCommand(const Control& u, bool stand, const ros::Time& stamp);
+  void sendCommand(const GaitCommand& u, bool stand, const ros::Time& stamp);
   /// Stops the robot and ends the goal (answering the action server unless @p answer_server is
   /// false); the result is written once the totals at @p end_time have arrived.
   void endGoal(const std::string& outcome, const std::string& reason, double end_time, bool answer_server = true);
   void writeResult();
   /// Pose in the global frame of a pose in the odometry frame.
-  State toGlobal(const State& odom_pose) const;
+  Pose2D toGlobal(const Pose2D& odom_pose) const;
   void sendAutoGoal();
 
   ros::NodeHandle nh_, pnh_;
@@ -111,8 +111,8 @@ class SbmpcTrackerRos {
 
   Phase phase_ = Phase::kIdle;
   GoalRegion goal_;
-  State odom_to_global_;                 //!< pose of the odometry frame in the global frame
-  State pose_;                           //!< latest robot pose (global frame)
+  Pose2D odom_to_global_;                 //!< pose of the odometry frame in the global frame
+  Pose2D pose_;                           //!< latest robot pose (global frame)
   double speed_ = 0.0;                   //!< latest planar speed [m/s]
   double odom_time_ = -1.0;              //!< stamp of the latest odometry [s]
   ros::WallTime odom_wall_;              //!< when it arrived

@@ -28,13 +28,13 @@ class SbmpoGlobalPlanner : public BaseGlobalPlanner {
 
   /// Plans with the cost function @p cost ("energy", "distance", or "" for the parameter) into
   /// the goal region; the map is taken from the costmap first.
-  Plan plan(const State& start, const GoalRegion& goal, const std::string& cost = "");
+  Plan plan(const Pose2D& start, const GoalRegion& goal, const std::string& cost = "");
 
   bool initialized() const { return !planners_.empty(); }
   const PlannerRosParams& params() const { return params_; }
   /// The last plan (status and message say why it failed, if it did).
   const Plan& lastPlan() const { return last_plan_; }
-  const std::string& lastCost() const { return last_cost_; }
+  CostKind lastCost() const { return last_cost_; }
   /// The tree of the planner that made the last plan.
   std::vector<TreeEdge> searchTree() const;
   const Costmap& costmap() const { return *costmap_; }
@@ -44,16 +44,16 @@ class SbmpoGlobalPlanner : public BaseGlobalPlanner {
     std::unique_ptr<Planner> planner;
     std::uint64_t map_version = 0;
     bool has_request = false;
-    State start;
+    Pose2D start;
     GoalRegion goal;
   };
-  Slot* slot(const std::string& cost);
+  Slot* slot(CostKind cost);
 
   PlannerRosParams params_;
   std::shared_ptr<const Costmap> costmap_;
-  std::vector<std::pair<std::string, Slot>> planners_;
+  std::vector<std::pair<CostKind, Slot>> planners_;
   Plan last_plan_;
-  std::string last_cost_;
+  CostKind last_cost_ = CostKind::kEnergy;
 };
 
 }  // namespace sbmpo_planner
