@@ -90,73 +90,104 @@ Status makeFollower(const std::string& tracker, std::unique_ptr<llama_bullet_sim
   return Status::success();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Runs the LLAMA simulator headless and prints what the run did."};
-  std::string scenario_file, gait_text, record, plan, tracker, controller = "trot";
-  llama_bullet_sim::GaitRunOptions options;
+/// The command line.
+struct Options {
+  std::string scenario_file, gait_text, record, plan_file, tracker, controller_name = "trot";
   double duration = 0.0;
   bool json = false;
-  app.add_option("--scenario", scenario_file, "scenario file (default: open ground)");
-  app.add_option("--gait", gait_text, "constant command F,DY after the start-up");
-  app.add_option("--duration", duration, "simulated seconds, start-up included");
-  app.add_option("--record", record, "write every stride to this rosbag (/llama/stride)");
-  app.add_flag("--json", json, "print a JSON object");
-  app.add_option("--controller", controller, "trot (default) or stand");
-  app.add_option("--gait-file", options.controller.gait_file, "gait parameters of the trot controller");
-  app.add_option("--plan", plan, "plan JSON (sbmpo_plan --out) to execute; needs --scenario");
-  app.add_option("--tracker", tracker, "with --plan: sbmpc (default) or open_loop");
-  llama_bullet_sim::FollowerOptions follower_options;
-  app.add_option("--model", follower_options.model_file, "with --tracker sbmpc: stride model file (default: installed)");
-  app.add_option("--params", follower_options.params_file, "with --tracker sbmpc: planner parameters YAML");
-  app.add_option("--tracker-params", follower_options.tracker_params_file, "with --tracker sbmpc: tracker parameters YAML");
+  llama_bullet_sim::ControllerChoice controller;  //!< the type from --controller, the gait file from --gait-file
+  llama_bullet_sim::FollowerOptions follower;
+
+  bool planRun() const { return !plan_file.empty(); }
+};
+
+/// What a run produced.
+struct Result {
+  llama_bullet_sim::RunSummary summary;
+  llama_bullet_sim::PlanFile plan;         //!< with --plan
+  llama_bullet_sim::PlanRunReport report;  //!< with --plan
+  std::string warning;                     //!< how runGait() clamped the gait, if it did
+};
+
+/// The first combination of options that makes no sense; defaults --tracker.
+Status validate(Options* o) {
+  if (!o->planRun() && !o->tracker.empty()) return Status::failure("--tracker needs --plan");
+  if (o->planRun() && (!o->gait_text.empty() || o->duration > 0.0)) {
+    return Status::failure("--plan excludes --gait and --duration");
+  }
+  if (o->planRun() && o->scenario_file.empty()) return Status::failure("--plan needs --scenario");
+  if (!o->planRun() && o->gait_text.empty()) return Status::failure("--gait F,DY (or --plan FILE) is required");
+  if (!o->planRun() && !(o->duration > 0.0)) return Status::failure("--duration S (> 0) is required");
+  if (o->planRun() && o->tracker.empty()) o->tracker = "sbmpc";
+  return llama_bullet_sim::parseControllerType(o->controller_name, &o->controller.type);
+}
+
+/// Parses the command line; a non-negative @p exit_code means exit with it (help, or bad usage).
+Options parse(int argc, char** argv, int* exit_code) {
+  CLI::App app{"Runs the LLAMA simulator headless and prints what the run did."};
+  Options o;
+  app.add_option("--scenario", o.scenario_file, "scenario file (default: open ground)");
+  app.add_option("--gait", o.gait_text, "constant command F,DY after the start-up");
+  app.add_option("--duration", o.duration, "simulated seconds, start-up included");
+  app.add_option("--record", o.record, "write every stride to this rosbag (/llama/stride)");
+  app.add_flag("--json", o.json, "print a JSON object");
+  app.add_option("--controller", o.controller_name, "trot (default) or stand");
+  app.add_option("--gait-file", o.controller.gait_file, "gait parameters of the trot controller");
+  app.add_option("--plan", o.plan_file, "plan JSON (sbmpo_plan --out) to execute; needs --scenario");
+  app.add_option("--tracker", o.tracker, "with --plan: sbmpc (default) or open_loop");
+  app.add_option("--model", o.follower.model_file, "with --tracker sbmpc: stride model file (default: installed)");
+  app.add_option("--params", o.follower.params_file, "with --tracker sbmpc: planner parameters YAML");
+  app.add_option("--tracker-params", o.follower.tracker_params_file, "with --tracker sbmpc: tracker parameters YAML");
+  *exit_code = -1;
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    *exit_code = app.exit(e);
+    return o;
   } catch (const CLI::ParseError& e) {
-    return fail(e.what());
+    *exit_code = fail(e.what());
+    return o;
   }
-  const bool plan_run = !plan.empty();
-  if (!plan_run && !tracker.empty()) return fail("--tracker needs --plan");
-  if (plan_run && (!gait_text.empty() || duration > 0.0)) return fail("--plan excludes --gait and --duration");
-  if (plan_run && scenario_file.empty()) return fail("--plan needs --scenario");
-  if (!plan_run && gait_text.empty()) return fail("--gait F,DY (or --plan FILE) is required");
-  if (!plan_run && !(duration > 0.0)) return fail("--duration S (> 0) is required");
-  Status s = llama_bullet_sim::parseControllerType(controller, &options.controller.type);
-  if (!s.ok()) return fail(s.error);
-  s = llama_bullet_sim::loadTableOneParams(&options.config);
-  if (!s.ok()) return fail(s.error);
+  const Status s = validate(&o);
+  if (!s.ok()) *exit_code = fail(s.error);
+  return o;
+}
+
+/// Loads the scenario and the plan or the gait, and runs, recording strides to --record; the error is what to report.
+Status run(const Options& o, Result* out) {
+  llama_bullet_sim::SimConfig config;
+  Status s = llama_bullet_sim::loadTableOneParams(&config);
+  if (!s.ok()) return s;
   llama_bullet_sim::Scenario scenario;
-  if (!scenario_file.empty()) {
-    s = llama_world::loadScenario(scenario_file, &scenario);
-    if (!s.ok()) return fail(s.error);
-    options.config.scenario = scenario;
+  if (!o.scenario_file.empty()) {
+    s = llama_world::loadScenario(o.scenario_file, &scenario);
+    if (!s.ok()) return s;
+    config.scenario = scenario;
   }
-  llama_bullet_sim::PlanFile plan_file;
   std::unique_ptr<llama_bullet_sim::PlanFollower> follower;
-  if (plan_run) {
-    if (tracker.empty()) tracker = "sbmpc";
-    s = llama_world::readPlanFile(plan, &plan_file);
-    if (!s.ok()) return fail(s.error);
-    if (!plan_file.found()) return fail(plan + ": the plan has no path (status " + plan_file.status + ")");
-    s = makeFollower(tracker, &follower);
-    if (!s.ok()) return fail(s.error);
-    s = follower->initialize(plan_file, scenario, follower_options);
-    if (!s.ok()) return fail(tracker + ": " + s.error);
+  llama_bullet_sim::GaitCommand gait;
+  if (o.planRun()) {
+    s = llama_world::readPlanFile(o.plan_file, &out->plan);
+    if (!s.ok()) return s;
+    if (!out->plan.found()) {
+      return Status::failure(o.plan_file + ": the plan has no path (status " + out->plan.status + ")");
+    }
+    s = makeFollower(o.tracker, &follower);
+    if (!s.ok()) return s;
+    s = follower->initialize(out->plan, scenario, o.follower);
+    if (!s.ok()) return Status::failure(o.tracker + ": " + s.error);
   } else {
-    s = parseGait(gait_text, &options.gait);
-    if (!s.ok()) return fail(s.error);
-    options.duration = duration;
+    // Read here rather than in parse() so that a bad scenario is still reported first.
+    s = parseGait(o.gait_text, &gait);
+    if (!s.ok()) return s;
   }
 
   rosbag::Bag bag;
-  if (!record.empty()) {
+  if (!o.record.empty()) {
     try {
-      bag.open(record, rosbag::bagmode::Write);
+      bag.open(o.record, rosbag::bagmode::Write);
     } catch (const rosbag::BagException& e) {
-      return fail(record + ": " + e.what());
+      return Status::failure(o.record + ": " + e.what());
     }
   }
   std::string bag_error;
@@ -169,28 +200,46 @@ int main(int argc, char** argv) {
       bag_error = e.what();
     }
   };
-  llama_bullet_sim::RunSummary summary;
-  llama_bullet_sim::PlanRunReport report;
-  std::string warning;
-  if (plan_run) {
+  if (o.planRun()) {
     llama_bullet_sim::PlanRunOptions run;
-    run.config = options.config;
-    run.controller = options.controller;
-    s = llama_bullet_sim::runPlan(run, plan_file, follower.get(), on_stride, &summary, &report);
+    run.config = config;
+    run.controller = o.controller;
+    s = llama_bullet_sim::runPlan(run, out->plan, follower.get(), on_stride, &out->summary, &out->report);
   } else {
-    s = llama_bullet_sim::runGait(options, on_stride, &summary, &warning);
+    llama_bullet_sim::GaitRunOptions run;
+    run.config = config;
+    run.controller = o.controller;
+    run.gait = gait;
+    run.duration = o.duration;
+    s = llama_bullet_sim::runGait(run, on_stride, &out->summary, &out->warning);
   }
   if (bag.isOpen()) bag.close();
-  if (!s.ok()) return fail(s.error);
-  if (!bag_error.empty()) return fail(record + ": " + bag_error);
-  if (!warning.empty()) std::cerr << "llama_sim_run: gait clamped: " << warning << "\n";
+  if (!s.ok()) return s;
+  if (!bag_error.empty()) return Status::failure(o.record + ": " + bag_error);
+  return Status::success();
+}
 
-  nlohmann::json out = toJson(summary);
-  if (plan_run) addPlanRun(plan_file, tracker, report, &out);
-  if (json) {
+/// Prints the clamping warning on stderr and the run on stdout.
+void write(const Options& o, const Result& r) {
+  if (!r.warning.empty()) std::cerr << "llama_sim_run: gait clamped: " << r.warning << "\n";
+  nlohmann::json out = toJson(r.summary);
+  if (o.planRun()) addPlanRun(r.plan, o.tracker, r.report, &out);
+  if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
     for (const auto& [key, value] : out.items()) std::cout << key << ": " << value << "\n";
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int exit_code;
+  const Options options = parse(argc, argv, &exit_code);
+  if (exit_code >= 0) return exit_code;
+  Result result;
+  const Status s = run(options, &result);
+  if (!s.ok()) return fail(s.error);
+  write(options, result);
   return 0;
 }
