@@ -7,41 +7,56 @@
 using llama_experiments::Status;
 using llama_experiments::tools::fail;
 
-int main(int argc, char** argv) {
-  CLI::App app{"Runs one trot experiment headless and prints what it measured."};
+namespace {
+
+/// The command line.
+struct Options {
   llama_experiments::tools::CommonOptions common;
-  common.add(&app, 30.0);
   double f = std::nan(""), dy = 0.0, turn_after = -1.0;
   std::string trace_file, joint_file;
   double trace_period = 0.01;
   bool json = false;
-  app.add_option("--f", f, "stride frequency from stride 1 (default: the gait file's)");
-  app.add_option("--dy", dy, "turn gain (with --f)")->capture_default_str();
-  app.add_option("--turn-after", turn_after,
+};
+
+/// Parses the command line; a non-negative @p exit_code means exit with it (help, or bad usage).
+Options parse(int argc, char** argv, int* exit_code) {
+  CLI::App app{"Runs one trot experiment headless and prints what it measured."};
+  Options o;
+  o.common.add(&app, 30.0);
+  app.add_option("--f", o.f, "stride frequency from stride 1 (default: the gait file's)");
+  app.add_option("--dy", o.dy, "turn gain (with --f)")->capture_default_str();
+  app.add_option("--turn-after", o.turn_after,
                  "run (f, 0) for this many seconds after the start-up, then (f, dy) (Fig. 4: 3)");
-  app.add_option("--trace", trace_file, "write the base_link trajectory (t, x, y, yaw) as CSV");
-  app.add_option("--trace-period", trace_period, "trace sampling [s]")->capture_default_str();
-  app.add_option("--joint-trace", joint_file,
+  app.add_option("--trace", o.trace_file, "write the base_link trajectory (t, x, y, yaw) as CSV");
+  app.add_option("--trace-period", o.trace_period, "trace sampling [s]")->capture_default_str();
+  app.add_option("--joint-trace", o.joint_file,
                  "write every step's joint angles, speeds and applied torques (t, q0..q11, qd0.., tau0..) as CSV");
-  app.add_flag("--json", json, "print a JSON object");
-  if (const int code = llama_experiments::tools::parse(&app, argc, argv, "gait_eval"); code >= 0) return code;
+  app.add_flag("--json", o.json, "print a JSON object");
+  *exit_code = llama_experiments::tools::parse(&app, argc, argv, "gait_eval");
+  if (*exit_code < 0 && std::isnan(o.f) && (o.dy != 0.0 || o.turn_after >= 0.0)) {
+    *exit_code = fail("gait_eval", "--dy and --turn-after need --f");
+  }
+  return o;
+}
+
+/// Runs the experiment, streaming --joint-trace; the error is what to report.
+Status run(const Options& o, llama_experiments::GaitRunResult* out) {
   llama_experiments::GaitExperiment e;
-  Status s = common.experiment(&e);
-  if (!s.ok()) return fail("gait_eval", s.error);
-  if (std::isnan(f) && (dy != 0.0 || turn_after >= 0.0)) return fail("gait_eval", "--dy and --turn-after need --f");
-  if (!std::isnan(f)) {
-    if (turn_after >= 0.0) {
-      e.initial_command = llama_bullet_sim::GaitCommand{f, 0.0};
-      e.turn_command = llama_bullet_sim::GaitCommand{f, dy};
-      e.straight_duration = turn_after;
+  Status s = o.common.experiment(&e);
+  if (!s.ok()) return s;
+  if (!std::isnan(o.f)) {
+    if (o.turn_after >= 0.0) {
+      e.initial_command = llama_bullet_sim::GaitCommand{o.f, 0.0};
+      e.turn_command = llama_bullet_sim::GaitCommand{o.f, o.dy};
+      e.straight_duration = o.turn_after;
     } else {
-      e.initial_command = llama_bullet_sim::GaitCommand{f, dy};
+      e.initial_command = llama_bullet_sim::GaitCommand{o.f, o.dy};
     }
   }
-  e.trace_period = trace_file.empty() ? 0.0 : trace_period;
+  e.trace_period = o.trace_file.empty() ? 0.0 : o.trace_period;
   std::ofstream joints;
-  if (!joint_file.empty()) {
-    joints.open(joint_file);
+  if (!o.joint_file.empty()) {
+    joints.open(o.joint_file);
     joints << "t";
     for (const char* name : {"q", "qd", "tau"}) {
       for (int j = 0; j < llama_bullet_sim::kNumJoints; ++j) joints << "," << name << j;
@@ -56,21 +71,32 @@ int main(int argc, char** argv) {
       joints << "\n";
     };
   }
-  llama_experiments::GaitRunResult r;
-  s = llama_experiments::runGaitExperiment(e, &r);
-  if (!s.ok()) return fail("gait_eval", s.error);
-  if (joints.is_open() && !joints) return fail("gait_eval", joint_file + ": cannot write the joint trace");
-  if (!trace_file.empty()) {
-    std::ofstream out(trace_file);
+  s = llama_experiments::runGaitExperiment(e, out);
+  if (!s.ok()) return s;
+  if (joints.is_open() && !joints) return Status::failure(o.joint_file + ": cannot write the joint trace");
+  return Status::success();
+}
+
+/// Writes --trace and prints the metrics; returns the exit code.
+int write(const Options& o, const llama_experiments::GaitRunResult& r) {
+  if (!o.trace_file.empty()) {
+    std::ofstream out(o.trace_file);
     out << "t,x,y,yaw\n";
     for (const auto& p : r.trace) out << p.t << "," << p.x << "," << p.y << "," << p.yaw << "\n";
-    if (!out) return fail("gait_eval", trace_file + ": cannot write the trace");
+    if (!out) return fail("gait_eval", o.trace_file + ": cannot write the trace");
   }
-  const nlohmann::json out = llama_experiments::tools::toJson(r.metrics);
-  if (json) {
-    std::cout << out.dump(2) << "\n";
-  } else {
-    for (const auto& [key, value] : out.items()) std::cout << key << ": " << value << "\n";
-  }
+  llama_experiments::tools::print(llama_experiments::tools::toJson(r.metrics), o.json);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int exit_code;
+  const Options options = parse(argc, argv, &exit_code);
+  if (exit_code >= 0) return exit_code;
+  llama_experiments::GaitRunResult result;
+  const Status s = run(options, &result);
+  if (!s.ok()) return fail("gait_eval", s.error);
+  return write(options, result);
 }

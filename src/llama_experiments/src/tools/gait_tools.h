@@ -69,6 +69,15 @@ inline nlohmann::json toJson(const GaitMetrics& m) {
           {"wall_time_s", m.wall_time}};
 }
 
+/// @p out as indented JSON or as one "key: value" line per field.
+inline void print(const nlohmann::json& out, bool as_json) {
+  if (as_json) {
+    std::cout << out.dump(2) << "\n";
+  } else {
+    for (const auto& [key, value] : out.items()) std::cout << key << ": " << value << "\n";
+  }
+}
+
 /// One line on stderr, exit code 2.
 inline int fail(const std::string& tool, const std::string& message) {
   std::cerr << tool << ": " << message << "\n";
