@@ -46,12 +46,9 @@ fs::path selfDirectory() {
   return ec ? fs::path() : exe.parent_path();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Runs the range-of-motion grid (f x DY) headless and plots Fig. 4 and Fig. 5."};
+/// The command line.
+struct Options {
   llama_experiments::tools::CommonOptions common;
-  common.add(&app, 30.0);
   std::string out_dir;
   int jobs = 1;
   double straight = 3.0, trace_period = 0.05;
@@ -59,26 +56,38 @@ int main(int argc, char** argv) {
   std::vector<double> turn_gains = llama_experiments::rangeOfMotionTurnGains();
   bool no_plot = false, json = false;
   std::string plot_script = (selfDirectory() / "plot_gait_sweep.py").string();
-  app.add_option("--out-dir", out_dir, "directory for sweep.csv, trajectories.csv, summary.json and the PNGs")->required();
-  app.add_option("--jobs", jobs, "runs in parallel")->capture_default_str();
-  app.add_option("--straight", straight, "seconds of straight trotting after the start-up before the turn")->capture_default_str();
-  app.add_option("--trace-period", trace_period, "trajectory sampling [s]")->capture_default_str();
-  app.add_option("--f", frequencies, "frequencies (comma separated; default: the paper's six)")->delimiter(',');
-  app.add_option("--dy", turn_gains, "turn gains (comma separated; default: -0.12:0.02:0.12)")->delimiter(',');
-  app.add_flag("--no-plot", no_plot, "write the CSV files only");
-  app.add_option("--plot-script", plot_script, "plot script (default: plot_gait_sweep.py beside this executable)");
-  app.add_flag("--json", json, "print the summary as JSON");
-  if (const int code = llama_experiments::tools::parse(&app, argc, argv, "gait_sweep"); code >= 0) return code;
-  llama_experiments::GaitExperiment base;
-  Status s = common.experiment(&base);
-  if (!s.ok()) return fail("gait_sweep", s.error);
-  base.straight_duration = straight;
-  base.trace_period = trace_period;
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (ec) return fail("gait_sweep", out_dir + ": " + ec.message());
+};
 
-  std::vector<SweepPoint> points;
+/// Parses the command line; a non-negative @p exit_code means exit with it (help, or bad usage).
+Options parse(int argc, char** argv, int* exit_code) {
+  CLI::App app{"Runs the range-of-motion grid (f x DY) headless and plots Fig. 4 and Fig. 5."};
+  Options o;
+  o.common.add(&app, 30.0);
+  app.add_option("--out-dir", o.out_dir, "directory for sweep.csv, trajectories.csv, summary.json and the PNGs")->required();
+  app.add_option("--jobs", o.jobs, "runs in parallel")->capture_default_str();
+  app.add_option("--straight", o.straight, "seconds of straight trotting after the start-up before the turn")->capture_default_str();
+  app.add_option("--trace-period", o.trace_period, "trajectory sampling [s]")->capture_default_str();
+  app.add_option("--f", o.frequencies, "frequencies (comma separated; default: the paper's six)")->delimiter(',');
+  app.add_option("--dy", o.turn_gains, "turn gains (comma separated; default: -0.12:0.02:0.12)")->delimiter(',');
+  app.add_flag("--no-plot", o.no_plot, "write the CSV files only");
+  app.add_option("--plot-script", o.plot_script, "plot script (default: plot_gait_sweep.py beside this executable)");
+  app.add_flag("--json", o.json, "print the summary as JSON");
+  *exit_code = llama_experiments::tools::parse(&app, argc, argv, "gait_sweep");
+  return o;
+}
+
+/// Runs the grid, one progress line per run on stderr; the error is what to report.
+Status run(const Options& o, std::vector<SweepPoint>* points) {
+  llama_experiments::GaitExperiment base;
+  Status s = o.common.experiment(&base);
+  if (!s.ok()) return s;
+  base.straight_duration = o.straight;
+  base.trace_period = o.trace_period;
+  // Before the runs, so that an unwritable --out-dir does not cost a whole sweep.
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec) return Status::failure(o.out_dir + ": " + ec.message());
+
   auto progress = [](const SweepPoint& p, int done, int total) {
     const auto& m = p.result.metrics;
     std::cerr << "gait_sweep: [" << done << "/" << total << "] f " << p.f << " dy " << p.dy << ": "
@@ -87,9 +96,12 @@ int main(int argc, char** argv) {
                                " rad/s, P " + std::to_string(m.power) + " W")
               << "\n";
   };
-  s = llama_experiments::runGaitSweep(base, frequencies, turn_gains, jobs, progress, &points);
-  if (!s.ok()) return fail("gait_sweep", s.error);
-  s = writeCsv(out_dir, points);
+  return llama_experiments::runGaitSweep(base, o.frequencies, o.turn_gains, o.jobs, progress, points);
+}
+
+/// Writes the CSVs and summary.json, plots them and prints the summary; returns the exit code.
+int write(const Options& o, const std::vector<SweepPoint>& points) {
+  const Status s = writeCsv(o.out_dir, points);
   if (!s.ok()) return fail("gait_sweep", s.error);
 
   const llama_experiments::SweepTrends t = llama_experiments::checkSweepTrends(points);
@@ -100,17 +112,25 @@ int main(int argc, char** argv) {
                             {"pairs", t.pairs},
                             {"speed_violations", t.speed_violations},
                             {"power_violations", t.power_violations},
-                            {"duration_s", common.duration},
-                            {"straight_s", straight}};
-  std::ofstream(fs::path(out_dir) / "summary.json") << summary.dump(2) << "\n";
-  if (!no_plot) {
-    const std::string cmd = "/usr/bin/python3 '" + plot_script + "' '" + out_dir + "' > /dev/null";
+                            {"duration_s", o.common.duration},
+                            {"straight_s", o.straight}};
+  std::ofstream(fs::path(o.out_dir) / "summary.json") << summary.dump(2) << "\n";
+  if (!o.no_plot) {
+    const std::string cmd = "/usr/bin/python3 '" + o.plot_script + "' '" + o.out_dir + "' > /dev/null";
     if (std::system(cmd.c_str()) != 0) return fail("gait_sweep", "plotting failed: " + cmd);
   }
-  if (json) {
-    std::cout << summary.dump(2) << "\n";
-  } else {
-    for (const auto& [key, value] : summary.items()) std::cout << key << ": " << value << "\n";
-  }
+  llama_experiments::tools::print(summary, o.json);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int exit_code;
+  const Options options = parse(argc, argv, &exit_code);
+  if (exit_code >= 0) return exit_code;
+  std::vector<SweepPoint> points;
+  const Status s = run(options, &points);
+  if (!s.ok()) return fail("gait_sweep", s.error);
+  return write(options, points);
 }
