@@ -132,87 +132,128 @@ nlohmann::json evaluationJson(const Evaluation& ev, const std::vector<int>& inde
           {"params", params}};
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"Nelder-Mead over the 11 Table II gait parameters, cost Eq. 5 by headless simulation."};
+/// The command line.
+struct Options {
   llama_experiments::tools::CommonOptions common;
-  common.add(&app, 10.0);
   std::string out_file;
   int max_evals = 200;
   double max_time = 1200.0, initial_step = 0.1, xtol = 1e-3;
   bool json = false;
-  app.add_option("--out", out_file, "write the best parameters here (gait.yaml format)")->required();
-  app.add_option("--max-evals", max_evals, "evaluation budget")->capture_default_str();
-  app.add_option("--max-time", max_time, "wall-clock budget [s]")->capture_default_str();
-  app.add_option("--initial-step", initial_step, "initial simplex size as a fraction of each bound")->capture_default_str();
-  app.add_option("--xtol", xtol, "stop when the simplex moves less than this (fraction of each bound)")->capture_default_str();
-  app.add_flag("--json", json, "print the result as JSON");
-  if (const int code = llama_experiments::tools::parse(&app, argc, argv, "gait_optimize"); code >= 0) return code;
-  if (max_evals < 1 || !(max_time > 0.0) || !(initial_step > 0.0 && initial_step <= 1.0) || !(xtol > 0.0)) {
-    return fail("gait_optimize", "--max-evals >= 1, --max-time > 0, 0 < --initial-step <= 1 and --xtol > 0 are required");
-  }
-  llama_experiments::GaitExperiment base;
-  Status s = common.experiment(&base);
-  if (!s.ok()) return fail("gait_optimize", s.error);
-  GaitParams start;
-  llama_controller::GaitBounds bounds;
-  s = llama_controller::loadGaitParams(base.controller.gait_file, &start, &bounds);
-  if (!s.ok()) return fail("gait_optimize", s.error);
+};
 
-  GaitObjective objective_state(base, start, bounds);
+/// What an optimisation produced.
+struct Result {
+  std::string start_file;  //!< the gait file it started from
+  llama_controller::GaitBounds bounds;
+  std::vector<int> index;  //!< the optimised entries of gaitParamTable()
+  int evaluations = 0;
+  Evaluation first, best;
+  std::string stop;  //!< why it stopped
+  double wall_time_s = 0.0;
+};
+
+/// Parses the command line; a non-negative @p exit_code means exit with it (help, or bad usage).
+Options parse(int argc, char** argv, int* exit_code) {
+  CLI::App app{"Nelder-Mead over the 11 Table II gait parameters, cost Eq. 5 by headless simulation."};
+  Options o;
+  o.common.add(&app, 10.0);
+  app.add_option("--out", o.out_file, "write the best parameters here (gait.yaml format)")->required();
+  app.add_option("--max-evals", o.max_evals, "evaluation budget")->capture_default_str();
+  app.add_option("--max-time", o.max_time, "wall-clock budget [s]")->capture_default_str();
+  app.add_option("--initial-step", o.initial_step, "initial simplex size as a fraction of each bound")->capture_default_str();
+  app.add_option("--xtol", o.xtol, "stop when the simplex moves less than this (fraction of each bound)")->capture_default_str();
+  app.add_flag("--json", o.json, "print the result as JSON");
+  *exit_code = llama_experiments::tools::parse(&app, argc, argv, "gait_optimize");
+  if (*exit_code < 0 &&
+      (o.max_evals < 1 || !(o.max_time > 0.0) || !(o.initial_step > 0.0 && o.initial_step <= 1.0) || !(o.xtol > 0.0))) {
+    *exit_code =
+        fail("gait_optimize", "--max-evals >= 1, --max-time > 0, 0 < --initial-step <= 1 and --xtol > 0 are required");
+  }
+  return o;
+}
+
+/// Loads the start gait and runs NLopt, one progress line per evaluation on stderr; the error is what to report.
+Status run(const Options& o, Result* out) {
+  llama_experiments::GaitExperiment base;
+  Status s = o.common.experiment(&base);
+  if (!s.ok()) return s;
+  GaitParams start;
+  s = llama_controller::loadGaitParams(base.controller.gait_file, &start, &out->bounds);
+  if (!s.ok()) return s;
+  out->start_file = base.controller.gait_file;
+
+  GaitObjective objective_state(base, start, out->bounds);
   const size_t n = objective_state.dimension();
   nlopt::opt opt(nlopt::LN_NELDERMEAD, static_cast<unsigned>(n));
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
   opt.set_upper_bounds(std::vector<double>(n, 1.0));
   opt.set_min_objective(objective, &objective_state);
-  opt.set_maxeval(max_evals);
-  opt.set_maxtime(max_time);
-  opt.set_xtol_abs(xtol);
-  opt.set_initial_step(initial_step);
+  opt.set_maxeval(o.max_evals);
+  opt.set_maxtime(o.max_time);
+  opt.set_xtol_abs(o.xtol);
+  opt.set_initial_step(o.initial_step);
   std::vector<double> x = objective_state.toUnit(start);
   double value = 0.0;
-  std::string stop;
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const nlopt::result r = opt.optimize(x, value);
     switch (r) {
-      case nlopt::MAXEVAL_REACHED: stop = "evaluation budget"; break;
-      case nlopt::MAXTIME_REACHED: stop = "time budget"; break;
-      case nlopt::XTOL_REACHED: stop = "simplex converged (xtol)"; break;
-      case nlopt::FTOL_REACHED: stop = "cost converged (ftol)"; break;
-      default: stop = "nlopt result " + std::to_string(static_cast<int>(r));
+      case nlopt::MAXEVAL_REACHED: out->stop = "evaluation budget"; break;
+      case nlopt::MAXTIME_REACHED: out->stop = "time budget"; break;
+      case nlopt::XTOL_REACHED: out->stop = "simplex converged (xtol)"; break;
+      case nlopt::FTOL_REACHED: out->stop = "cost converged (ftol)"; break;
+      default: out->stop = "nlopt result " + std::to_string(static_cast<int>(r));
     }
   } catch (const std::exception& e) {
     // NLopt reports budgets as results; anything thrown is a real failure, but
     // the best point found so far is still worth writing.
-    stop = std::string("nlopt stopped: ") + e.what();
+    out->stop = std::string("nlopt stopped: ") + e.what();
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const Evaluation& best = objective_state.best();
+  out->wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  out->index = objective_state.index();
+  out->evaluations = objective_state.evaluations();
+  out->first = objective_state.first();
+  out->best = objective_state.best();
+  return Status::success();
+}
+
+/// Writes the best gait to --out and prints the result; returns the exit code.
+int write(const Options& o, const Result& r) {
+  const Evaluation& best = r.best;
   std::ostringstream header;
   header << "Best gait found by gait_optimize (NLopt LN_NELDERMEAD, cost Eq. 5 by simulation).\n"
-         << "Start: " << base.controller.gait_file << "; " << objective_state.evaluations()
-         << " evaluations of " << common.duration << " s runs; stop: " << stop << ".\n"
-         << "Cost " << best.cost << " (start " << objective_state.first().cost << "), V "
-         << best.metrics.forward_speed << " m/s, max yaw " << best.metrics.max_yaw_deviation << " rad, P "
-         << best.metrics.power << " W.";
-  s = llama_controller::saveGaitParams(out_file, best.params, bounds, header.str());
+         << "Start: " << r.start_file << "; " << r.evaluations << " evaluations of " << o.common.duration
+         << " s runs; stop: " << r.stop << ".\n"
+         << "Cost " << best.cost << " (start " << r.first.cost << "), V " << best.metrics.forward_speed
+         << " m/s, max yaw " << best.metrics.max_yaw_deviation << " rad, P " << best.metrics.power << " W.";
+  const Status s = llama_controller::saveGaitParams(o.out_file, best.params, r.bounds, header.str());
   if (!s.ok()) return fail("gait_optimize", s.error);
 
-  const nlohmann::json out = {{"evaluations", objective_state.evaluations()},
-                              {"stop", stop},
-                              {"wall_time_s", wall},
-                              {"duration_s", common.duration},
-                              {"start", evaluationJson(objective_state.first(), objective_state.index())},
-                              {"best", evaluationJson(best, objective_state.index())},
-                              {"out", out_file}};
-  if (json) {
+  const nlohmann::json out = {{"evaluations", r.evaluations},
+                              {"stop", r.stop},
+                              {"wall_time_s", r.wall_time_s},
+                              {"duration_s", o.common.duration},
+                              {"start", evaluationJson(r.first, r.index)},
+                              {"best", evaluationJson(best, r.index)},
+                              {"out", o.out_file}};
+  if (o.json) {
     std::cout << out.dump(2) << "\n";
   } else {
-    std::cout << "evaluations: " << out["evaluations"] << "\nstop: " << stop << "\nstart cost: "
-              << objective_state.first().cost << "\nbest cost: " << best.cost << "\nbest V: "
-              << best.metrics.forward_speed << " m/s\nwritten: " << out_file << "\n";
+    std::cout << "evaluations: " << out["evaluations"] << "\nstop: " << r.stop << "\nstart cost: " << r.first.cost
+              << "\nbest cost: " << best.cost << "\nbest V: " << best.metrics.forward_speed
+              << " m/s\nwritten: " << o.out_file << "\n";
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int exit_code;
+  const Options options = parse(argc, argv, &exit_code);
+  if (exit_code >= 0) return exit_code;
+  Result result;
+  const Status s = run(options, &result);
+  if (!s.ok()) return fail("gait_optimize", s.error);
+  return write(options, result);
 }
