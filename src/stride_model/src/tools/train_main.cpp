@@ -93,43 +93,61 @@ Status writePlotData(const std::string& dir, const TrainingData& data, const Tra
   return Status::success();
 }
 
-int run(int argc, char** argv) {
-  CLI::App app{"Trains the stride model (2-20-20-4 MLP, Levenberg-Marquardt) on strides from rosbags.", kTool};
+/// The command line.
+struct Options {
   std::vector<std::string> bags;
   std::string out_file, config_file, plot_dir;
   std::uint64_t seed = 0;
+  bool has_seed = false;  //!< --seed given: it replaces the config's
   bool as_json = false;
-  app.add_option("--bag", bags, "bags with llama_msgs/StrideReport messages")->required();
-  app.add_option("--out", out_file, "model file to write (JSON)")->required();
-  auto* seed_opt = app.add_option("--seed", seed, "split and weight-initialisation seed (default: config)");
-  app.add_option("--config", config_file, "training parameters (YAML, default: the installed config/train.yaml)");
-  app.add_option("--plot-dir", plot_dir, "write CSVs and PNG plots (Fig. 5, Fig. 7) into this directory");
-  app.add_flag("--json", as_json, "print a JSON report on stdout");
-  const int code = cli::parse(app, argc, argv);
-  if (code >= 0) return code;
+};
 
+/// What a training produced.
+struct Result {
+  TrainingData data;
+  SampleFilterReport filter;
+  TrainingReport report;
+  StrideModel model;
+};
+
+/// Parses the command line; a non-negative @p exit_code means exit with it (help, or bad usage).
+Options parse(int argc, char** argv, int* exit_code) {
+  CLI::App app{"Trains the stride model (2-20-20-4 MLP, Levenberg-Marquardt) on strides from rosbags.", kTool};
+  Options o;
+  app.add_option("--bag", o.bags, "bags with llama_msgs/StrideReport messages")->required();
+  app.add_option("--out", o.out_file, "model file to write (JSON)")->required();
+  auto* seed_opt = app.add_option("--seed", o.seed, "split and weight-initialisation seed (default: config)");
+  app.add_option("--config", o.config_file, "training parameters (YAML, default: the installed config/train.yaml)");
+  app.add_option("--plot-dir", o.plot_dir, "write CSVs and PNG plots (Fig. 5, Fig. 7) into this directory");
+  app.add_flag("--json", o.as_json, "print a JSON report on stdout");
+  *exit_code = cli::parse(app, argc, argv);
+  o.has_seed = seed_opt->count() > 0;
+  if (o.config_file.empty()) o.config_file = std::string(STRIDE_MODEL_SHARE_DIR) + "/config/train.yaml";
+  return o;
+}
+
+/// Reads the bags, selects the strides and trains (progress on stderr); the error is what to report.
+Status run(const Options& o, Result* out) {
   TrainingParams params;
-  if (config_file.empty()) config_file = std::string(STRIDE_MODEL_SHARE_DIR) + "/config/train.yaml";
-  Status s = loadTrainingParams(config_file, &params);
-  if (!s.ok()) return cli::fail(kTool, s.error);
-  if (seed_opt->count() > 0) params.seed = seed;
+  Status s = loadTrainingParams(o.config_file, &params);
+  if (!s.ok()) return s;
+  if (o.has_seed) params.seed = o.seed;
 
   StrideBagContents contents;
   std::vector<std::vector<std::string>> sources;
   std::vector<std::string> names;
-  for (const std::string& bag : bags) {
+  for (const std::string& bag : o.bags) {
     StrideBagContents one;
     s = readStrideBag(bag, &one);
-    if (!s.ok()) return cli::fail(kTool, s.error);
+    if (!s.ok()) return s;
     std::fprintf(stderr, "train: %s: %zu strides\n", bag.c_str(), one.samples.size());
     contents.samples.insert(contents.samples.end(), one.samples.begin(), one.samples.end());
     sources.push_back(one.sources);
     names.push_back(baseName(bag));
   }
-  SampleFilterReport filter;
+  SampleFilterReport& filter = out->filter;
   const ControlDomain& d = params.domain;
-  const TrainingData data = selectTrainingData(contents.samples, d.f_min, d.f_max, d.dy_min, d.dy_max,
-                                                params.settle_strides, &filter);
+  out->data = selectTrainingData(contents.samples, d.f_min, d.f_max, d.dy_min, d.dy_max, params.settle_strides, &filter);
   std::fprintf(stderr,
                "train: %zu strides used, excluded %zu start-up, %zu settling (fewer than %d strides since a change), "
                "%zu non-finite, %zu out of domain\n",
@@ -137,34 +155,39 @@ int run(int argc, char** argv) {
                filter.out_of_domain);
   const std::string source = dataSource(sources);
 
-  StrideModel model;
-  TrainingReport report;
-  s = trainStrideModel(data, params, source, names,
-                       [](const EpochRecord& e) {
-                         std::fprintf(stderr, "train: epoch %4d  mu %8.1e  mse train %.6g  validation %.6g  test %.6g\n",
-                                      e.epoch, e.mu, e.train_mse, e.validation_mse, e.test_mse);
-                       },
-                       &model, &report);
-  if (!s.ok()) return cli::fail(kTool, s.error);
+  return trainStrideModel(out->data, params, source, names,
+                          [](const EpochRecord& e) {
+                            std::fprintf(stderr,
+                                         "train: epoch %4d  mu %8.1e  mse train %.6g  validation %.6g  test %.6g\n",
+                                         e.epoch, e.mu, e.train_mse, e.validation_mse, e.test_mse);
+                          },
+                          &out->model, &out->report);
+}
+
+/// Prints the fit on stderr, writes the model and the plots, prints the JSON report; returns the exit code.
+int write(const Options& o, const Result& r) {
+  const TrainingReport& report = r.report;
+  const StrideModel& model = r.model;
   std::fprintf(stderr, "train: stopped after %d epochs (%s); kept epoch %d\n", report.lm.epochs,
                report.lm.stop_reason.c_str(), report.lm.best_epoch);
   printR2Table(report);
-  s = model.save(out_file);
+  Status s = model.save(o.out_file);
   if (!s.ok()) return cli::fail(kTool, s.error);
-  std::fprintf(stderr, "train: wrote %s\n", out_file.c_str());
+  std::fprintf(stderr, "train: wrote %s\n", o.out_file.c_str());
 
-  if (!plot_dir.empty()) {
-    if (::mkdir(plot_dir.c_str(), 0755) != 0 && errno != EEXIST)
-      return cli::fail(kTool, "cannot create plot directory " + plot_dir);
-    s = writePlotData(plot_dir, data, report, model);
+  if (!o.plot_dir.empty()) {
+    if (::mkdir(o.plot_dir.c_str(), 0755) != 0 && errno != EEXIST)
+      return cli::fail(kTool, "cannot create plot directory " + o.plot_dir);
+    s = writePlotData(o.plot_dir, r.data, report, model);
     if (!s.ok()) return cli::fail(kTool, s.error);
-    const std::string cmd = std::string("/usr/bin/python3 '") + STRIDE_MODEL_PLOT_SCRIPT + "' '" + plot_dir + "'";
+    const std::string cmd = std::string("/usr/bin/python3 '") + STRIDE_MODEL_PLOT_SCRIPT + "' '" + o.plot_dir + "'";
     if (std::system(cmd.c_str()) != 0) return cli::fail(kTool, "plot script failed: " + cmd);
   }
 
-  if (as_json) {
+  if (o.as_json) {
     const ModelMetadata& md = model.metadata();
-    cli::printJson({{"model", out_file},
+    const SampleFilterReport& filter = r.filter;
+    cli::printJson({{"model", o.out_file},
                     {"source", md.source},
                     {"samples", md.samples},
                     {"excluded", {{"startup", filter.startup}, {"settling", filter.settling}, {"non_finite", filter.non_finite},
@@ -187,4 +210,13 @@ int run(int argc, char** argv) {
 }  // namespace
 }  // namespace stride_model
 
-int main(int argc, char** argv) { return stride_model::run(argc, argv); }
+int main(int argc, char** argv) {
+  using namespace stride_model;
+  int exit_code;
+  const Options options = parse(argc, argv, &exit_code);
+  if (exit_code >= 0) return exit_code;
+  Result result;
+  const Status s = run(options, &result);
+  if (!s.ok()) return cli::fail(kTool, s.error);
+  return write(options, result);
+}
