@@ -68,7 +68,8 @@ Status parsePlanJson(const json& j, PlanFile* plan) {
   const json& pred = j.at("predicted");
   for (Status t : {number(pred, "distance_m", "predicted.", &p.predicted_distance_m),
                    number(pred, "energy_J", "predicted.", &p.predicted_energy_J),
-                   number(pred, "duration_s", "predicted.", &p.predicted_duration_s)}) {
+                   number(pred, "duration_s", "predicted.", &p.predicted_duration_s),
+                   optionalNumber(pred, "transition_energy_J", "predicted.", &p.predicted_transition_energy_J)}) {
     if (!t.ok()) return t;
   }
   if (j.contains("start")) {
@@ -111,6 +112,36 @@ Status readPlanFile(const std::string& file, PlanFile* plan) {
   }
   const Status s = parsePlanJson(j, plan);
   return s.ok() ? s : Status::failure(file + ": " + s.error);
+}
+
+json toJson(const PlanFile& plan) {
+  json j;
+  j["scenario"] = plan.scenario;
+  j["cost"] = plan.cost;
+  j["status"] = plan.status;
+  j["message"] = plan.message;
+  if (!plan.model.empty()) j["model"] = plan.model;
+  j["planning_time_ms"] = plan.planning_time_ms;
+  j["expansions"] = plan.expansions;
+  if (plan.start) j["start"] = {{"x", plan.start->x}, {"y", plan.start->y}, {"yaw", plan.start->yaw}};
+  if (plan.goal) j["goal"] = {{"x", plan.goal->x}, {"y", plan.goal->y}, {"tolerance", plan.goal->tolerance}};
+  j["predicted"] = {{"distance_m", plan.predicted_distance_m},
+                    {"energy_J", plan.predicted_energy_J},
+                    {"duration_s", plan.predicted_duration_s},
+                    {"transition_energy_J", plan.predicted_transition_energy_J}};
+  json strides = json::array();
+  for (const PlanStride& s : plan.strides) {
+    strides.push_back({{"f", s.command.f},
+                       {"dy", s.command.dy},
+                       {"duration_s", s.duration},
+                       {"x", s.end.x},
+                       {"y", s.end.y},
+                       {"yaw", s.end.yaw},
+                       {"energy_J", s.energy},
+                       {"distance_m", s.distance}});
+  }
+  j["strides"] = strides;
+  return j;
 }
 
 }  // namespace llama_world

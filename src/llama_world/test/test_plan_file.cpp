@@ -60,5 +60,23 @@ TEST(PlanFile, ErrorsNameTheField) {
   EXPECT_NE(s.error.find("broken_plan.json: not JSON"), std::string::npos) << s.error;
 }
 
+TEST(PlanFile, WritesWhatItReads) {
+  nlohmann::json j = straightPlan(3, 4.0);
+  j["message"] = "";
+  j["predicted"]["transition_energy_J"] = 0.0;
+  for (auto& s : j["strides"]) {
+    s["energy_J"] = 0.0;
+    s["distance_m"] = 0.0;
+  }
+  PlanFile p;
+  ASSERT_TRUE(parsePlanJson(j, &p).ok());
+  EXPECT_EQ(toJson(p), j);
+  p.model = "m";
+  p.start.reset();
+  const nlohmann::json k = toJson(p);
+  EXPECT_EQ(k.at("model"), "m");
+  EXPECT_FALSE(k.contains("start"));
+}
+
 }  // namespace
 }  // namespace llama_world

@@ -26,35 +26,30 @@ Status parsePlanStatus(const std::string& text, PlanStatus* out) {
   return Status::failure("unknown plan status '" + text + "'");
 }
 
-nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const std::string& cost, const std::string& model) {
-  nlohmann::json j;
-  j["scenario"] = scenario;
-  j["cost"] = cost;
-  j["status"] = toString(plan.status);
-  j["message"] = plan.message;
-  if (!model.empty()) j["model"] = model;
-  j["planning_time_ms"] = plan.planning_time_ms;
-  j["expansions"] = plan.expansions;
-  j["start"] = {{"x", plan.start.x}, {"y", plan.start.y}, {"yaw", plan.start.yaw}};
-  j["goal"] = {{"x", plan.goal.x}, {"y", plan.goal.y}, {"tolerance", plan.goal.tolerance}};
-  double transitions = 0.0;
-  for (const PlannedStride& s : plan.strides) transitions += s.transition_energy;
-  // energy_J includes transition_energy_J (the f changes, PlannerParams::transition_energy_per_hz).
-  j["predicted"] = {{"distance_m", plan.distance}, {"energy_J", plan.energy}, {"duration_s", plan.duration},
-                    {"transition_energy_J", transitions}};
-  nlohmann::json strides = nlohmann::json::array();
+llama_world::PlanFile toPlanFile(const Plan& plan, const std::string& scenario, const std::string& cost,
+                                 const std::string& model) {
+  llama_world::PlanFile f;
+  f.scenario = scenario;
+  f.cost = cost;
+  f.status = toString(plan.status);
+  f.message = plan.message;
+  f.model = model;
+  f.planning_time_ms = plan.planning_time_ms;
+  f.expansions = plan.expansions;
+  f.start = plan.start;
+  f.goal = plan.goal;
+  f.predicted_distance_m = plan.distance;
+  f.predicted_energy_J = plan.energy;  // transitions included (PlannerParams::transition_energy_per_hz)
+  f.predicted_duration_s = plan.duration;
   for (const PlannedStride& s : plan.strides) {
-    strides.push_back({{"f", s.control.f},
-                       {"dy", s.control.dy},
-                       {"duration_s", s.duration},
-                       {"x", s.end.x},
-                       {"y", s.end.y},
-                       {"yaw", s.end.yaw},
-                       {"energy_J", s.energy},
-                       {"distance_m", s.length}});
+    f.predicted_transition_energy_J += s.transition_energy;
+    f.strides.push_back({s.control, s.end, s.duration, s.energy, s.length});
   }
-  j["strides"] = strides;
-  return j;
+  return f;
+}
+
+nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const std::string& cost, const std::string& model) {
+  return llama_world::toJson(toPlanFile(plan, scenario, cost, model));
 }
 
 Status planFromPlanFile(const llama_world::PlanFile& file, const llama_world::Scenario& scenario, Plan* plan) {

@@ -24,7 +24,7 @@ struct PlanStride {
   double distance = 0.0;  //!< predicted [m] (0 when the file gives none)
 };
 
-/// A plan file (DESIGN.md "Plan", written by `sbmpo_plan --out`) as the simulator side reads it.
+/// A plan file (docs/design.md "Plan"), as `sbmpo_plan --out` writes it and a follower reads it.
 struct PlanFile {
   std::string scenario;
   std::string cost;       //!< "energy" or "distance"
@@ -38,6 +38,7 @@ struct PlanFile {
   double predicted_distance_m = 0.0;
   double predicted_energy_J = 0.0;
   double predicted_duration_s = 0.0;
+  double predicted_transition_energy_J = 0.0;  //!< the part of the energy spent on changes of f
   std::vector<PlanStride> strides;
   /// The status names a path ("exact" or "approximate").
   bool found() const { return status == "exact" || status == "approximate"; }
@@ -49,5 +50,7 @@ struct PlanFile {
 Status parsePlanJson(const nlohmann::json& json, PlanFile* plan);
 /// parsePlanJson() of a file; errors start with the file name.
 Status readPlanFile(const std::string& file, PlanFile* plan);
+/// The plan JSON that parsePlanJson() reads: every field, start and goal when set, model when not empty.
+nlohmann::json toJson(const PlanFile& plan);
 
 }  // namespace llama_world

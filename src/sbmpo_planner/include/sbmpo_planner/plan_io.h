@@ -23,9 +23,11 @@ PlanningProblem problemFromScenario(const llama_world::Scenario& scenario);
 /// Parses a status name ("exact", ...).
 Status parsePlanStatus(const std::string& text, PlanStatus* out);
 
-/// The plan as DESIGN.md's "Plan" JSON: scenario, cost, status, planning_time_ms, expansions,
-/// predicted {distance_m, energy_J, duration_s}, strides [{f, dy, duration_s, x, y, yaw}] (pose at
-/// each stride's end); also message, model, start, goal and per stride energy_J and distance_m.
+/// The plan as a plan file (llama_world::PlanFile): its fields, start and goal, every stride's
+/// control, end pose and predictions.
+llama_world::PlanFile toPlanFile(const Plan& plan, const std::string& scenario, const std::string& cost,
+                                 const std::string& model = "");
+/// llama_world::toJson() of toPlanFile(), the plan JSON of docs/design.md.
 nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const std::string& cost,
                           const std::string& model = "");
 
