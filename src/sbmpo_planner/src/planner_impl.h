@@ -62,8 +62,8 @@ struct Planner::Impl {
   std::vector<Edge, HugePageAllocator<Edge>> edges;
   std::vector<HeapEntry> heap;
   /// Cosine and sine of each node's heading (state.yaw), turned from its predecessor's by its
-  /// stride's dtheta when the state is set (headingOf()): one multiply-add where a call to sincos
-  /// cost 3 % of a search. Every test of a node's strides uses these.
+  /// stride's dtheta when the state is set (headingOf()): one multiply-add instead of a sincos per
+  /// test of a node's strides.
   std::vector<std::array<double, 2>> heading_cs;
   CellIndex index;
 

@@ -33,8 +33,8 @@ struct alignas(64) Node {
 static_assert(sizeof(Node) == 128 && offsetof(Node, key) == 64 && offsetof(Node, in_head) < 64, "a node is two cache lines (see above)");
 
 /// A stride of the graph. Kept small (56 bytes): a search writes tens of thousands, and the bytes
-/// written are a good part of its time (72-byte strides padded to 136 bytes took 15 % longer). Its
-/// cost and cell key are recomputed where needed (the cell is nodes[to].key once linked).
+/// written are a good part of its time (docs/history/planner.md). Its cost and cell key are
+/// recomputed where needed (the cell is nodes[to].key once linked).
 struct Edge {
   Pose2D end;
   double h_end;  //!< heuristic of end, NaN until needed
