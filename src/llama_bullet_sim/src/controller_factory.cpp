@@ -19,11 +19,11 @@ Status parseControllerType(const std::string& name, ControllerType* type) {
 }
 
 Status makeController(const llama_description::RobotDescription& description, const ControllerChoice& choice,
-                      double stand_leg_length, std::unique_ptr<Controller>* controller,
-                      JointVector* initial_pose) {
+                      double stand_leg_length, std::unique_ptr<Controller>* controller, JointVector* initial_pose) {
   if (choice.type == ControllerType::kStand) {
     const JointVector pose = llama_description::standingPose(description, stand_leg_length);
-    *controller = std::make_unique<llama_controller::StandController>(pose, llama_controller::StandController::Params());
+    *controller =
+        std::make_unique<llama_controller::StandController>(pose, llama_controller::StandController::Params());
     *initial_pose = pose;
     return Status::success();
   }

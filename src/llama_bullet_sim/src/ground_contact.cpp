@@ -67,8 +67,7 @@ double GroundContactLaw::normalForce(double depth, double depth_rate) const {
   return std::max(0.0, p_.stiffness * depth + dampingAt(depth) * depth_rate);
 }
 
-Eigen::Vector3d GroundContactLaw::force(const ContactKinematics& kin, double dt,
-                                        ContactPointState* state) const {
+Eigen::Vector3d GroundContactLaw::force(const ContactKinematics& kin, double dt, ContactPointState* state) const {
   const double depth = -kin.point.z();
   if (depth <= 0.0) {
     state->mode = ContactMode::kSeparated;
@@ -76,8 +75,7 @@ Eigen::Vector3d GroundContactLaw::force(const ContactKinematics& kin, double dt,
   }
   const Eigen::Vector2d p_t = kin.point.head<2>();
   const Eigen::Vector2d v_t = kin.velocity.head<2>();
-  if (state->mode == ContactMode::kSeparated ||
-      (state->mode == ContactMode::kSlip && v_t.norm() < p_.stick_velocity)) {
+  if (state->mode == ContactMode::kSeparated || (state->mode == ContactMode::kSlip && v_t.norm() < p_.stick_velocity)) {
     state->mode = ContactMode::kStick;
     state->anchor = p_t;
   }
@@ -101,9 +99,8 @@ Eigen::Vector3d GroundContactLaw::force(const ContactKinematics& kin, double dt,
   return slip(kin, dt, v_t / v_t.norm(), depth, true);
 }
 
-Eigen::Vector3d GroundContactLaw::slip(const ContactKinematics& kin, double dt,
-                                       const Eigen::Vector2d& dir, double depth,
-                                       bool limit_to_stop) const {
+Eigen::Vector3d GroundContactLaw::slip(const ContactKinematics& kin, double dt, const Eigen::Vector2d& dir,
+                                       double depth, bool limit_to_stop) const {
   // Per unit normal force the contact pushes e = (-mu_k dir, 1); the normal damper
   // sees the normal velocity this produces by the end of the step.
   Eigen::Vector3d e;

@@ -17,9 +17,7 @@ double MotorModel::minTorque(double w) const {
   return -std::clamp(t * (1.0 + w / no_load_speed_), 0.0, t);
 }
 
-double MotorModel::saturate(double tau, double w) const {
-  return std::clamp(tau, minTorque(w), maxTorque(w));
-}
+double MotorModel::saturate(double tau, double w) const { return std::clamp(tau, minTorque(w), maxTorque(w)); }
 
 double MotorModel::electricalPower(double tau, double w) const {
   const double current = tau / params_.torque_constant;

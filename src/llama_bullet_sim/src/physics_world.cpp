@@ -1,8 +1,8 @@
 #include "llama_bullet_sim/physics_world.h"
 
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
 #include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
-#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
 #include <BulletCollision/CollisionShapes/btBoxShape.h>
 #include <BulletCollision/CollisionShapes/btCompoundShape.h>
 #include <BulletCollision/CollisionShapes/btCylinderShape.h>
@@ -47,9 +47,8 @@ Eigen::Isometry3d toEigen(const btTransform& t) {
 }
 Eigen::Isometry3d toEigen(const urdf::Pose& p) {
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
-  out.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
-                     .normalized()
-                     .toRotationMatrix();
+  out.linear() =
+      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).normalized().toRotationMatrix();
   out.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
   return out;
 }
@@ -71,11 +70,11 @@ class MultiBodyWorld : public btMultiBodyDynamicsWorld {
 /// One link of the tree in Bullet order (index 0 = root/base).
 struct LinkModel {
   std::string name;
-  int parent = -1;  //!< index into the LinkModel array of the parent (-1 for the root)
-  urdf::JointConstSharedPtr joint;                                //!< null for the root
-  Eigen::Isometry3d link_T_com = Eigen::Isometry3d::Identity();   //!< principal COM frame in the link frame
+  int parent = -1;                  //!< index into the LinkModel array of the parent (-1 for the root)
+  urdf::JointConstSharedPtr joint;  //!< null for the root
+  Eigen::Isometry3d link_T_com = Eigen::Isometry3d::Identity();  //!< principal COM frame in the link frame
   double mass = 0.0;
-  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();              //!< principal moments [kg m^2]
+  Eigen::Vector3d inertia = Eigen::Vector3d::Zero();  //!< principal moments [kg m^2]
   std::vector<urdf::CollisionSharedPtr> collisions;
 };
 
@@ -147,14 +146,14 @@ struct PhysicsWorld::Impl {
   std::vector<std::unique_ptr<btRigidBody>> obstacles;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
 
-  std::vector<LinkModel> links;            //!< index = Bullet link index + 1
-  std::map<std::string, int> link_index;   //!< URDF link name -> Bullet link index (-1 root)
+  std::vector<LinkModel> links;           //!< index = Bullet link index + 1
+  std::map<std::string, int> link_index;  //!< URDF link name -> Bullet link index (-1 root)
   std::vector<std::string> joint_names;
-  std::vector<int> joint_link;             //!< movable joint -> Bullet link index
+  std::vector<int> joint_link;  //!< movable joint -> Bullet link index
   std::map<std::string, int> joint_index;
   std::vector<GroundContactPoint> contact_points;
-  std::vector<int> contact_link;                 //!< Bullet link index of each point
-  std::vector<Eigen::Vector3d> contact_local;    //!< sphere centre / corner in the COM frame
+  std::vector<int> contact_link;               //!< Bullet link index of each point
+  std::vector<Eigen::Vector3d> contact_local;  //!< sphere centre / corner in the COM frame
   std::vector<ContactPointState> contact_state;
   std::vector<GroundContactReport> contact_reports;
   std::vector<Eigen::Matrix3d> contact_mobility;  //!< cached W of each point
@@ -163,7 +162,7 @@ struct PhysicsWorld::Impl {
   std::vector<Eigen::Vector3d> prev_force;        //!< its ground force one step ago
   std::vector<char> has_prev;                     //!< the two above are valid
   double min_effective_mass = std::numeric_limits<double>::infinity();
-  std::vector<Eigen::Vector3d> link_v, link_w;    //!< COM velocity, angular velocity (world), index = link + 1
+  std::vector<Eigen::Vector3d> link_v, link_w;  //!< COM velocity, angular velocity (world), index = link + 1
   std::vector<ObstacleContact> obstacle_contacts;
   Eigen::VectorXd q, qd, effort;
   double total_mass = 0.0;
@@ -281,8 +280,8 @@ Status PhysicsWorld::Impl::build(const urdf::ModelInterface& model) {
     const urdf::JointConstSharedPtr& j = links[i].joint;
     if (j && (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::PRISMATIC) && j->limits &&
         j->limits->lower < j->limits->upper) {
-      limits.push_back(std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), i - 1, j->limits->lower,
-                                                                         j->limits->upper));
+      limits.push_back(
+          std::make_unique<btMultiBodyJointLimitConstraint>(body.get(), i - 1, j->limits->lower, j->limits->upper));
       world->addMultiBodyConstraint(limits.back().get());
     }
   }
@@ -375,7 +374,7 @@ void PhysicsWorld::Impl::refresh(bool teleported) {
     // pass; redo it for the new configuration (dt = 0 leaves the velocities alone, and
     // no forces are pending between steps).
     body->computeAccelerationsArticulatedBodyAlgorithmMultiDof(0.0, scratch_r, scratch_v, scratch_m, false, false,
-                                                              false);
+                                                               false);
     // A set velocity is no acceleration to extrapolate.
     has_prev.assign(contact_points.size(), 0);
     mobility_step.assign(contact_points.size(), -1);
@@ -529,8 +528,8 @@ Status PhysicsWorld::create(const std::string& urdf_file, const PhysicsParams& p
   impl->dispatcher = std::make_unique<btCollisionDispatcher>(impl->config.get());
   impl->broadphase = std::make_unique<btDbvtBroadphase>();
   impl->solver = std::make_unique<btMultiBodyConstraintSolver>();
-  impl->world = std::make_unique<MultiBodyWorld>(impl->dispatcher.get(), impl->broadphase.get(),
-                                                           impl->solver.get(), impl->config.get());
+  impl->world = std::make_unique<MultiBodyWorld>(impl->dispatcher.get(), impl->broadphase.get(), impl->solver.get(),
+                                                 impl->config.get());
   impl->world->setGravity(toBt(params.gravity));
   impl->world->getSolverInfo().m_numIterations = params.solver_iterations;
   s = impl->build(*model);
@@ -548,9 +547,7 @@ int PhysicsWorld::findJoint(const std::string& name) const {
   return it == impl_->joint_index.end() ? -1 : it->second;
 }
 double PhysicsWorld::totalMass() const { return impl_->total_mass; }
-const std::vector<GroundContactPoint>& PhysicsWorld::groundContactPoints() const {
-  return impl_->contact_points;
-}
+const std::vector<GroundContactPoint>& PhysicsWorld::groundContactPoints() const { return impl_->contact_points; }
 Eigen::Vector3d PhysicsWorld::groundContactPosition(int k) const {
   const Impl& m = *impl_;
   btVector3 p = m.comTransform(m.contact_link[k]) * toBt(m.contact_local[k]);
@@ -574,8 +571,7 @@ int PhysicsWorld::addObstacle(const Obstacle& o) {
     shape = std::make_unique<btCylinderShapeZ>(btVector3(o.radius, o.radius, o.height / 2));
   }
   btRigidBody::btRigidBodyConstructionInfo info(0.0, nullptr, shape.get());
-  info.m_startWorldTransform =
-      btTransform(btQuaternion(btVector3(0, 0, 1), o.yaw), btVector3(o.x, o.y, o.height / 2));
+  info.m_startWorldTransform = btTransform(btQuaternion(btVector3(0, 0, 1), o.yaw), btVector3(o.x, o.y, o.height / 2));
   info.m_friction = 1.0;  // Bullet multiplies the two coefficients: robot side carries the value
   info.m_restitution = 0.0;
   auto rb = std::make_unique<btRigidBody>(info);
@@ -681,8 +677,8 @@ double PhysicsWorld::kineticEnergy() const {
   for (size_t i = 0; i < m.links.size(); ++i) {
     const btTransform tr = m.comTransform(static_cast<int>(i) - 1);
     const Eigen::Vector3d w_local = toEigen(tr.getRotation()).conjugate() * m.link_w[i];
-    energy += 0.5 * m.links[i].mass * m.link_v[i].squaredNorm() +
-              0.5 * w_local.dot(m.links[i].inertia.cwiseProduct(w_local));
+    energy +=
+        0.5 * m.links[i].mass * m.link_v[i].squaredNorm() + 0.5 * w_local.dot(m.links[i].inertia.cwiseProduct(w_local));
   }
   return energy;
 }

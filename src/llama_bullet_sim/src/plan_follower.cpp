@@ -41,8 +41,7 @@ Status PlanRunOptions::validate() const {
 }
 
 Status runPlan(const PlanRunOptions& options, const PlanFile& plan, PlanFollower* follower,
-               const std::function<void(const StrideRecord&)>& on_stride, RunSummary* summary,
-               PlanRunReport* report) {
+               const std::function<void(const StrideRecord&)>& on_stride, RunSummary* summary, PlanRunReport* report) {
   Status s = options.validate();
   if (!s.ok()) return s;
   ControllerChoice choice = options.controller;
@@ -72,9 +71,8 @@ Status runPlan(const PlanRunOptions& options, const PlanFile& plan, PlanFollower
     sim->step();
     monitor.update(*sim);
   }
-  const double limit = options.time_limit > 0.0
-                           ? options.time_limit
-                           : sim->time() + 2.0 * plan.predicted_duration_s + 20.0;
+  const double limit =
+      options.time_limit > 0.0 ? options.time_limit : sim->time() + 2.0 * plan.predicted_duration_s + 20.0;
   for (const GaitCommand& c : follower->begin(sim->pose())) {
     s = send(c);
     if (!s.ok()) return s;

@@ -53,7 +53,8 @@ RunSummary RunMonitor::summary(const Simulator& sim) const {
 }
 
 Status GaitRunOptions::validate() const {
-  if (!(std::isfinite(duration) && duration > 0.0)) return Status::failure("duration must be a positive number of seconds");
+  if (!(std::isfinite(duration) && duration > 0.0))
+    return Status::failure("duration must be a positive number of seconds");
   if (!std::isfinite(gait.f) || !std::isfinite(gait.dy)) return Status::failure("gait must be two finite numbers F,DY");
   return config.validate();
 }

@@ -96,7 +96,7 @@ struct Simulator::Impl {
   llama_description::RobotDescription description;
   std::unique_ptr<PhysicsWorld> world;
   std::unique_ptr<Controller> controller;
-  std::array<int, kNumJoints> world_joint{};        //!< llama joint index -> world joint index
+  std::array<int, kNumJoints> world_joint{};           //!< llama joint index -> world joint index
   std::array<std::vector<int>, kNumLegs> foot_points;  //!< ground contact points of each foot
   std::vector<int> trunk_points;
   std::vector<Obstacle> obstacles;

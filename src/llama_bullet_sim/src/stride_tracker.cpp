@@ -11,8 +11,8 @@ double wrapAngle(double a) {
 }
 
 std::optional<StrideRecord> StrideTracker::update(double time, const Pose2D& pose, int stride_index,
-                                                  const llama_controller::GaitCommand& active,
-                                                  bool startup, double power, double dt) {
+                                                  const llama_controller::GaitCommand& active, bool startup,
+                                                  double power, double dt) {
   std::optional<StrideRecord> finished;
   if (open_) {
     yaw_change_ += wrapAngle(pose.yaw - last_yaw_);

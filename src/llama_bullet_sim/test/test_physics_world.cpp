@@ -94,7 +94,7 @@ TEST(PhysicsWorld, FreeFlightHasNoContactForce) {
 TEST(PhysicsWorld, DroppedSphereRestsAtTheStaticPenetration) {
   for (double mass : {1.0, 20.0}) {
     auto w = makeWorld(test::sphereUrdf(mass, 0.05), "ball.urdf");
-    w->setBasePose(at(0, 0, 0.15));  // 0.1 m above the ground
+    w->setBasePose(at(0, 0, 0.15));            // 0.1 m above the ground
     for (int i = 0; i < 4000; ++i) w->step();  // 2 s
     const GroundContactReport& c = w->groundContacts()[0];
     ASSERT_TRUE(c.touching);
@@ -133,9 +133,7 @@ TEST(PhysicsWorld, DampingRemovesEnergyOnImpact) {
   EXPECT_GE(damped, 0.05 - 1e-4);
 }
 
-Eigen::Vector3d slopeGravity(double slope) {
-  return kG * Eigen::Vector3d(std::sin(slope), 0.0, -std::cos(slope));
-}
+Eigen::Vector3d slopeGravity(double slope) { return kG * Eigen::Vector3d(std::sin(slope), 0.0, -std::cos(slope)); }
 
 /// The sled resting on the level ground (with its static penetration).
 std::unique_ptr<PhysicsWorld> sledAtRest(double slope) {

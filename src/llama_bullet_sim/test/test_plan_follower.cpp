@@ -138,7 +138,9 @@ TEST(PlanRun, OpenLoopSendsThePlanThenStops) {
   RunSummary summary;
   PlanRunReport report;
   int seen = 0;
-  ASSERT_TRUE(runPlan(openField(50.0), plan, &follower, [&](const StrideRecord&) { ++seen; }, &summary, &report).ok());
+  ASSERT_TRUE(runPlan(
+                  openField(50.0), plan, &follower, [&](const StrideRecord&) { ++seen; }, &summary, &report)
+                  .ok());
   EXPECT_EQ(report.end_reason, "stopped");
   EXPECT_EQ(summary.strides, 7);  // the plan's 6 and the slow stride of the stop
   EXPECT_EQ(seen, 7);

@@ -33,10 +33,14 @@ TEST(RunGait, TrotRunStartsItsWindowAtTheFirstStride) {
   double stride_energy = 0.0;
   RunSummary s;
   const GaitRunOptions o = options(ControllerType::kTrot, 3.0);
-  ASSERT_TRUE(runGait(o, [&](const StrideRecord& r) {
-    ++strides;
-    stride_energy += r.energy;
-  }, &s).ok());
+  ASSERT_TRUE(runGait(
+                  o,
+                  [&](const StrideRecord& r) {
+                    ++strides;
+                    stride_energy += r.energy;
+                  },
+                  &s)
+                  .ok());
   EXPECT_FALSE(s.fell) << s.fall_reason;
   EXPECT_NEAR(s.motion_start_s, 1.0, 1e-9);  // the gait file's 1 s start-up
   EXPECT_NEAR(s.duration_s, 2.0, 1e-9);

@@ -44,7 +44,7 @@ class RockingController : public Controller {
     for (int leg = 0; leg < 4; ++leg) {
       const double sign = (leg == 0 || leg == 3) ? 1.0 : -1.0;
       target[3 * leg + 2] += 0.25 * std::max(0.0, sign * phase);  // knee: lift
-      target[3 * leg + 1] += 0.1 * sign * phase;                   // hip pitch: swing
+      target[3 * leg + 1] += 0.1 * sign * phase;                  // hip pitch: swing
     }
     stride_ = static_cast<int>(std::floor(s.time * f_ + 1e-9));
     return 600.0 * (target - s.q) - 12.0 * s.qd;
@@ -119,8 +119,8 @@ TEST(Simulator, TwoRunsAreBitIdenticalAfterFiveSeconds) {
   EXPECT_EQ(std::memcmp(sa.q.data(), sb.q.data(), sizeof(double) * 12), 0);
   EXPECT_EQ(std::memcmp(sa.qd.data(), sb.qd.data(), sizeof(double) * 12), 0);
   EXPECT_EQ(std::memcmp(sa.base_position.data(), sb.base_position.data(), sizeof(double) * 3), 0);
-  EXPECT_EQ(std::memcmp(sa.base_orientation.coeffs().data(), sb.base_orientation.coeffs().data(),
-                        sizeof(double) * 4), 0);
+  EXPECT_EQ(std::memcmp(sa.base_orientation.coeffs().data(), sb.base_orientation.coeffs().data(), sizeof(double) * 4),
+            0);
   EXPECT_EQ(std::memcmp(sa.base_linear_velocity.data(), sb.base_linear_velocity.data(), sizeof(double) * 3), 0);
   const double ea = a->energy(), eb = b->energy();
   EXPECT_EQ(std::memcmp(&ea, &eb, sizeof(double)), 0);
@@ -134,8 +134,8 @@ TEST(Simulator, StridesFollowTheControllersBoundaries) {
   SimConfig c = tableOneConfig();
   auto sim = makeSim(c);
   const double f = 2.0;
-  sim->setController(std::make_unique<RockingController>(
-      llama_description::standingPose(sim->description(), c.stand_leg_length), f));
+  sim->setController(
+      std::make_unique<RockingController>(llama_description::standingPose(sim->description(), c.stand_leg_length), f));
   std::vector<StrideRecord> seen;
   sim->setStrideCallback([&](const StrideRecord& r) { seen.push_back(r); });
   double energy_at_first = 0.0, energy_at_last = 0.0;
@@ -172,10 +172,14 @@ TEST(Simulator, StridesFollowTheControllersBoundaries) {
 TEST(StrideTracker, CountsTheStridesSinceTheGaitLastChanged) {
   // (stride index, command f, start-up): a start-up stride, three at 3 Hz, two at 4 Hz, a stand,
   // a new start-up, one at 4 Hz.
-  struct Step { int index; double f; bool startup; };
-  const std::vector<Step> steps = {{0, 3, true}, {1, 3, true}, {2, 3, false}, {3, 3, false}, {4, 3, false},
-                                   {5, 4, false}, {6, 4, false}, {0, 4, false}, {1, 4, true}, {2, 4, false},
-                                   {3, 4, false}};
+  struct Step {
+    int index;
+    double f;
+    bool startup;
+  };
+  const std::vector<Step> steps = {{0, 3, true},  {1, 3, true},  {2, 3, false}, {3, 3, false},
+                                   {4, 3, false}, {5, 4, false}, {6, 4, false}, {0, 4, false},
+                                   {1, 4, true},  {2, 4, false}, {3, 4, false}};
   StrideTracker tracker;
   std::vector<StrideRecord> done;
   double t = 0.0;
@@ -265,8 +269,8 @@ TEST(Simulator, MobilityRefreshIntervalDoesNotChangeTheStance) {
 TEST(Simulator, CommandsAreClampedIntoTheControlDomain) {
   SimConfig c = tableOneConfig();
   auto sim = makeSim(c);
-  auto rocking = std::make_unique<RockingController>(
-      llama_description::standingPose(sim->description(), c.stand_leg_length), 2.0);
+  auto rocking =
+      std::make_unique<RockingController>(llama_description::standingPose(sim->description(), c.stand_leg_length), 2.0);
   sim->setController(std::move(rocking));
   std::string warning;
   GaitCommand sent = sim->setCommand({6.0, -0.3}, &warning);
@@ -299,7 +303,7 @@ TEST(Simulator, MapScenariosGetTheirWallsAsBoxes) {
   g.width = 4;
   g.height = 2;
   g.data = {100, 100, 0, 100,  // row y = 0: a run of two cells and a single one
-            0, -1, 0, 0};     // unknown cells are not walls
+            0,   -1,  0, 0};   // unknown cells are not walls
   const std::vector<Obstacle> boxes = mapObstacles(g, 1.0);
   ASSERT_EQ(boxes.size(), 2u);
   EXPECT_DOUBLE_EQ(boxes[0].x, 0.5);

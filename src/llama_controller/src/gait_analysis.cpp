@@ -9,8 +9,8 @@
 
 namespace llama_controller {
 
-GaitAnalysis analyseGait(const llama_description::RobotDescription& description,
-                         const GaitParams& params, const GaitCommand& command, int samples) {
+GaitAnalysis analyseGait(const llama_description::RobotDescription& description, const GaitParams& params,
+                         const GaitCommand& command, int samples) {
   GaitAnalysis a;
   a.workspace = TrotController::checkWorkspace(description, params);
   a.joint_velocity_limit = description.joint_velocity_limit;
@@ -25,8 +25,7 @@ GaitAnalysis analyseGait(const llama_description::RobotDescription& description,
       const TrajectorySample s = trajectory.sample(phase);
       a.min_u = std::min(a.min_u, s.u);
       a.max_u = std::max(a.max_u, s.u);
-      const ToeTarget t =
-          trajectory.target(phase, command.f, command.dy, dySign(leg), k.geometry().abad_offset);
+      const ToeTarget t = trajectory.target(phase, command.f, command.dy, dySign(leg), k.geometry().abad_offset);
       const VirtualVector x = k.virtualFromToe(t.position);
       a.min_leg_length = std::min(a.min_leg_length, x(kVirtualR));
       a.max_leg_length = std::max(a.max_leg_length, x(kVirtualR));

@@ -32,8 +32,7 @@ Status checkValue(const char* key, double value, const Bounds& bounds) {
   return Status::success();
 }
 
-double clampReport(const char* key, double value, const Bounds& bounds, double fallback,
-                   std::string* report) {
+double clampReport(const char* key, double value, const Bounds& bounds, double fallback, std::string* report) {
   double result = value;
   if (std::isnan(value)) {
     result = fallback;
@@ -44,8 +43,8 @@ double clampReport(const char* key, double value, const Bounds& bounds, double f
   }
   if (result != value || std::isnan(value)) {
     std::ostringstream os;
-    os << (report->empty() ? "" : "; ") << key << " " << value << " outside the control domain "
-       << describe(bounds) << ", using " << result;
+    os << (report->empty() ? "" : "; ") << key << " " << value << " outside the control domain " << describe(bounds)
+       << ", using " << result;
     *report += os.str();
   }
   return result;
@@ -103,9 +102,7 @@ VirtualGains GaitParams::gains() const {
   return g;
 }
 
-TrajectoryShape GaitParams::shape() const {
-  return {stroke_length, nominal_leg_length, flight_offset, duty_cycle};
-}
+TrajectoryShape GaitParams::shape() const { return {stroke_length, nominal_leg_length, flight_offset, duty_cycle}; }
 
 Status checkInDomain(const GaitCommand& command) {
   Status s = checkValue("f", command.f, kControlDomain.frequency);
@@ -143,8 +140,8 @@ Status loadGaitParams(const std::string& yaml_file, GaitParams* params, GaitBoun
       return Status::failure(yaml_file + ": " + info.key + " has min > max " + describe(b[i]));
     }
     if (!info.bounds.contains(b[i].min) || !info.bounds.contains(b[i].max)) {
-      return Status::failure(yaml_file + ": " + info.key + " bounds " + describe(b[i]) +
-                             " exceed the allowed " + describe(info.bounds));
+      return Status::failure(yaml_file + ": " + info.key + " bounds " + describe(b[i]) + " exceed the allowed " +
+                             describe(info.bounds));
     }
     const Status s = checkValue(info.key, p.*info.member, b[i]);
     if (!s.ok()) return Status::failure(yaml_file + ": " + s.error);

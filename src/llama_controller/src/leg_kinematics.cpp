@@ -24,10 +24,7 @@ bool within(double value, const Eigen::Vector2d& limits) {
 }  // namespace
 
 LegKinematics::LegKinematics(const llama_description::LegGeometry& geometry)
-    : geometry_(geometry),
-      l1_(geometry.thigh_length),
-      l2_(geometry.shank_length),
-      offset_(geometry.abad_offset) {
+    : geometry_(geometry), l1_(geometry.thigh_length), l2_(geometry.shank_length), offset_(geometry.abad_offset) {
   // R grows monotonically as the knee straightens on the backward branch [-pi, 0].
   const double most_bent = std::max(geometry.knee_limits(0), -M_PI);
   const double straightest = std::min(geometry.knee_limits(1), 0.0);
@@ -48,9 +45,7 @@ void LegKinematics::evaluate(const LegJointVector& q, VirtualVector* x, Eigen::M
   (*x)(kVirtualPhi) = -(q(1) + beta);
   (*x)(kVirtualPsi) = q(0);
   // dR/dq2 = -l1 l2 sin q2 / R; dbeta/dq2 = (l2^2 + l1 l2 cos q2) / R^2.
-  *j << 0.0, 0.0, -l1_ * l2_ * s2 / r,
-        0.0, -1.0, -(l2_ * l2_ + l1_ * l2_ * c2) / r2,
-        1.0, 0.0, 0.0;
+  *j << 0.0, 0.0, -l1_ * l2_ * s2 / r, 0.0, -1.0, -(l2_ * l2_ + l1_ * l2_ * c2) / r2, 1.0, 0.0, 0.0;
 }
 
 VirtualVector LegKinematics::virtualCoordinates(const LegJointVector& q) const {
@@ -82,16 +77,13 @@ Status LegKinematics::jointAngles(const VirtualVector& x, LegJointVector* q) con
   const double beta = std::atan2(l2_ * std::sin(knee), l1_ + l2_ * std::cos(knee));
   const LegJointVector result(x(kVirtualPsi), -x(kVirtualPhi) - beta, knee);
   if (!within(result(0), geometry_.abad_limits)) {
-    return outOfRange("hip ab/ad angle [rad]", result(0), geometry_.abad_limits(0),
-                      geometry_.abad_limits(1));
+    return outOfRange("hip ab/ad angle [rad]", result(0), geometry_.abad_limits(0), geometry_.abad_limits(1));
   }
   if (!within(result(1), geometry_.pitch_limits)) {
-    return outOfRange("hip pitch angle [rad]", result(1), geometry_.pitch_limits(0),
-                      geometry_.pitch_limits(1));
+    return outOfRange("hip pitch angle [rad]", result(1), geometry_.pitch_limits(0), geometry_.pitch_limits(1));
   }
   if (!within(result(2), geometry_.knee_limits)) {
-    return outOfRange("knee angle [rad]", result(2), geometry_.knee_limits(0),
-                      geometry_.knee_limits(1));
+    return outOfRange("knee angle [rad]", result(2), geometry_.knee_limits(0), geometry_.knee_limits(1));
   }
   *q = result;
   return Status::success();
@@ -120,8 +112,7 @@ VirtualVector LegKinematics::virtualFromToe(const Eigen::Vector3d& toe) const {
   return {std::hypot(toe.x(), zs), std::atan2(toe.x(), -zs), psi};
 }
 
-VirtualVector LegKinematics::virtualRateFromToe(const VirtualVector& x,
-                                                const Eigen::Vector3d& toe_velocity) const {
+VirtualVector LegKinematics::virtualRateFromToe(const VirtualVector& x, const Eigen::Vector3d& toe_velocity) const {
   // toe = R a + o n with the orthonormal leg-plane basis a (along the leg),
   // b (d a / d phi) and n (the rotated y axis); d toe / d psi = e_x x toe.
   const double r = x(kVirtualR), sp = std::sin(x(kVirtualPhi)), cp = std::cos(x(kVirtualPhi));

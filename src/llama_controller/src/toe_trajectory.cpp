@@ -14,10 +14,8 @@ struct Hermite {
 
 Hermite hermite(double tau, double p0, double m0, double p1, double m1) {
   const double t2 = tau * tau, t3 = t2 * tau;
-  return {(2 * t3 - 3 * t2 + 1) * p0 + (t3 - 2 * t2 + tau) * m0 + (-2 * t3 + 3 * t2) * p1 +
-              (t3 - t2) * m1,
-          (6 * t2 - 6 * tau) * p0 + (3 * t2 - 4 * tau + 1) * m0 + (-6 * t2 + 6 * tau) * p1 +
-              (3 * t2 - 2 * tau) * m1};
+  return {(2 * t3 - 3 * t2 + 1) * p0 + (t3 - 2 * t2 + tau) * m0 + (-2 * t3 + 3 * t2) * p1 + (t3 - t2) * m1,
+          (6 * t2 - 6 * tau) * p0 + (3 * t2 - 4 * tau + 1) * m0 + (-6 * t2 + 6 * tau) * p1 + (3 * t2 - 2 * tau) * m1};
 }
 
 double wrapPhase(double phase) {
@@ -54,8 +52,8 @@ TrajectorySample ToeTrajectory::sample(double leg_phase) const {
   return s;
 }
 
-Eigen::Vector3d ToeTrajectory::point(double u, double h, double dy, double dy_sign,
-                                     double lateral_offset, double stroke_scale) const {
+Eigen::Vector3d ToeTrajectory::point(double u, double h, double dy, double dy_sign, double lateral_offset,
+                                     double stroke_scale) const {
   // DY is a dimensionless turn gain: the toe moves DY metres sideways per metre of
   // fore-aft stroke (docs/gait_calibration.md, "Reading of DY").
   return {shape_.stroke_length * stroke_scale * u, lateral_offset + dy_sign * dy * shape_.stroke_length * u,
@@ -66,29 +64,26 @@ Eigen::Vector3d ToeTrajectory::standPoint(double lateral_offset) const {
   return point(0.0, 0.0, 0.0, 0.0, lateral_offset);
 }
 
-ToeTarget ToeTrajectory::target(double leg_phase, double frequency, double dy, double dy_sign,
-                                double lateral_offset, double stroke_scale) const {
+ToeTarget ToeTrajectory::target(double leg_phase, double frequency, double dy, double dy_sign, double lateral_offset,
+                                double stroke_scale) const {
   const TrajectorySample s = sample(leg_phase);
   ToeTarget t;
   t.position = point(s.u, s.h, dy, dy_sign, lateral_offset, stroke_scale);
   t.velocity = frequency * Eigen::Vector3d(shape_.stroke_length * stroke_scale * s.du,
-                                           dy_sign * dy * shape_.stroke_length * s.du,
-                                           shape_.flight_offset * s.dh);
+                                           dy_sign * dy * shape_.stroke_length * s.du, shape_.flight_offset * s.dh);
   t.stance = s.stance;
   return t;
 }
 
-double innerStrokeScale(const TrajectoryShape& shape, double frequency, double dy, double yaw_rate,
-                        double gain, double toe_y, double hip_x) {
+double innerStrokeScale(const TrajectoryShape& shape, double frequency, double dy, double yaw_rate, double gain,
+                        double toe_y, double hip_x) {
   if (gain == 0.0 || dy == 0.0 || toe_y * dy <= 0.0) return 1.0;  // outer side, or straight
   const double omega_dy = std::abs(dy) * shape.stroke_length * frequency / (shape.duty_cycle * std::abs(hip_x));
   const double omega = std::clamp(dy > 0.0 ? yaw_rate : -yaw_rate, 0.0, omega_dy);  // yaw towards DY
   return 1.0 - gain * 2.0 * omega * std::abs(toe_y) * shape.duty_cycle / (shape.stroke_length * frequency);
 }
 
-double dySign(Leg leg) {
-  return (leg == Leg::kFrontLeft || leg == Leg::kFrontRight) ? 1.0 : -1.0;
-}
+double dySign(Leg leg) { return (leg == Leg::kFrontLeft || leg == Leg::kFrontRight) ? 1.0 : -1.0; }
 
 bool inPairA(Leg leg) { return leg == Leg::kFrontLeft || leg == Leg::kRearRight; }
 

@@ -51,8 +51,8 @@ TrotController::TrotController(const RobotDescription& description, const GaitPa
       gains_(params.gains()),
       trajectory_(params.shape()),
       schedule_(params.startup_duration, params.initialCommand()),
-      legs_{LegKinematics(description.legs[0]), LegKinematics(description.legs[1]),
-            LegKinematics(description.legs[2]), LegKinematics(description.legs[3])} {}
+      legs_{LegKinematics(description.legs[0]), LegKinematics(description.legs[1]), LegKinematics(description.legs[2]),
+            LegKinematics(description.legs[3])} {}
 
 void TrotController::reset(const RobotState& state) {
   schedule_.reset(state.time);
@@ -67,8 +67,7 @@ void TrotController::setCommand(const GaitCommand& command) {
   schedule_.setCommand(clampToDomain(command, &command_warning_));
 }
 
-ToeTarget TrotController::legTarget(Leg leg, double leg_phase,
-                                    const LegKinematics& kinematics) const {
+ToeTarget TrotController::legTarget(Leg leg, double leg_phase, const LegKinematics& kinematics) const {
   const double offset = kinematics.geometry().abad_offset;
   ToeTarget target;
   if (schedule_.inStartup()) {
@@ -116,7 +115,8 @@ JointVector TrotController::update(const RobotState& state, double /*dt*/) {
 
     s.phase = legPhase(leg, schedule_.stridePhase(), params_.duty_cycle);
     ToeTarget target = legTarget(leg, s.phase, kinematics);
-    if (!schedule_.inStartup()) target.position += trunkFeedbackOffset(params_, kinematics.geometry().abad_origin, motion);
+    if (!schedule_.inStartup())
+      target.position += trunkFeedbackOffset(params_, kinematics.geometry().abad_origin, motion);
     s.stance = target.stance;
     s.clamped = false;
     // Keep the target below the hip by at least the shortest reachable leg, so
@@ -146,8 +146,7 @@ JointVector TrotController::standingJointAngles() const {
   JointVector q = JointVector::Zero();
   for (Leg leg : kAllLegs) {
     const LegKinematics& kinematics = legs_[static_cast<int>(leg)];
-    VirtualVector x =
-        kinematics.virtualFromToe(trajectory_.standPoint(kinematics.geometry().abad_offset));
+    VirtualVector x = kinematics.virtualFromToe(trajectory_.standPoint(kinematics.geometry().abad_offset));
     x(kVirtualR) = std::clamp(x(kVirtualR), kinematics.minLength(), kinematics.maxLength());
     LegJointVector leg_q = LegJointVector::Zero();
     kinematics.jointAngles(x, &leg_q);  // @pre: reachable (checkWorkspace())
@@ -156,8 +155,7 @@ JointVector TrotController::standingJointAngles() const {
   return q;
 }
 
-Status TrotController::checkWorkspace(const RobotDescription& description,
-                                      const GaitParams& params) {
+Status TrotController::checkWorkspace(const RobotDescription& description, const GaitParams& params) {
   const Status valid = params.validate();
   if (!valid.ok()) return valid;
   const ToeTrajectory trajectory(params.shape());
@@ -166,18 +164,15 @@ Status TrotController::checkWorkspace(const RobotDescription& description,
     const double offset = kinematics.geometry().abad_offset;
     auto reachable = [&](const Eigen::Vector3d& toe, const std::string& where) {
       LegJointVector q;
-      Status s = toe.z() <= -kinematics.minLength()
-                     ? kinematics.jointAngles(kinematics.virtualFromToe(toe), &q)
-                     : Status::failure("toe less than the shortest leg below the hip");
+      Status s = toe.z() <= -kinematics.minLength() ? kinematics.jointAngles(kinematics.virtualFromToe(toe), &q)
+                                                    : Status::failure("toe less than the shortest leg below the hip");
       if (s.ok()) return s;
-      return Status::failure(std::string("leg ") + llama_description::legPrefix(leg) + " " +
-                             where + ": " + s.error);
+      return Status::failure(std::string("leg ") + llama_description::legPrefix(leg) + " " + where + ": " + s.error);
     };
     Status s = reachable(trajectory.standPoint(offset), "standing");
     if (!s.ok()) return s;
     for (double dy : {kControlDomain.dy.min, 0.0, kControlDomain.dy.max}) {
-      std::vector<double> phases = {trajectory.touchdownPhase(), trajectory.liftoffPhase(),
-                                    trajectory.apexPhase()};
+      std::vector<double> phases = {trajectory.touchdownPhase(), trajectory.liftoffPhase(), trajectory.apexPhase()};
       for (int k = 0; k < kWorkspaceSamples; ++k) phases.push_back(k / double(kWorkspaceSamples));
       // The outer stroke and the shortest inner one (yaw rate at the bound of innerStrokeScale()).
       const Eigen::Vector3d& hip = kinematics.geometry().abad_origin;

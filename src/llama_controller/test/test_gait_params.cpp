@@ -31,9 +31,7 @@ std::string writeGaitFile(const std::string& name, const std::map<std::string, s
   return path;
 }
 
-bool mentions(const Status& s, const std::string& word) {
-  return s.error.find(word) != std::string::npos;
-}
+bool mentions(const Status& s, const std::string& word) { return s.error.find(word) != std::string::npos; }
 
 TEST(GaitParamsTest, DefaultsAreTableII) {
   const GaitParams p;
@@ -87,8 +85,7 @@ TEST(GaitParamsTest, ValueOutsideItsBoundIsRejectedNamingTheKey) {
     const double span = info.bounds.max - info.bounds.min;
     for (double value : {info.bounds.max + 0.1 * span, info.bounds.min - 0.1 * span}) {
       std::ostringstream entry;
-      entry << "{value: " << value << ", min: " << info.bounds.min << ", max: " << info.bounds.max
-            << "}";
+      entry << "{value: " << value << ", min: " << info.bounds.min << ", max: " << info.bounds.max << "}";
       GaitParams p;
       p.b_r = 777.0;
       const Status s = loadGaitParams(writeGaitFile("out_of_bound", {{info.key, entry.str()}}), &p);
@@ -102,8 +99,7 @@ TEST(GaitParamsTest, ValueOutsideItsBoundIsRejectedNamingTheKey) {
 TEST(GaitParamsTest, NaNIsRejectedNamingTheKey) {
   for (const GaitParamInfo& info : gaitParamTable()) {
     GaitParams p;
-    const Status s = loadGaitParams(
-        writeGaitFile("nan", {{info.key, "{value: .nan, min: 0, max: 1}"}}), &p);
+    const Status s = loadGaitParams(writeGaitFile("nan", {{info.key, "{value: .nan, min: 0, max: 1}"}}), &p);
     EXPECT_FALSE(s.ok()) << info.key;
     EXPECT_TRUE(mentions(s, info.key)) << s.error;
     EXPECT_TRUE(mentions(s, "finite")) << s.error;
@@ -138,8 +134,7 @@ TEST(GaitParamsTest, StructuralErrorsNameTheKey) {
 TEST(GaitParamsTest, NarrowedBoundsAreKeptAndEnforced) {
   GaitParams p;
   GaitBounds bounds;
-  Status s = loadGaitParams(
-      writeGaitFile("narrow", {{"frequency", "{value: 4.0, min: 3.0, max: 5.0}"}}), &p, &bounds);
+  Status s = loadGaitParams(writeGaitFile("narrow", {{"frequency", "{value: 4.0, min: 3.0, max: 5.0}"}}), &p, &bounds);
   ASSERT_TRUE(s.ok()) << s.error;
   EXPECT_EQ(p.frequency, 4.0);
   EXPECT_EQ(bounds[3].min, 3.0);

@@ -65,13 +65,10 @@ TEST_F(LegKinematicsTest, SignConventions) {
   toe = left.toeFromVirtual({0.4, 0.0, 0.2});
   EXPECT_GT(toe.y(), left.geometry().abad_offset);
   // Straightening the (negative) knee lengthens the leg.
-  EXPECT_GT(left.virtualCoordinates({0, 0, -0.5})(kVirtualR),
-            left.virtualCoordinates({0, 0, -1.0})(kVirtualR));
+  EXPECT_GT(left.virtualCoordinates({0, 0, -0.5})(kVirtualR), left.virtualCoordinates({0, 0, -1.0})(kVirtualR));
   // Longest leg at the straightest knee limit, shortest at the most bent one.
-  EXPECT_NEAR(left.maxLength(),
-              left.virtualCoordinates({0, 0, left.geometry().knee_limits(1)})(kVirtualR), 1e-12);
-  EXPECT_NEAR(left.minLength(),
-              left.virtualCoordinates({0, 0, left.geometry().knee_limits(0)})(kVirtualR), 1e-12);
+  EXPECT_NEAR(left.maxLength(), left.virtualCoordinates({0, 0, left.geometry().knee_limits(1)})(kVirtualR), 1e-12);
+  EXPECT_NEAR(left.minLength(), left.virtualCoordinates({0, 0, left.geometry().knee_limits(0)})(kVirtualR), 1e-12);
 }
 
 TEST_F(LegKinematicsTest, ForwardInverseRoundTripAtRandomPoses) {
@@ -132,10 +129,8 @@ TEST_F(LegKinematicsTest, ToeVelocityMapsToTheJacobianRates) {
       const VirtualVector x = k.virtualCoordinates(q);
       if (std::abs(x(kVirtualPhi)) > M_PI / 2 - 0.2) continue;  // R cos(phi) far from 0
       const LegJointVector qd = randomVector(5.0);
-      const Eigen::Vector3d toe_velocity =
-          (k.toePosition(q + h * qd) - k.toePosition(q - h * qd)) / (2 * h);
-      EXPECT_LT((k.virtualRateFromToe(x, toe_velocity) - k.jacobian(q) * qd).norm(), 1e-6)
-          << q.transpose();
+      const Eigen::Vector3d toe_velocity = (k.toePosition(q + h * qd) - k.toePosition(q - h * qd)) / (2 * h);
+      EXPECT_LT((k.virtualRateFromToe(x, toe_velocity) - k.jacobian(q) * qd).norm(), 1e-6) << q.transpose();
     }
   }
 }

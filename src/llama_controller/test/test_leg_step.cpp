@@ -29,10 +29,10 @@ using llama_description::jointIndex;
 using llama_description::JointVector;
 using llama_description::LegJoint;
 
-constexpr double kDt = 0.0005;       // control step [s]
-constexpr int kSubsteps = 10;        // plant integration steps per control step
-constexpr double kStep = 0.03;       // step in R [m]
-constexpr double kDuration = 0.25;   // [s]
+constexpr double kDt = 0.0005;      // control step [s]
+constexpr int kSubsteps = 10;       // plant integration steps per control step
+constexpr double kStep = 0.03;      // step in R [m]
+constexpr double kDuration = 0.25;  // [s]
 
 /// A rigid body in the sagittal (x, z) plane of its link frame.
 struct PlanarBody {
@@ -45,14 +45,12 @@ PlanarBody merge(const PlanarBody& a, const PlanarBody& b) {
   PlanarBody m;
   m.mass = a.mass + b.mass;
   m.com = (a.mass * a.com + b.mass * b.com) / m.mass;
-  m.inertia = a.inertia + a.mass * (a.com - m.com).squaredNorm() + b.inertia +
-              b.mass * (b.com - m.com).squaredNorm();
+  m.inertia = a.inertia + a.mass * (a.com - m.com).squaredNorm() + b.inertia + b.mass * (b.com - m.com).squaredNorm();
   return m;
 }
 
 /// The link's inertial block, shifted by @p offset (x, z) of its frame in the body's frame.
-PlanarBody bodyOf(const urdf::ModelInterface& model, const std::string& link,
-                  const Eigen::Vector2d& offset) {
+PlanarBody bodyOf(const urdf::ModelInterface& model, const std::string& link, const Eigen::Vector2d& offset) {
   const auto l = model.getLink(link);
   EXPECT_TRUE(l && l->inertial) << link;
   const auto& in = *l->inertial;
@@ -90,8 +88,7 @@ class SagittalLeg {
 
   /// q'' for joint torques @p tau; Coriolis and centrifugal terms from the
   /// Christoffel symbols of M (derivatives by central differences).
-  Eigen::Vector2d acceleration(const Eigen::Vector2d& q, const Eigen::Vector2d& qd,
-                               const Eigen::Vector2d& tau) const {
+  Eigen::Vector2d acceleration(const Eigen::Vector2d& q, const Eigen::Vector2d& qd, const Eigen::Vector2d& tau) const {
     const double h = 1e-6;
     Eigen::Matrix2d dm[2];
     for (int k = 0; k < 2; ++k) {
@@ -183,8 +180,7 @@ class LegStepTest : public ::testing::Test {
                               k2x = qd + 0.5 * h * k1v;
         const Eigen::Vector2d k3v = plant.acceleration(q + 0.5 * h * k2x, qd + 0.5 * h * k2v, tau),
                               k3x = qd + 0.5 * h * k2v;
-        const Eigen::Vector2d k4v = plant.acceleration(q + h * k3x, qd + h * k3v, tau),
-                              k4x = qd + h * k3v;
+        const Eigen::Vector2d k4v = plant.acceleration(q + h * k3x, qd + h * k3v, tau), k4x = qd + h * k3v;
         q += h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x);
         qd += h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
       }
@@ -224,10 +220,11 @@ class LegStepTest : public ::testing::Test {
       EXPECT_LT(worst, 0.03) << "largest deviation from the prediction, in units of the step";
       EXPECT_GT(min_error, -0.01) << "overshoot";
       EXPECT_LT(max_phi, 0.05) << "phi held while R moves";
-      std::printf("[ leg %s ] K_R %.0f B_R %.0f: m_eff %.3f kg, zeta %.2f, 1/e time sim %.2f ms, "
-                  "predicted %.2f ms, worst deviation %.3f, max |phi| %.4f rad\n",
-                  llama_description::legPrefix(leg), params.k_r, params.b_r, mass, zeta,
-                  1e3 * t_sim, 1e3 * t_pred, worst, max_phi);
+      std::printf(
+          "[ leg %s ] K_R %.0f B_R %.0f: m_eff %.3f kg, zeta %.2f, 1/e time sim %.2f ms, "
+          "predicted %.2f ms, worst deviation %.3f, max |phi| %.4f rad\n",
+          llama_description::legPrefix(leg), params.k_r, params.b_r, mass, zeta, 1e3 * t_sim, 1e3 * t_pred, worst,
+          max_phi);
     }
   }
 

@@ -186,9 +186,8 @@ TEST(ToeTrajectoryTest, InnerStrokeIsShorterSoThatTheDiagonalPairDoesNotScrub) {
       const ToeTarget outer = t.target(0.1, kF, dy, 1.0, -kOffset, k_outer);
       ASSERT_TRUE(inner.stance && outer.stance);
       EXPECT_NEAR(outer.velocity.x(), -s.stroke_length * kF / s.duty_cycle, 1e-12);  // the outer keeps L_stroke
-      EXPECT_NEAR(inner.velocity.x() - outer.velocity.x(), 2 * std::min(omega, std::abs(dy) * s.stroke_length * kF /
-                                                                                     (s.duty_cycle * hip_x)) * toe_y,
-                  1e-12)
+      EXPECT_NEAR(inner.velocity.x() - outer.velocity.x(),
+                  2 * std::min(omega, std::abs(dy) * s.stroke_length * kF / (s.duty_cycle * hip_x)) * toe_y, 1e-12)
           << "dy " << dy << " omega " << omega;
       // The lateral sweep, i.e. DY's reading, is the same for both.
       EXPECT_EQ(inner.velocity.y(), outer.velocity.y());

@@ -63,9 +63,7 @@ TEST_F(TrotControllerTest, WorkspaceCheck) {
 TEST_F(TrotControllerTest, StandingPoseNeedsNoTorqueDuringStartup) {
   TrotController c(description_, GaitParams());
   // The stance of the start-up is the description's own standing pose at L_nom.
-  EXPECT_LT((c.standingJointAngles() - llama_description::standingPose(description_, 0.40))
-                .cwiseAbs()
-                .maxCoeff(),
+  EXPECT_LT((c.standingJointAngles() - llama_description::standingPose(description_, 0.40)).cwiseAbs().maxCoeff(),
             1e-12);
   for (double t : {0.0, 0.3, 0.9}) {
     const JointVector tau = c.update(standingState(c, t), kDt);
@@ -276,7 +274,8 @@ TEST(TrunkFeedback, LengthensTheLegsUnderALowHipAndPlacesTheFeetAheadOfTheSidewa
 TEST(TrunkFeedback, TrunkMotionIsInTheTrunksFrame) {
   RobotState s;
   const double yaw = 1.2, pitch = -0.07, roll = 0.11;
-  s.base_orientation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+  s.base_orientation = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                       Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
                        Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
   s.base_linear_velocity = s.base_orientation * Eigen::Vector3d(1.0, 0.25, -0.1);
   s.base_angular_velocity = s.base_orientation * Eigen::Vector3d(0.3, -0.2, 0.5);
@@ -302,9 +301,10 @@ TEST_F(TrotControllerTest, TrunkFeedbackMovesTheToeTargetsAfterTheStartupOnly) {
     a.update(s, kDt);
     b.update(s, kDt);
     for (Leg leg : kAllLegs) {
-      const Eigen::Vector3d expected = t < closed.startup_duration
-          ? Eigen::Vector3d::Zero()
-          : trunkFeedbackOffset(closed, b.legKinematics(leg).geometry().abad_origin, trunkMotion(s));
+      const Eigen::Vector3d expected =
+          t < closed.startup_duration
+              ? Eigen::Vector3d::Zero()
+              : trunkFeedbackOffset(closed, b.legKinematics(leg).geometry().abad_origin, trunkMotion(s));
       EXPECT_LT((b.legStatus(leg).toe_target - a.legStatus(leg).toe_target - expected).norm(), 1e-12) << "t = " << t;
     }
   }
@@ -340,8 +340,8 @@ TEST_F(TrotControllerTest, InnerLegsStrokeShorterInATurnAndNothingChangesStraigh
   GaitParams ours;
   ASSERT_EQ(ours.inner_stroke_gain, 1.0);
   ours.lateral_velocity_gain = paper.lateral_velocity_gain = 0.0;  // a yaw rate alone moves nothing else
-  const double until = 2.0;  // start-up 1 s, then 9 strides
-  for (double yaw : {0.0, 0.4, -0.4}) {  // DY = 0: the stroke never depends on the yaw
+  const double until = 2.0;                                        // start-up 1 s, then 9 strides
+  for (double yaw : {0.0, 0.4, -0.4}) {                            // DY = 0: the stroke never depends on the yaw
     TrotController a(description_, paper), b(description_, ours);
     const RobotState standing = standingState(a, 0.0);
     const auto ea = runYawing(&a, standing, yaw, until), eb = runYawing(&b, standing, yaw, until);

@@ -37,10 +37,10 @@ double MotorParams::jointEffortLimit() const { return gear_ratio * stall_torque;
 double MotorParams::jointVelocityLimit() const { return noLoadSpeed() / gear_ratio; }
 
 Status MotorParams::validate() const {
-  for (const auto& [key, value] :
-       {std::pair<const char*, double>{"stall_torque", stall_torque},
-        {"no_load_speed_rpm", no_load_speed_rpm}, {"gear_ratio", gear_ratio},
-        {"torque_constant", torque_constant}}) {
+  for (const auto& [key, value] : {std::pair<const char*, double>{"stall_torque", stall_torque},
+                                   {"no_load_speed_rpm", no_load_speed_rpm},
+                                   {"gear_ratio", gear_ratio},
+                                   {"torque_constant", torque_constant}}) {
     Status s = positive(key, value);
     if (!s.ok()) return s;
   }
@@ -49,14 +49,14 @@ Status MotorParams::validate() const {
 }
 
 Status ContactParams::validate() const {
-  for (const auto& [key, value] : {std::pair<const char*, double>{"stiffness", stiffness},
-                                   {"stick_velocity", stick_velocity}}) {
+  for (const auto& [key, value] :
+       {std::pair<const char*, double>{"stiffness", stiffness}, {"stick_velocity", stick_velocity}}) {
     Status s = positive(key, value);
     if (!s.ok()) return s;
   }
-  for (const auto& [key, value] :
-       {std::pair<const char*, double>{"damping", damping}, {"static_friction", static_friction},
-        {"kinetic_friction", kinetic_friction}}) {
+  for (const auto& [key, value] : {std::pair<const char*, double>{"damping", damping},
+                                   {"static_friction", static_friction},
+                                   {"kinetic_friction", kinetic_friction}}) {
     Status s = nonNegative(key, value);
     if (!s.ok()) return s;
   }

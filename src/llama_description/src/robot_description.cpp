@@ -28,19 +28,14 @@ const char* legPrefix(Leg leg) {
 }
 
 std::string jointName(int index) {
-  return std::string(legPrefix(static_cast<Leg>(index / kJointsPerLeg))) + "_" +
-         kJointSuffix[index % kJointsPerLeg];
+  return std::string(legPrefix(static_cast<Leg>(index / kJointsPerLeg))) + "_" + kJointSuffix[index % kJointsPerLeg];
 }
 
 std::string footLinkName(Leg leg) { return std::string(legPrefix(leg)) + "_foot"; }
 
 std::string defaultUrdfFile() { return std::string(LLAMA_DESCRIPTION_SHARE_DIR) + "/urdf/llama.urdf"; }
-std::string defaultMotorsFile() {
-  return std::string(LLAMA_DESCRIPTION_SHARE_DIR) + "/config/motors.yaml";
-}
-std::string defaultContactFile() {
-  return std::string(LLAMA_DESCRIPTION_SHARE_DIR) + "/config/contact.yaml";
-}
+std::string defaultMotorsFile() { return std::string(LLAMA_DESCRIPTION_SHARE_DIR) + "/config/motors.yaml"; }
+std::string defaultContactFile() { return std::string(LLAMA_DESCRIPTION_SHARE_DIR) + "/config/contact.yaml"; }
 
 JointVector standingPose(const RobotDescription& description, double leg_length) {
   JointVector q = JointVector::Zero();
@@ -76,8 +71,7 @@ Status loadRobotDescription(const std::string& urdf_file, RobotDescription* desc
   auto base = model->getLink("base_link");
   if (!base || !base->inertial) return Status::failure(urdf_file + ": no base_link with inertia");
   d.trunk_mass = base->inertial->mass;
-  auto base_box = base->collision ? std::dynamic_pointer_cast<urdf::Box>(base->collision->geometry)
-                                  : nullptr;
+  auto base_box = base->collision ? std::dynamic_pointer_cast<urdf::Box>(base->collision->geometry) : nullptr;
   if (!base_box) return Status::failure(urdf_file + ": base_link needs a box collision");
   d.trunk_size = toEigen(base_box->dim);
 

@@ -82,8 +82,7 @@ TEST(MotorParams, RejectsUnknownKeyAndWrongType) {
   std::string text = kMotors;
   text.replace(text.find("1.95"), 4, "abc");
   s = loadMotorParams(writeTemp("m5.yaml", text), &p);
-  EXPECT_NE(s.error.find("'torque_constant' must be a number, got 'abc'"), std::string::npos)
-      << s.error;
+  EXPECT_NE(s.error.find("'torque_constant' must be a number, got 'abc'"), std::string::npos) << s.error;
   s = loadMotorParams("/nonexistent.yaml", &p);
   EXPECT_FALSE(s.ok());
 }

@@ -105,8 +105,8 @@ TEST_F(UrdfTest, StandingEnvelopeIs07x04x05) {
 
 TEST(UrdfGenerator, CommittedFileMatchesGenerator) {
   const std::string out = testing::TempDir() + "/llama_generated.urdf";
-  const std::string cmd = std::string("/usr/bin/python3 ") + LLAMA_DESCRIPTION_SOURCE_DIR +
-                          "/scripts/generate_urdf.py " + out;
+  const std::string cmd =
+      std::string("/usr/bin/python3 ") + LLAMA_DESCRIPTION_SOURCE_DIR + "/scripts/generate_urdf.py " + out;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   EXPECT_EQ(readFile(out), readFile(std::string(LLAMA_DESCRIPTION_SOURCE_DIR) + "/urdf/llama.urdf"))
       << "urdf/llama.urdf is stale: rerun scripts/generate_urdf.py urdf/llama.urdf";

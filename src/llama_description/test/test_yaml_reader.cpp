@@ -73,7 +73,8 @@ TEST(YamlReader, NonStringKeyIsAnErrorNotAnException) {
 
 TEST(YamlReader, WrongTypeNamesTheKey) {
   YamlReader r;
-  ASSERT_TRUE(YamlReader::open(writeTemp("r7.yaml", "a: abc\nn: 2.5\nflag: maybe\nm: {x: 1}\nbig: .inf\nu: -1\n"), &r).ok());
+  ASSERT_TRUE(
+      YamlReader::open(writeTemp("r7.yaml", "a: abc\nn: 2.5\nflag: maybe\nm: {x: 1}\nbig: .inf\nu: -1\n"), &r).ok());
   double a = 0, m = 0, big = 0;
   int n = 0;
   bool flag = false;
@@ -105,9 +106,10 @@ TEST(YamlReader, NestedMapsCarryTheirContext) {
 TEST(YamlReader, FileErrors) {
   YamlReader r;
   EXPECT_TRUE(mentions(YamlReader::open("/nonexistent/x.yaml", &r), "/nonexistent/x.yaml"));
-  EXPECT_TRUE(mentions(YamlReader::open(writeTemp("r9.yaml", "- 1\n- 2\n"), &r, "a map of things"), "expected a map of things"));
+  EXPECT_TRUE(mentions(YamlReader::open(writeTemp("r9.yaml", "- 1\n- 2\n"), &r, "a map of things"),
+                       "expected a map of things"));
   EXPECT_FALSE(YamlReader::open(writeTemp("r10.yaml", "a: [1\n"), &r).ok());  // a syntax error
-  EXPECT_TRUE(YamlReader::open(writeTemp("r11.yaml", ""), &r).ok());         // an empty file: no keys
+  EXPECT_TRUE(YamlReader::open(writeTemp("r11.yaml", ""), &r).ok());          // an empty file: no keys
   EXPECT_TRUE(r.keys().empty());
 }
 

@@ -4,11 +4,10 @@
 // planner, the time to the first solution and the cost after equal time budgets (median over
 // trials) as a Markdown table.
 // Run: rosrun llama_experiments ompl_compare [--trials N] [--budgets 0.1,1] [--first-cap S] [--seed S]
-#include <CLI/CLI.hpp>
 #include <ompl/base/Goal.h>
-#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/goals/GoalRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/control/PathControl.h>
@@ -20,6 +19,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -64,7 +64,9 @@ ob::StateSpacePtr makeSpace(const sbmpo_planner::OccupancyGrid& grid) {
 const ob::SE2StateSpace::StateType& pose(const ob::State* s) {
   return *s->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0);
 }
-double& strideCost(ob::State* s) { return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0]; }
+double& strideCost(ob::State* s) {
+  return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0];
+}
 double strideCost(const ob::State* s) {
   return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0];
 }
@@ -82,7 +84,8 @@ class XYProjection : public ob::ProjectionEvaluator {
 
 class StridePropagator : public oc::StatePropagator {
  public:
-  StridePropagator(const oc::SpaceInformationPtr& si, const Planner& planner) : oc::StatePropagator(si), planner_(planner) {}
+  StridePropagator(const oc::SpaceInformationPtr& si, const Planner& planner)
+      : oc::StatePropagator(si), planner_(planner) {}
   void propagate(const ob::State* from, const oc::Control* control, double /*duration*/, ob::State* to) const override {
     const double* u = control->as<oc::RealVectorControlSpace::ControlType>()->values;
     const Pose2D s{pose(from).getX(), pose(from).getY(), pose(from).getYaw()};
@@ -103,7 +106,9 @@ class StrideCostObjective : public ob::OptimizationObjective {
  public:
   explicit StrideCostObjective(const ob::SpaceInformationPtr& si) : ob::OptimizationObjective(si) {}
   ob::Cost stateCost(const ob::State* /*s*/) const override { return identityCost(); }
-  ob::Cost motionCost(const ob::State* /*a*/, const ob::State* b) const override { return ob::Cost(std::max(0.0, strideCost(b))); }
+  ob::Cost motionCost(const ob::State* /*a*/, const ob::State* b) const override {
+    return ob::Cost(std::max(0.0, strideCost(b)));
+  }
 };
 
 class DiscGoal : public ob::GoalRegion {
@@ -127,7 +132,6 @@ class ObservableSST : public oc::SST {
   bool hasSolution() const { return std::isfinite(prevSolutionCost_.value()); }
 };
 
-
 double pathCost(const oc::PathControl& path) {
   double c = 0.0;
   for (std::size_t i = 1; i < path.getStateCount(); ++i) c += strideCost(path.getState(i));
@@ -136,8 +140,8 @@ double pathCost(const oc::PathControl& path) {
 
 /// One OMPL run: a fresh setup and planner, solve() until @p budget seconds or, with
 /// @p stop_at_first, the first exact solution; NaN when no exact solution.
-double runOmpl(const std::string& name, const PlanningProblem& pr, const Planner& planner, double budget, bool stop_at_first,
-               double* elapsed) {
+double runOmpl(const std::string& name, const PlanningProblem& pr, const Planner& planner, double budget,
+               bool stop_at_first, double* elapsed) {
   auto space = makeSpace(pr.grid);
   space->registerDefaultProjection(std::make_shared<XYProjection>(space));
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
@@ -154,7 +158,8 @@ double runOmpl(const std::string& name, const PlanningProblem& pr, const Planner
   si->setMinMaxControlDuration(1, 1);  // one control per stride
   const sbmpo_planner::CollisionChecker& checker = planner.collisionChecker();
   ss.setStateValidityChecker([&checker, si](const ob::State* s) {
-    return strideCost(s) >= 0.0 && si->satisfiesBounds(s) && !checker.blocked(pose(s).getX(), pose(s).getY(), pose(s).getYaw());
+    return strideCost(s) >= 0.0 && si->satisfiesBounds(s) &&
+           !checker.blocked(pose(s).getX(), pose(s).getY(), pose(s).getYaw());
   });
   ss.setStatePropagator(std::make_shared<StridePropagator>(si, planner));
   ob::ScopedState<> start(space);
@@ -165,10 +170,14 @@ double runOmpl(const std::string& name, const PlanningProblem& pr, const Planner
   ss.setStartState(start);
   ss.setGoal(std::make_shared<DiscGoal>(si, pr.goal));
   ss.getProblemDefinition()->setOptimizationObjective(std::make_shared<StrideCostObjective>(si));
-  if (name == "SST") ss.setPlanner(std::make_shared<ObservableSST>(si));
-  else if (name == "RRT") ss.setPlanner(std::make_shared<oc::RRT>(si));
-  else if (name == "KPIECE1") ss.setPlanner(std::make_shared<oc::KPIECE1>(si));
-  else ss.setPlanner(std::make_shared<oc::PDST>(si));
+  if (name == "SST")
+    ss.setPlanner(std::make_shared<ObservableSST>(si));
+  else if (name == "RRT")
+    ss.setPlanner(std::make_shared<oc::RRT>(si));
+  else if (name == "KPIECE1")
+    ss.setPlanner(std::make_shared<oc::KPIECE1>(si));
+  else
+    ss.setPlanner(std::make_shared<oc::PDST>(si));
   ss.setup();
   const Clock::time_point t0 = Clock::now();
   ob::PlannerTerminationCondition ptc = ob::timedPlannerTerminationCondition(budget);
@@ -179,18 +188,19 @@ double runOmpl(const std::string& name, const PlanningProblem& pr, const Planner
   auto* sst = dynamic_cast<ObservableSST*>(ss.getPlanner().get());
   if (stop_at_first && sst != nullptr) {
     ptc = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&] {
-      if (!seen && sst->hasSolution()) {
-        seen = true;
-        first_seen = Clock::now();
-      }
-      return seen;
-    }));
+                                              if (!seen && sst->hasSolution()) {
+                                                seen = true;
+                                                first_seen = Clock::now();
+                                              }
+                                              return seen;
+                                            }));
   } else if (stop_at_first) {
     ptc = ob::plannerOrTerminationCondition(ptc, ob::exactSolnPlannerTerminationCondition(ss.getProblemDefinition()));
   }
   const ob::PlannerStatus status = ss.solve(ptc);
   *elapsed = std::chrono::duration<double>((seen ? first_seen : Clock::now()) - t0).count();
-  if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath()) return std::numeric_limits<double>::quiet_NaN();
+  if (status != ob::PlannerStatus::EXACT_SOLUTION || !ss.haveExactSolutionPath())
+    return std::numeric_limits<double>::quiet_NaN();
   return pathCost(ss.getSolutionPath());
 }
 
@@ -275,9 +285,11 @@ int main(int argc, char** argv) {
       // In the OMPL planners' terms (their objective): the steady strides' costs, without the start,
       // the transitions or the keep-clear penalty that SBMPO's own cost adds (and optimised with).
       double steady = 0.0;
-      for (const sbmpo_planner::PlannedStride& st : plan.strides) steady += cost == "energy" ? st.energy - st.transition_energy : st.length;
+      for (const sbmpo_planner::PlannedStride& st : plan.strides)
+        steady += cost == "energy" ? st.energy - st.transition_energy : st.length;
       std::printf("| %s | %s | SBMPO (this package) | %.4f |", scenario.c_str(), cost.c_str(), t);
-      for (double b : budgets) std::printf(" %s |", b >= t && plan.found() ? cell(steady, 1, 1, cost_fmt).c_str() : "none");
+      for (double b : budgets)
+        std::printf(" %s |", b >= t && plan.found() ? cell(steady, 1, 1, cost_fmt).c_str() : "none");
       std::printf("\n");
       std::fflush(stdout);
       for (const std::string name : {"SST", "RRT", "KPIECE1", "PDST"}) {
@@ -292,7 +304,8 @@ int main(int argc, char** argv) {
           }
         }
         const double f = median(first, &found);
-        std::printf("| %s | %s | OMPL %s | %s |", scenario.c_str(), cost.c_str(), name.c_str(), cell(f, found, trials, "%.3f").c_str());
+        std::printf("| %s | %s | OMPL %s | %s |", scenario.c_str(), cost.c_str(), name.c_str(),
+                    cell(f, found, trials, "%.3f").c_str());
         for (std::size_t b = 0; b < budgets.size(); ++b) {
           const double m = median(at[b], &found);
           std::printf(" %s |", cell(m, found, trials, cost_fmt).c_str());

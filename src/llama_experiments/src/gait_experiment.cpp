@@ -89,7 +89,8 @@ class WindowMeter {
 }  // namespace
 
 Status GaitExperiment::validate() const {
-  if (!(std::isfinite(duration) && duration > 0.0)) return Status::failure("duration must be a positive number of seconds");
+  if (!(std::isfinite(duration) && duration > 0.0))
+    return Status::failure("duration must be a positive number of seconds");
   if (!(std::isfinite(straight_duration) && straight_duration >= 0.0)) {
     return Status::failure("straight_duration must be a non-negative number of seconds");
   }

@@ -36,7 +36,8 @@ Status SbmpcFollower::initialize(const llama_bullet_sim::PlanFile& plan, const l
   if (!s.ok()) return Status::failure(scenario.file + ": " + s.error);
   s = planFromPlanFile(plan, scenario, &plan_);
   if (!s.ok()) return s;
-  if (!plan_.found() || plan_.strides.empty()) return Status::failure("the plan has no strides (status " + plan.status + ")");
+  if (!plan_.found() || plan_.strides.empty())
+    return Status::failure("the plan has no strides (status " + plan.status + ")");
   decisions_.clear();
   status_ = llama_bullet_sim::FollowerStatus();
   return Status::success();
@@ -50,13 +51,15 @@ std::array<llama_bullet_sim::GaitCommand, 2> SbmpcFollower::begin(const llama_bu
     status_.reason = s.error;
     return {llama_bullet_sim::kStandCommand, llama_bullet_sim::kStandCommand};
   }
-  return {llama_bullet_sim::GaitCommand{first[0].f, first[0].dy}, llama_bullet_sim::GaitCommand{first[1].f, first[1].dy}};
+  return {llama_bullet_sim::GaitCommand{first[0].f, first[0].dy},
+          llama_bullet_sim::GaitCommand{first[1].f, first[1].dy}};
 }
 
 llama_bullet_sim::GaitCommand SbmpcFollower::next(const llama_bullet_sim::Pose2D& measured,
-                                                     const llama_bullet_sim::StrideRecord& finished) {
+                                                  const llama_bullet_sim::StrideRecord& finished) {
   if (status_.failed) return llama_bullet_sim::kStandCommand;
-  const TrackerDecision d = tracker_->next({measured.x, measured.y, wrapAngle(measured.yaw)}, {finished.f, finished.dy});
+  const TrackerDecision d =
+      tracker_->next({measured.x, measured.y, wrapAngle(measured.yaw)}, {finished.f, finished.dy});
   decisions_.push_back(d);
   const TrackerStats& st = tracker_->stats();
   status_.decisions = st.decisions;

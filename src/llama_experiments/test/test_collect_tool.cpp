@@ -37,7 +37,8 @@ std::string slurp(const std::string& file) {
 /// Runs an installed tool (collect is ours, the others stride_model's, found by rosrun in the sourced
 /// workspace) with @p args (a shell fragment).
 Output runTool(const std::string& tool, const std::string& args) {
-  const std::string exe = tool == "collect" ? std::string(LLAMA_EXPERIMENTS_BIN_DIR) + "/collect" : "rosrun stride_model " + tool;
+  const std::string exe =
+      tool == "collect" ? std::string(LLAMA_EXPERIMENTS_BIN_DIR) + "/collect" : "rosrun stride_model " + tool;
   const std::string out = tempPath("stdout"), err = tempPath("stderr");
   const std::string cmd = exe + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
@@ -93,7 +94,8 @@ TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {
     ts << "max_epochs: 8\nsettle_strides: 0\n";
   }
   const std::string bag = dir + "/strides.bag";
-  const Output c = runTool("collect", "--source synthetic --jobs 2 --json --config " + dir + "/collect.yaml --out " + bag);
+  const Output c =
+      runTool("collect", "--source synthetic --jobs 2 --json --config " + dir + "/collect.yaml --out " + bag);
   ASSERT_EQ(c.code, 0) << c.err;
   const nlohmann::json cj = nlohmann::json::parse(c.out);
   EXPECT_EQ(cj.at("runs").get<int>(), 3 * 5 + 3);
@@ -102,8 +104,8 @@ TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {
   EXPECT_NE(c.err.find("[ 18/ 18]"), std::string::npos) << c.err;  // progress lines
 
   const std::string model = dir + "/model.json";
-  const Output t = runTool("train", "--json --seed 5 --config " + dir + "/train.yaml --bag " + bag +
-                                        " --out " + model + " --plot-dir " + dir + "/plots");
+  const Output t = runTool("train", "--json --seed 5 --config " + dir + "/train.yaml --bag " + bag + " --out " + model +
+                                        " --plot-dir " + dir + "/plots");
   ASSERT_EQ(t.code, 0) << t.err;
   const nlohmann::json tj = nlohmann::json::parse(t.out);
   EXPECT_EQ(tj.at("samples").get<int>(), 3 * 5 * 6 + 3 * 8);  // start-up strides excluded
@@ -130,7 +132,8 @@ TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {
     std::ofstream ts(dir + "/train2.yaml");
     ts << "max_epochs: 2\n";
   }
-  const Output t2 = runTool("train", "--json --config " + dir + "/train2.yaml --bag " + bag + " --out " + dir + "/m2.json");
+  const Output t2 =
+      runTool("train", "--json --config " + dir + "/train2.yaml --bag " + bag + " --out " + dir + "/m2.json");
   ASSERT_EQ(t2.code, 0) << t2.err;
   const nlohmann::json t2j = nlohmann::json::parse(t2.out);
   const int settling = t2j.at("excluded").at("settling").get<int>();

@@ -7,12 +7,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <utility>
 #include <vector>
-#include <sstream>
 
-#include "llama_experiments/gait_experiment.h"
 #include "llama_controller/gait_params.h"
+#include "llama_experiments/gait_experiment.h"
 
 namespace llama_experiments {
 
@@ -91,7 +91,8 @@ std::pair<double, double> strideScatter(const std::string& gait_file, double f) 
     p2 += s.mean_power * s.mean_power;
   }
   EXPECT_GT(n, 40);
-  return {std::sqrt(std::max(0.0, vy2 / n - (vy / n) * (vy / n))), std::sqrt(std::max(0.0, p2 / n - (p / n) * (p / n)))};
+  return {std::sqrt(std::max(0.0, vy2 / n - (vy / n) * (vy / n))),
+          std::sqrt(std::max(0.0, p2 / n - (p / n) * (p / n)))};
 }
 
 TEST(GaitExperiment, TrunkFeedbackMakesTheSlowTrotRepeatStrideByStride) {
@@ -206,8 +207,8 @@ std::string readFile(const std::string& path) {
 TEST(GaitTools, OptimiserWritesALoadableGaitFileWithinTheBounds) {
   const std::string out = ::testing::TempDir() + "/optimised_gait.yaml";
   std::remove(out.c_str());
-  const std::string cmd = std::string(GAIT_OPTIMIZE) + " --max-evals 3 --duration 2 --out " + out +
-                          " --json > " + ::testing::TempDir() + "/optimise.json 2> /dev/null";
+  const std::string cmd = std::string(GAIT_OPTIMIZE) + " --max-evals 3 --duration 2 --out " + out + " --json > " +
+                          ::testing::TempDir() + "/optimise.json 2> /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   llama_controller::GaitParams p;
   llama_controller::GaitBounds b;
@@ -219,15 +220,15 @@ TEST(GaitTools, OptimiserWritesALoadableGaitFileWithinTheBounds) {
 TEST(GaitTools, SweepWritesOneRowPerRunAndTheFourPlots) {
   const std::string dir = ::testing::TempDir() + "/sweep_test";
   const std::string cmd = std::string(GAIT_SWEEP) + " --out-dir " + dir +
-                          " --f 4.74 --dy -0.06,0.06 --duration 6 --straight 1 --jobs 2 --plot-script " + PLOT_GAIT_SWEEP + " --json > " + dir +
-                          ".json 2> /dev/null";
+                          " --f 4.74 --dy -0.06,0.06 --duration 6 --straight 1 --jobs 2 --plot-script " +
+                          PLOT_GAIT_SWEEP + " --json > " + dir + ".json 2> /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::istringstream rows(readFile(dir + "/sweep.csv"));
   int lines = 0;
   for (std::string line; std::getline(rows, line);) ++lines;
   EXPECT_EQ(lines, 3);  // header + 2 runs
-  for (const char* png : {"fig4_trajectories.png", "fig5a_power_vs_omega.png", "fig5b_speed_vs_omega.png",
-                          "fig5c_speed_vs_power.png"}) {
+  for (const char* png :
+       {"fig4_trajectories.png", "fig5a_power_vs_omega.png", "fig5b_speed_vs_omega.png", "fig5c_speed_vs_power.png"}) {
     EXPECT_GT(readFile(dir + "/" + png).size(), 1000u) << png;
   }
 }

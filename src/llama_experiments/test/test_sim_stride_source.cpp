@@ -32,7 +32,10 @@ TEST(DefaultModel, PredictsTheSimulatorsSteadyTrotWithin10Percent) {
     spec.startup_strides = 3;
     spec.segments = {{point.first, point.second, 48}};
     std::vector<StrideRecord> strides;
-    const Status s = source->run(spec, [&](const StrideRecord& x) { strides.push_back(x); return Status::success(); });
+    const Status s = source->run(spec, [&](const StrideRecord& x) {
+      strides.push_back(x);
+      return Status::success();
+    });
     ASSERT_TRUE(s.ok()) << s.error;
     ASSERT_EQ(strides.size(), 48u);
     double vx = 0.0, energy = 0.0, time = 0.0;
@@ -64,7 +67,10 @@ TEST(SimulatorSource, RunsTheTrotThroughThePlannedCommands) {
   spec.startup_strides = 2;
   spec.segments = {{4.0, 0.0, 4}, {3.0, 0.1, 3}, {4.74, -0.06, 2}};
   std::vector<StrideRecord> strides;
-  const Status s = source->run(spec, [&](const StrideRecord& x) { strides.push_back(x); return Status::success(); });
+  const Status s = source->run(spec, [&](const StrideRecord& x) {
+    strides.push_back(x);
+    return Status::success();
+  });
   ASSERT_TRUE(s.ok()) << s.error;
   ASSERT_EQ(strides.size(), 9u);
   const double planned_f[] = {4.0, 4.0, 4.0, 4.0, 3.0, 3.0, 3.0, 4.74, 4.74};

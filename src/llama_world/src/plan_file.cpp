@@ -74,17 +74,18 @@ Status parsePlanJson(const json& j, PlanFile* plan) {
   }
   if (j.contains("start")) {
     Pose2D start;
-    for (Status t : {object(j, "start", ""), number(j.at("start"), "x", "start.", &start.x),
-                     number(j.at("start"), "y", "start.", &start.y), number(j.at("start"), "yaw", "start.", &start.yaw)}) {
+    for (Status t :
+         {object(j, "start", ""), number(j.at("start"), "x", "start.", &start.x),
+          number(j.at("start"), "y", "start.", &start.y), number(j.at("start"), "yaw", "start.", &start.yaw)}) {
       if (!t.ok()) return t;
     }
     p.start = start;
   }
   if (j.contains("goal")) {
     GoalRegion goal;
-    for (Status t : {object(j, "goal", ""), number(j.at("goal"), "x", "goal.", &goal.x),
-                     number(j.at("goal"), "y", "goal.", &goal.y),
-                     number(j.at("goal"), "tolerance", "goal.", &goal.tolerance)}) {
+    for (Status t :
+         {object(j, "goal", ""), number(j.at("goal"), "x", "goal.", &goal.x),
+          number(j.at("goal"), "y", "goal.", &goal.y), number(j.at("goal"), "tolerance", "goal.", &goal.tolerance)}) {
       if (!t.ok()) return t;
     }
     p.goal = goal;

@@ -54,8 +54,8 @@ Status readPgm(const std::string& file, int* width, int* height, std::vector<int
     }
     return static_cast<bool>(in >> *v);
   };
-  if (!next_int(width) || !next_int(height) || !next_int(max_value) || *width <= 0 || *height <= 0 ||
-      *max_value <= 0 || *max_value > 255) {
+  if (!next_int(width) || !next_int(height) || !next_int(max_value) || *width <= 0 || *height <= 0 || *max_value <= 0 ||
+      *max_value > 255) {
     return Status::failure(file + ": bad PGM header");
   }
   pixels->resize(static_cast<size_t>(*width) * *height);
@@ -203,8 +203,7 @@ Status loadScenario(const std::string& file, Scenario* scenario) {
     if (!obstacles.IsSequence()) return r.fail("'obstacles' must be a list");
     for (size_t i = 0; i < obstacles.size(); ++i) {
       Obstacle o;
-      LLAMA_RETURN_IF_ERROR(
-          readObstacle(obstacles[i], file + ": obstacles[" + std::to_string(i) + "]", &o));
+      LLAMA_RETURN_IF_ERROR(readObstacle(obstacles[i], file + ": obstacles[" + std::to_string(i) + "]", &o));
       s.obstacles.push_back(o);
     }
   }

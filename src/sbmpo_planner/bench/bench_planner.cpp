@@ -92,7 +92,7 @@ void BM_Plan(benchmark::State& state, const std::string& scenario, const std::st
   const PlanningProblem& pr = problem(scenario);
   auto planner = makePlanner(defaults(cost), pr);
   Plan plan = planner->solve(pr.start, pr.goal);  // builds the cached primitives once
-  std::vector<double> times;  // each solve's own planning_time_ms
+  std::vector<double> times;                      // each solve's own planning_time_ms
   times.reserve(static_cast<size_t>(state.max_iterations));
   for (auto _ : state) {
     plan = planner->solve(pr.start, pr.goal);
@@ -108,9 +108,11 @@ void BM_Plan(benchmark::State& state, const std::string& scenario, const std::st
     std::nth_element(times.begin(), times.begin() + static_cast<std::ptrdiff_t>(times.size() / 2), times.end());
     state.counters["solve_median_ms"] = times[times.size() / 2];
   }
-  state.counters["graph_strides"] = static_cast<double>(planner->stats().edges);  // in the graph (blocked ones included)
+  state.counters["graph_strides"] =
+      static_cast<double>(planner->stats().edges);  // in the graph (blocked ones included)
   state.counters["checked"] = static_cast<double>(planner->stats().strides_checked);  // for collisions
-  state.counters["walls"] = static_cast<double>(planner->stats().heuristic_walls);  // the geodesic heuristic goes around
+  state.counters["walls"] =
+      static_cast<double>(planner->stats().heuristic_walls);  // the geodesic heuristic goes around
 }
 
 void BM_SetMap(benchmark::State& state, const std::string& scenario) {
@@ -185,9 +187,11 @@ void registerAll() {
     }
     benchmark::RegisterBenchmark(("BM_SetMap/" + scenario).c_str(), BM_SetMap, scenario)->Unit(benchmark::kMillisecond);
     for (const std::string cost : {"energy", "distance"}) {
-      benchmark::RegisterBenchmark(("BM_Replan/" + scenario + "/" + cost + "/incremental").c_str(), BM_Replan, scenario, cost, true)
+      benchmark::RegisterBenchmark(("BM_Replan/" + scenario + "/" + cost + "/incremental").c_str(), BM_Replan, scenario,
+                                   cost, true)
           ->Unit(benchmark::kMillisecond);
-      benchmark::RegisterBenchmark(("BM_Replan/" + scenario + "/" + cost + "/fresh").c_str(), BM_Replan, scenario, cost, false)
+      benchmark::RegisterBenchmark(("BM_Replan/" + scenario + "/" + cost + "/fresh").c_str(), BM_Replan, scenario, cost,
+                                   false)
           ->Unit(benchmark::kMillisecond);
     }
   }

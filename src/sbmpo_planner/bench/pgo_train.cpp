@@ -51,7 +51,8 @@ Scenario field(std::mt19937* rng) {
   std::uniform_real_distribution<double> ux(1.5, 20.5), uy(-6.0, 6.0), ur(0.3, 0.45);
   for (int tries = 0; sc.obstacles.size() < 22 && tries < 5000; ++tries) {
     const Obstacle c = cylinder(ux(*rng), uy(*rng), ur(*rng));
-    bool ok = std::hypot(c.x - sc.start.x, c.y - sc.start.y) > 2.0 && std::hypot(c.x - sc.goal.x, c.y - sc.goal.y) > 2.0;
+    bool ok =
+        std::hypot(c.x - sc.start.x, c.y - sc.start.y) > 2.0 && std::hypot(c.x - sc.goal.x, c.y - sc.goal.y) > 2.0;
     for (const Obstacle& o : sc.obstacles) ok = ok && std::hypot(c.x - o.x, c.y - o.y) > 1.7;
     if (ok) sc.obstacles.push_back(c);
   }
@@ -116,7 +117,8 @@ int main(int argc, char** argv) {
         planner->setMap(pr.grid);
         Plan plan;
         for (int rep = 0; rep < 10; ++rep) plan = planner->solve(pr.start, pr.goal);
-        std::printf("%s %s %s: %s, %zu expansions\n", argv[a], sc.name.c_str(), cost, toString(plan.status), plan.expansions);
+        std::printf("%s %s %s: %s, %zu expansions\n", argv[a], sc.name.c_str(), cost, toString(plan.status),
+                    plan.expansions);
       }
     }
   }

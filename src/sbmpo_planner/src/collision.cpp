@@ -26,7 +26,8 @@ bool rectangleMeetsSquare(double a, double b, double phi, double cx, double cy, 
 void distanceTransform1d(const float* f, int n, float* d, int* v, float* z) {
   const float inf = std::numeric_limits<float>::infinity();
   auto meet = [f](int q, int p) {
-    return ((f[q] + static_cast<float>(q) * q) - (f[p] + static_cast<float>(p) * p)) / (2.0f * static_cast<float>(q - p));
+    return ((f[q] + static_cast<float>(q) * q) - (f[p] + static_cast<float>(p) * p)) /
+           (2.0f * static_cast<float>(q - p));
   };
   int k = 0;
   v[0] = 0;
@@ -171,7 +172,8 @@ void CollisionChecker::buildClearance() {
   for (int ix = 0; ix < width_; ++ix) {
     // Column with one border sample at each end.
     f[0] = 0.0f;
-    for (int iy = 0; iy < height_; ++iy) f[static_cast<size_t>(iy) + 1] = mask_[static_cast<size_t>(iy) * width_ + ix] != 0 ? 0.0f : inf;
+    for (int iy = 0; iy < height_; ++iy)
+      f[static_cast<size_t>(iy) + 1] = mask_[static_cast<size_t>(iy) * width_ + ix] != 0 ? 0.0f : inf;
     f[static_cast<size_t>(height_) + 1] = 0.0f;
     distanceTransform1d(f.data(), height_ + 2, d.data(), v.data(), z.data());
     for (int iy = 0; iy < height_; ++iy) cols[static_cast<size_t>(iy) * width_ + ix] = d[static_cast<size_t>(iy) + 1];

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace sbmpo_planner {
@@ -20,7 +20,8 @@ CellRect largestRectangle(const std::vector<char>& m, int w, int h) {
   std::vector<int> heights(static_cast<size_t>(w), 0), stack;
   stack.reserve(static_cast<size_t>(w) + 1);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) heights[static_cast<size_t>(x)] = m[static_cast<size_t>(y) * w + x] ? heights[static_cast<size_t>(x)] + 1 : 0;
+    for (int x = 0; x < w; ++x)
+      heights[static_cast<size_t>(x)] = m[static_cast<size_t>(y) * w + x] ? heights[static_cast<size_t>(x)] + 1 : 0;
     stack.clear();
     for (int x = 0; x <= w; ++x) {
       const int hx = x < w ? heights[static_cast<size_t>(x)] : 0;
@@ -74,10 +75,22 @@ std::vector<Box2> extractWalls(const CollisionChecker& checker, double min_lengt
     // Grow back over the whole region (covered cells included) so that touching pieces overlap.
     for (bool grown = true; grown;) {
       grown = false;
-      if (r.x0 > 0 && allTrue(region, w, r.x0 - 1, r.y0, r.x0 - 1, r.y1)) { --r.x0; grown = true; }
-      if (r.x1 + 1 < w && allTrue(region, w, r.x1 + 1, r.y0, r.x1 + 1, r.y1)) { ++r.x1; grown = true; }
-      if (r.y0 > 0 && allTrue(region, w, r.x0, r.y0 - 1, r.x1, r.y0 - 1)) { --r.y0; grown = true; }
-      if (r.y1 + 1 < h && allTrue(region, w, r.x0, r.y1 + 1, r.x1, r.y1 + 1)) { ++r.y1; grown = true; }
+      if (r.x0 > 0 && allTrue(region, w, r.x0 - 1, r.y0, r.x0 - 1, r.y1)) {
+        --r.x0;
+        grown = true;
+      }
+      if (r.x1 + 1 < w && allTrue(region, w, r.x1 + 1, r.y0, r.x1 + 1, r.y1)) {
+        ++r.x1;
+        grown = true;
+      }
+      if (r.y0 > 0 && allTrue(region, w, r.x0, r.y0 - 1, r.x1, r.y0 - 1)) {
+        --r.y0;
+        grown = true;
+      }
+      if (r.y1 + 1 < h && allTrue(region, w, r.x0, r.y1 + 1, r.x1, r.y1 + 1)) {
+        ++r.y1;
+        grown = true;
+      }
     }
     const int sx = r.x1 - r.x0 + 1, sy = r.y1 - r.y0 + 1;
     bool duplicate = false;
@@ -173,17 +186,21 @@ VisibilityFan::VisibilityFan(double tx, double ty, const std::vector<Box2>& wall
 }
 
 std::size_t VisibilityFan::sectorOf(double p) const {
-  const auto it = std::upper_bound(sectors_.begin(), sectors_.end(), p,
-                                   [](double v, const Sector& s) { return v < s.start; });
+  const auto it =
+      std::upper_bound(sectors_.begin(), sectors_.end(), p, [](double v, const Sector& s) { return v < s.start; });
   return it == sectors_.begin() ? sectors_.size() - 1 : static_cast<std::size_t>(it - sectors_.begin()) - 1;
 }
 
 bool VisibilityFan::seesIn(const Sector& k, double x, double y) const {
   switch (k.axis) {
-    case 0: return (x - k.at) * (tx_ - k.at) >= 0.0;
-    case 1: return (y - k.at) * (ty_ - k.at) >= 0.0;
-    case 2: return false;
-    default: return true;
+    case 0:
+      return (x - k.at) * (tx_ - k.at) >= 0.0;
+    case 1:
+      return (y - k.at) * (ty_ - k.at) >= 0.0;
+    case 2:
+      return false;
+    default:
+      return true;
   }
 }
 
@@ -237,9 +254,12 @@ int VisibilityFan::squareVisibility(double x0, double y0, double x1, double y1) 
     } else {
       const double side = (sec.axis == 0 ? tx_ : ty_) - sec.at;
       const double a = ((sec.axis == 0 ? x0 : y0) - sec.at) * side, b = ((sec.axis == 0 ? x1 : y1) - sec.at) * side;
-      if (a >= 0.0 && b >= 0.0) seen = true;
-      else if (a < 0.0 && b < 0.0) hidden = true;
-      else return -1;
+      if (a >= 0.0 && b >= 0.0)
+        seen = true;
+      else if (a < 0.0 && b < 0.0)
+        hidden = true;
+      else
+        return -1;
     }
     if (seen && hidden) return -1;
     const double end = (k + 1 < n ? sectors_[k + 1].start : s0 + 4.0) + turn;
@@ -300,7 +320,8 @@ GeodesicHeuristic::GeodesicHeuristic(const GoalRegion& goal, double cost_per_met
   // Queries scan corners nearest the goal first and stop once no corner can do better.
   std::vector<size_t> order(n);
   for (size_t i = 0; i < n; ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [this](size_t a, size_t b) { return corner_distance_[a] < corner_distance_[b]; });
+  std::sort(order.begin(), order.end(),
+            [this](size_t a, size_t b) { return corner_distance_[a] < corner_distance_[b]; });
   std::vector<Eigen::Vector2d> corners;
   std::vector<double> distance;
   for (size_t i : order) {
@@ -340,7 +361,10 @@ bool clipSegment(double ax, double ay, double bx, double by, const Box2& b, doub
       if (q[k] <= 0.0) return false;
     } else {
       const double t = q[k] / p[k];
-      if (p[k] < 0.0) t0 = std::max(t0, t); else t1 = std::min(t1, t);
+      if (p[k] < 0.0)
+        t0 = std::max(t0, t);
+      else
+        t1 = std::min(t1, t);
     }
   }
   *lo = t0;
@@ -373,7 +397,8 @@ void GeodesicHeuristic::classifySquare(double x0, double y0, double size, CellCl
     for (size_t i = 0; i < n; ++i) {
       const double cx = corners_[i].x(), cy = corners_[i].y();
       const double nx = std::max(0.0, std::max(x0 - cx, cx - x1)), ny = std::max(0.0, std::max(y0 - cy, cy - y1));
-      const double fx = std::max(std::abs(cx - x0), std::abs(cx - x1)), fy = std::max(std::abs(cy - y0), std::abs(cy - y1));
+      const double fx = std::max(std::abs(cx - x0), std::abs(cx - x1)),
+                   fy = std::max(std::abs(cy - y0), std::abs(cy - y1));
       lower[i] = corner_distance_[i] + std::sqrt(nx * nx + ny * ny);
       upper[i] = corner_distance_[i] + std::sqrt(fx * fx + fy * fy);
       size_t k = i;  // insertion by lower bound, ties by index
@@ -405,7 +430,8 @@ namespace {
 /// (Liang-Barsky clip, then the clipped piece's midpoint against the interior, since the piece may
 /// run along the boundary).
 bool entersWall(double ax, double ay, double bx, double by, const Box2& b) {
-  if (std::max(ax, bx) <= b.x_min || std::min(ax, bx) >= b.x_max || std::max(ay, by) <= b.y_min || std::min(ay, by) >= b.y_max) {
+  if (std::max(ax, bx) <= b.x_min || std::min(ax, bx) >= b.x_max || std::max(ay, by) <= b.y_min ||
+      std::min(ay, by) >= b.y_max) {
     return false;  // boxes apart
   }
   double t0, t1;

@@ -24,13 +24,16 @@ Status PlannerParams::validate() const {
   if (!(std::isfinite(xy_resolution) && xy_resolution > 0.0)) return Status::failure("xy_resolution must be positive");
   if (heading_cells < 1 || heading_cells > 4096) return Status::failure("heading_cells must be in [1, 4096]");
   if (fine_xy_factor < 1 || fine_xy_factor > 16) return Status::failure("fine_xy_factor must be in [1, 16]");
-  if (!(std::isfinite(fine_clearance) && fine_clearance >= 0.0)) return Status::failure("fine_clearance must be a non-negative number");
-  if (!(std::isfinite(wall_min_length) && wall_min_length > 0.0)) return Status::failure("wall_min_length must be positive");
+  if (!(std::isfinite(fine_clearance) && fine_clearance >= 0.0))
+    return Status::failure("fine_clearance must be a non-negative number");
+  if (!(std::isfinite(wall_min_length) && wall_min_length > 0.0))
+    return Status::failure("wall_min_length must be positive");
   if (max_walls < 0 || max_walls > 64) return Status::failure("max_walls must be in [0, 64]");  // 256 corners at most
   LLAMA_RETURN_IF_ERROR(footprint.validate());
   if (max_expansions < 1) return Status::failure("max_expansions must be at least 1");
   if (!(std::isfinite(time_limit) && time_limit > 0.0)) return Status::failure("time_limit must be positive");
-  if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0)) return Status::failure("goal_tolerance must be positive");
+  if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0))
+    return Status::failure("goal_tolerance must be positive");
   if (!(std::isfinite(transition_energy_per_hz) && transition_energy_per_hz >= 0.0)) {
     return Status::failure("transition_energy_per_hz must be finite and >= 0");
   }
@@ -40,12 +43,15 @@ Status PlannerParams::validate() const {
   if (!(std::isfinite(transition_distance_per_hz) && transition_distance_per_hz >= 0.0)) {
     return Status::failure("transition_distance_per_hz must be finite and >= 0");
   }
-  if (!(std::isfinite(turn_margin) && turn_margin >= 0.0)) return Status::failure("turn_margin must be finite and >= 0");
-  if (refine_on_exhaustion < 0 || refine_on_exhaustion > 4) return Status::failure("refine_on_exhaustion must be in [0, 4]");
+  if (!(std::isfinite(turn_margin) && turn_margin >= 0.0))
+    return Status::failure("turn_margin must be finite and >= 0");
+  if (refine_on_exhaustion < 0 || refine_on_exhaustion > 4)
+    return Status::failure("refine_on_exhaustion must be in [0, 4]");
   if (!(std::isfinite(soft_inflation) && soft_inflation >= 0.0 && soft_inflation <= 2.0)) {
     return Status::failure("soft_inflation must be in [0, 2] m");
   }
-  if (!(std::isfinite(soft_penalty) && soft_penalty >= 0.0)) return Status::failure("soft_penalty must be finite and >= 0");
+  if (!(std::isfinite(soft_penalty) && soft_penalty >= 0.0))
+    return Status::failure("soft_penalty must be finite and >= 0");
   return Status::success();
 }
 
@@ -65,7 +71,8 @@ Status readPlannerParams(const std::string& file, std::vector<std::string>* chai
   LLAMA_RETURN_IF_ERROR(r.optional("base", &base));
   if (!base.empty()) {
     const std::filesystem::path path = std::filesystem::path(file).parent_path() / base;
-    if (!std::filesystem::is_regular_file(path, ec)) return r.fail("base '" + base + "' not found (" + path.string() + ")");
+    if (!std::filesystem::is_regular_file(path, ec))
+      return r.fail("base '" + base + "' not found (" + path.string() + ")");
     chain->push_back(id);
     LLAMA_RETURN_IF_ERROR(readPlannerParams(path.string(), chain, p));
     chain->pop_back();

@@ -55,12 +55,13 @@ Plan Planner::Impl::finish(SearchEnd end, std::size_t expansions) const {
     const bool deadline = end == SearchEnd::kDeadline;
     const std::string why = deadline ? "deadline passed" : "max_expansions reached";
     if (std::isfinite(gn.rhs)) {
-      plan = extract(kGoalNode, PlanStatus::kApproximate, why + ": goal reached without proof of optimality (" + n + ")");
+      plan =
+          extract(kGoalNode, PlanStatus::kApproximate, why + ": goal reached without proof of optimality (" + n + ")");
     } else if (self.params_.allow_approximate && best_partial >= 0) {
-      plan = extract(best_partial, PlanStatus::kApproximate,
-                     why + ": path to the node nearest the goal (" + n + ")");
+      plan = extract(best_partial, PlanStatus::kApproximate, why + ": path to the node nearest the goal (" + n + ")");
     } else {
-      plan = extract(-1, deadline ? PlanStatus::kTimeout : PlanStatus::kNoPath, why + " before reaching the goal (" + n + ")");
+      plan = extract(-1, deadline ? PlanStatus::kTimeout : PlanStatus::kNoPath,
+                     why + " before reaching the goal (" + n + ")");
     }
   }
   plan.expansions = expansions;

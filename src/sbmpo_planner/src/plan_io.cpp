@@ -48,7 +48,8 @@ llama_world::PlanFile toPlanFile(const Plan& plan, const std::string& scenario, 
   return f;
 }
 
-nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const std::string& cost, const std::string& model) {
+nlohmann::json planToJson(const Plan& plan, const std::string& scenario, const std::string& cost,
+                          const std::string& model) {
   return llama_world::toJson(toPlanFile(plan, scenario, cost, model));
 }
 

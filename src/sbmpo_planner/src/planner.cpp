@@ -18,19 +18,28 @@ constexpr std::size_t kReservedExpansions = 8192;
 
 const char* toString(PlanStatus status) {
   switch (status) {
-    case PlanStatus::kExact: return "exact";
-    case PlanStatus::kApproximate: return "approximate";
-    case PlanStatus::kTimeout: return "timeout";
-    case PlanStatus::kNoPath: return "no_path";
-    case PlanStatus::kInvalidStart: return "invalid_start";
-    case PlanStatus::kInvalidGoal: return "invalid_goal";
+    case PlanStatus::kExact:
+      return "exact";
+    case PlanStatus::kApproximate:
+      return "approximate";
+    case PlanStatus::kTimeout:
+      return "timeout";
+    case PlanStatus::kNoPath:
+      return "no_path";
+    case PlanStatus::kInvalidStart:
+      return "invalid_start";
+    case PlanStatus::kInvalidGoal:
+      return "invalid_goal";
   }
   return "unknown";
 }
 
 Planner::Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sampler,
                  std::unique_ptr<CostFunction> cost, const PlannerParams& params)
-    : model_(std::move(model)), sampler_(std::move(sampler)), cost_(std::move(cost)), params_(params),
+    : model_(std::move(model)),
+      sampler_(std::move(sampler)),
+      cost_(std::move(cost)),
+      params_(params),
       impl_(std::make_unique<Impl>(*this)) {
   energy_cost_ = cost_->name() == "energy";
   impl_->setResolution(0);
@@ -48,16 +57,17 @@ Status Planner::create(const PlannerParams& params, std::shared_ptr<const Model>
   if (!valid.ok()) return valid;
   if (!model) return Status::failure("planner needs a model");
   if (params.propagation != model->propagation()) {
-    return Status::failure(std::string("params.propagation is '") + toString(params.propagation) + "' but the model propagates '" +
-                           toString(model->propagation()) + "'");
+    return Status::failure(std::string("params.propagation is '") + toString(params.propagation) +
+                           "' but the model propagates '" + toString(model->propagation()) + "'");
   }
   // The plan's controls: the model's domain with DY turn_margin inside its bounds.
   ControlDomain domain = model->domain();
   domain.dy_min += params.turn_margin;
   domain.dy_max -= params.turn_margin;
   if (!(domain.dy_min < domain.dy_max)) {
-    return Status::failure("turn_margin " + std::to_string(params.turn_margin) + " leaves no DY of the model's range [" +
-                           std::to_string(model->domain().dy_min) + ", " + std::to_string(model->domain().dy_max) + "]");
+    return Status::failure("turn_margin " + std::to_string(params.turn_margin) +
+                           " leaves no DY of the model's range [" + std::to_string(model->domain().dy_min) + ", " +
+                           std::to_string(model->domain().dy_max) + "]");
   }
   std::unique_ptr<CostFunction> cost = makeCostFunction(params.cost);
   std::unique_ptr<Sampler> sampler;
@@ -99,7 +109,9 @@ bool Planner::hasSearch() const { return impl_->has_search; }
 const CollisionChecker& Planner::collisionChecker() const { return impl_->checker; }
 
 Plan Planner::solve(const Pose2D& start, const GoalRegion& goal) {
-  return solve(start, goal, Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit)));
+  return solve(
+      start, goal,
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit)));
 }
 
 Plan Planner::solve(const Pose2D& start_in, const GoalRegion& goal, Clock::time_point deadline) {
@@ -151,8 +163,8 @@ Plan Planner::startSearch(const Pose2D& start_in, const GoalRegion& goal, Clock:
   m.goal = goal;
   stats_.heuristic_cost_per_metre = params_.heuristic == HeuristicKind::kNone ? 0.0 : m.costPerMetre();
   m.makeHeuristic(stats_.heuristic_cost_per_metre);
-  m.findOrCreate(kGoalKey);            // node kGoalNode
-  m.findOrCreate(m.cellKey(start));    // node kStartNode
+  m.findOrCreate(kGoalKey);          // node kGoalNode
+  m.findOrCreate(m.cellKey(start));  // node kStartNode
   m.nodes[kStartNode].rhs = 0.0;
   m.nodes[kStartNode].rhs_state = start;
   m.nodes[kStartNode].state = start;
@@ -163,7 +175,8 @@ Plan Planner::startSearch(const Pose2D& start_in, const GoalRegion& goal, Clock:
 }
 
 Plan Planner::replan() {
-  return replan(Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit)));
+  return replan(Clock::now() +
+                std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit)));
 }
 
 Plan Planner::replan(Clock::time_point deadline) {
@@ -215,7 +228,8 @@ Plan Planner::replan(Clock::time_point deadline) {
       const Box2 swept{from.x - p.reach, from.y - p.reach, from.x + p.reach, from.y + p.reach};
       if (!swept.intersects(region)) continue;
       ++stats_.edges_rechecked;
-      const double c = m.heading_cs[static_cast<size_t>(ed.from)][0], sn = m.heading_cs[static_cast<size_t>(ed.from)][1];
+      const double c = m.heading_cs[static_cast<size_t>(ed.from)][0],
+                   sn = m.heading_cs[static_cast<size_t>(ed.from)][1];
       const bool free = m.strideFree(from, c, sn, p);
       const std::int32_t e = static_cast<std::int32_t>(i);
       const bool near = free && m.strideNear(from, c, sn, p, m.softClearance(from));

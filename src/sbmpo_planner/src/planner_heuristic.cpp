@@ -6,11 +6,13 @@ namespace sbmpo_planner {
 void Planner::Impl::makeHeuristic(double cost_per_metre) {
   search_candidates = walls;
   self.stats_.heuristic_walls = 0;
-  euclid = std::make_unique<GoalRegionHeuristic>(goal, params().heuristic == HeuristicKind::kNone ? 0.0 : cost_per_metre);
+  euclid =
+      std::make_unique<GoalRegionHeuristic>(goal, params().heuristic == HeuristicKind::kNone ? 0.0 : cost_per_metre);
   if (params().heuristic == HeuristicKind::kNone) {
     heuristic = std::make_unique<ZeroHeuristic>();
   } else if (params().heuristic == HeuristicKind::kGeodesic) {
-    const std::vector<Box2> around = params().wall_selection == WallSelection::kAll ? walls : wallsOnTheWay(goal, start.x, start.y, walls);
+    const std::vector<Box2> around =
+        params().wall_selection == WallSelection::kAll ? walls : wallsOnTheWay(goal, start.x, start.y, walls);
     auto geodesic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, around, gridBounds(checker.grid()));
     self.stats_.heuristic_walls = geodesic->walls().size();
     heuristic = std::move(geodesic);
@@ -33,7 +35,8 @@ bool Planner::Impl::searchWallsCurrent() const {
 
 void Planner::Impl::updateWalls() {
   walls.clear();
-  if (params().heuristic == HeuristicKind::kGeodesic) walls = extractWalls(checker, params().wall_min_length, params().max_walls);
+  if (params().heuristic == HeuristicKind::kGeodesic)
+    walls = extractWalls(checker, params().wall_min_length, params().max_walls);
 }
 
 }  // namespace sbmpo_planner

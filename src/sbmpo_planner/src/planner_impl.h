@@ -80,14 +80,14 @@ struct Planner::Impl {
   // bounds reduced costs from below so that most strides into cells that already hold a better
   // state are discarded without the (costlier) geodesic query.
   std::unique_ptr<GoalRegionHeuristic> euclid;
-  std::vector<Box2> walls;         // for the geodesic heuristic, of the current map
+  std::vector<Box2> walls;              // for the geodesic heuristic, of the current map
   std::vector<Box2> search_candidates;  // the map's walls the current search's heuristic chose from
   std::int32_t best_partial = -1;
   double best_partial_distance_sq = kInf;  //!< squared (the order is the same, no square root per expansion)
   Box2 pending;
   double inv_xy = 1.0, inv_heading = 1.0;
-  int heading_cells = 1;                  //!< of the current search (params' or refined)
-  double xy_shift = 0.0;                  //!< [cells] x/y cell boundaries moved by this (shift_on_exhaustion)
+  int heading_cells = 1;                       //!< of the current search (params' or refined)
+  double xy_shift = 0.0;                       //!< [cells] x/y cell boundaries moved by this (shift_on_exhaustion)
   SearchEnd last_end = SearchEnd::kConverged;  //!< how the last computeShortestPath() ended
   /// The cells of refinement level @p level: the params' cells halved @p level times (headings
   /// at most 4096).
@@ -152,7 +152,8 @@ struct Planner::Impl {
     // Heading 0 lies at a cell centre, so straight runs do not straddle two cells.
     std::int64_t it = static_cast<std::int64_t>((s.yaw + M_PI) * inv_heading + 0.5);
     if (it >= heading_cells) it -= heading_cells;
-    return (static_cast<std::uint64_t>(ix) << 33) | (static_cast<std::uint64_t>(iy) << 12) | static_cast<std::uint64_t>(it);
+    return (static_cast<std::uint64_t>(ix) << 33) | (static_cast<std::uint64_t>(iy) << 12) |
+           static_cast<std::uint64_t>(it);
   }
 
   // ---- primitives ----
@@ -197,7 +198,8 @@ struct Planner::Impl {
       k.s = m.heading_cs[static_cast<size_t>(n)][1];
       if (m.softZone()) {  // both from one line (0 outside the map, as clearance())
         const std::ptrdiff_t i = m.checker.cellIndex(from.x, from.y);
-        const std::array<float, 2> cl = i < 0 ? std::array<float, 2>{0.0f, 0.0f} : m.zone_masks.clearances[static_cast<size_t>(i)];
+        const std::array<float, 2> cl =
+            i < 0 ? std::array<float, 2>{0.0f, 0.0f} : m.zone_masks.clearances[static_cast<size_t>(i)];
         k.clearance = cl[0] - m.checker.cellDiagonal();
         k.soft_clearance = cl[1] - m.soft_checker.cellDiagonal();
       } else {
@@ -330,7 +332,10 @@ struct Planner::Impl {
         const std::size_t pos = static_cast<std::size_t>(nd.heap_pos);
         const HeapKey old = heap[pos].key;
         heap[pos].key = k;
-        if (k < old) siftUp(pos); else siftDown(pos);
+        if (k < old)
+          siftUp(pos);
+        else
+          siftDown(pos);
       }
     } else if (nd.heap_pos >= 0) {
       heapRemove(n);
@@ -377,7 +382,8 @@ struct Planner::Impl {
     for (std::size_t i = 0; i < n_edges; ++i) {
       Edge& ed = edges[i];
       if (!ed.alive || ed.prim < 0) continue;
-      if (ed.end.x < region.x_min || ed.end.x > region.x_max || ed.end.y < region.y_min || ed.end.y > region.y_max) continue;
+      if (ed.end.x < region.x_min || ed.end.x > region.x_max || ed.end.y < region.y_min || ed.end.y > region.y_max)
+        continue;
       // (A stride unlinked while blocked finds its cell when replan() frees it.)
       if (ed.to < 0) continue;
       const std::uint64_t key = cellKey(ed.end);
@@ -415,7 +421,8 @@ struct Planner::Impl {
   /// A lower bound of edgeCost() that needs no geodesic query (transitions only add).
   double edgeCostLowerBound(const Edge& ed) const {
     if (!std::isnan(ed.h_end)) return edgeCostNow(ed);
-    return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state, euclid->GoalRegionHeuristic::costToGo(ed.end));
+    return reducedCost(prims[static_cast<size_t>(ed.prim)].cost, nodes[ed.from].h_state,
+                       euclid->GoalRegionHeuristic::costToGo(ed.end));
   }
 
   /// g + edgeCostLowerBound(ed) < rhs, or (rarely, by rounding) just above it; for a stride not
@@ -433,7 +440,7 @@ struct Planner::Impl {
     const double g = nodes[edges[static_cast<size_t>(e)].from].g;
     const std::int32_t to = edges[static_cast<size_t>(e)].to;
     if (!mayImprove(edges[static_cast<size_t>(e)], g, nodes[to].rhs)) return;  // cannot improve
-    if (!settle(e)) return;  // collides
+    if (!settle(e)) return;                                                    // collides
     const double cand = g + edgeCost(e);
     const Edge& ed = edges[static_cast<size_t>(e)];
     Node& v = nodes[ed.to];
@@ -455,7 +462,10 @@ struct Planner::Impl {
       const Edge& ed = edges[static_cast<size_t>(e)];
       const std::int32_t next = ed.next_in;
       if (!ed.alive) {  // unlink strides removed since the last scan
-        if (prev < 0) nodes[v].in_head = next; else edges[static_cast<size_t>(prev)].next_in = next;
+        if (prev < 0)
+          nodes[v].in_head = next;
+        else
+          edges[static_cast<size_t>(prev)].next_in = next;
         e = next;
         continue;
       }
@@ -538,7 +548,10 @@ struct Planner::Impl {
       ed.end.x = from.x + c * p.ex - s * p.ey;
       ed.end.y = from.y + s * p.ex + c * p.ey;
       double th = from.yaw + p.dtheta;
-      if (th > M_PI) th -= 2.0 * M_PI; else if (th <= -M_PI) th += 2.0 * M_PI;
+      if (th > M_PI)
+        th -= 2.0 * M_PI;
+      else if (th <= -M_PI)
+        th += 2.0 * M_PI;
       ed.end.yaw = th;
       const std::uint64_t key = cellKey(ed.end);
       index.prefetch(key);

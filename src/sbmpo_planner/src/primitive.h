@@ -12,9 +12,9 @@ struct Primitive {
   GaitCommand u;
   Prediction prediction;
   double duration, energy, length, cost;
-  double ex, ey, dtheta;  //!< end offset (dtheta not wrapped)
+  double ex, ey, dtheta;          //!< end offset (dtheta not wrapped)
   double cos_dtheta, sin_dtheta;  //!< of dtheta: turn a heading's cosine and sine by the stride
-  double reach;           //!< largest distance of a checked position from the start [m]
+  double reach;                   //!< largest distance of a checked position from the start [m]
   std::int32_t samples_begin, samples_count;
   bool valid;
 };

@@ -28,7 +28,7 @@ bool Planner::Impl::buildPrimitive(const GaitCommand& u, Primitive* p) {
   p->sin_dtheta = std::sin(p->dtheta);
   // Spacing of at most positionStep() along the path (length >= chord) and headingStep() in yaw.
   const int n = std::max(1, static_cast<int>(std::ceil(std::max(st.length / checker.positionStep(),
-                                                                   std::abs(p->dtheta) / checker.headingStep()))));
+                                                                std::abs(p->dtheta) / checker.headingStep()))));
   p->reach = 0.0;
   // The end pose first: most colliding strides are caught there.
   for (int k = n; k >= 1; --k) {
@@ -60,7 +60,9 @@ void Planner::Impl::buildFixedPrimitives() {
 }
 
 std::size_t Planner::Impl::fixedSampleCount() const {
-  return fixed_count == 0 ? 0 : static_cast<std::size_t>(prims[fixed_count - 1].samples_begin + prims[fixed_count - 1].samples_count);
+  return fixed_count == 0
+             ? 0
+             : static_cast<std::size_t>(prims[fixed_count - 1].samples_begin + prims[fixed_count - 1].samples_count);
 }
 
 double Planner::Impl::costPerMetre() {

@@ -82,8 +82,8 @@ Status makeSampler(SamplerKind kind, const ControlDomain& domain, int n, std::ui
   } else {
     if (!(frequency >= domain.f_min && frequency <= domain.f_max)) {
       char text[160];
-      std::snprintf(text, sizeof(text), "turns sampler: frequency %.3g Hz outside the domain's [%.3g, %.3g] Hz", frequency,
-                    domain.f_min, domain.f_max);
+      std::snprintf(text, sizeof(text), "turns sampler: frequency %.3g Hz outside the domain's [%.3g, %.3g] Hz",
+                    frequency, domain.f_min, domain.f_max);
       return Status::failure(text);
     }
     *out = std::make_unique<TurnSampler>(domain, n, frequency);

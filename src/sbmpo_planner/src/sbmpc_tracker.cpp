@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <initializer_list>
+#include <limits>
 #include <utility>
 
 #include "llama_description/yaml_reader.h"
@@ -62,22 +62,28 @@ Status loadTrackerParams(const std::string& yaml_file, TrackerParams* params) {
   YamlReader r;
   LLAMA_RETURN_IF_ERROR(YamlReader::open(yaml_file, &r, "a map of tracker parameters"));
   TrackerParams p = *params;
-  for (const auto& [key, value] : std::initializer_list<std::pair<const char*, double*>>{
-           {"position_tolerance", &p.position_tolerance}, {"heading_tolerance", &p.heading_tolerance},
-           {"heading_weight", &p.heading_weight},         {"along_track_weight", &p.along_track_weight},
-           {"cost_weight", &p.cost_weight},               {"turn_change_weight", &p.turn_change_weight},
-           {"frequency_change_weight", &p.frequency_change_weight},
-           {"rejoin_distance", &p.rejoin_distance},
-           {"rejoin_heading", &p.rejoin_heading},         {"stall_distance", &p.stall_distance},
-           {"stand_margin", &p.stand_margin},             {"goal_margin", &p.goal_margin}}) {
+  for (const auto& [key, value] :
+       std::initializer_list<std::pair<const char*, double*>>{{"position_tolerance", &p.position_tolerance},
+                                                              {"heading_tolerance", &p.heading_tolerance},
+                                                              {"heading_weight", &p.heading_weight},
+                                                              {"along_track_weight", &p.along_track_weight},
+                                                              {"cost_weight", &p.cost_weight},
+                                                              {"turn_change_weight", &p.turn_change_weight},
+                                                              {"frequency_change_weight", &p.frequency_change_weight},
+                                                              {"rejoin_distance", &p.rejoin_distance},
+                                                              {"rejoin_heading", &p.rejoin_heading},
+                                                              {"stall_distance", &p.stall_distance},
+                                                              {"stand_margin", &p.stand_margin},
+                                                              {"goal_margin", &p.goal_margin}}) {
     LLAMA_RETURN_IF_ERROR(r.optional(key, value));
   }
-  for (const auto& [key, value] : std::initializer_list<std::pair<const char*, int*>>{{"horizon", &p.horizon},
-                                                                                      {"samples", &p.samples},
-                                                                                      {"deep_samples", &p.deep_samples},
-                                                                                      {"refine_samples", &p.refine_samples},
-                                                                                      {"lookahead_strides", &p.lookahead_strides},
-                                                                                      {"stall_strides", &p.stall_strides}}) {
+  for (const auto& [key, value] :
+       std::initializer_list<std::pair<const char*, int*>>{{"horizon", &p.horizon},
+                                                           {"samples", &p.samples},
+                                                           {"deep_samples", &p.deep_samples},
+                                                           {"refine_samples", &p.refine_samples},
+                                                           {"lookahead_strides", &p.lookahead_strides},
+                                                           {"stall_strides", &p.stall_strides}}) {
     LLAMA_RETURN_IF_ERROR(r.optional(key, value));
   }
   LLAMA_RETURN_IF_ERROR(r.optional("repair", &p.repair));
@@ -92,12 +98,18 @@ std::string defaultTrackerParamsFile() { return std::string(SBMPO_PLANNER_SHARE_
 
 const char* toString(TrackerAction action) {
   switch (action) {
-    case TrackerAction::kFollow: return "follow";
-    case TrackerAction::kCorrect: return "correct";
-    case TrackerAction::kRepaired: return "repaired";
-    case TrackerAction::kResolved: return "resolved";
-    case TrackerAction::kStand: return "stand";
-    case TrackerAction::kFailed: return "failed";
+    case TrackerAction::kFollow:
+      return "follow";
+    case TrackerAction::kCorrect:
+      return "correct";
+    case TrackerAction::kRepaired:
+      return "repaired";
+    case TrackerAction::kResolved:
+      return "resolved";
+    case TrackerAction::kStand:
+      return "stand";
+    case TrackerAction::kFailed:
+      return "failed";
   }
   return "unknown";
 }
@@ -119,7 +131,8 @@ Status SbmpcTracker::create(const PlannerParams& planner_params, const TrackerPa
   if (!s.ok()) return s;
   // The same kind of sampler as the planner's; a turns sampler at the planner's frequency.
   PlannerParams sampler_params = planner_params;
-  if (const auto* turns = dynamic_cast<const TurnSampler*>(&planner->sampler())) sampler_params.turn_frequency = turns->frequency();
+  if (const auto* turns = dynamic_cast<const TurnSampler*>(&planner->sampler()))
+    sampler_params.turn_frequency = turns->frequency();
   std::unique_ptr<Sampler> sampler;
   s = makePlannerSampler(sampler_params, *model, planner->costFunction(), model->domain(), params.samples, &sampler);
   if (!s.ok()) return s;
@@ -236,7 +249,8 @@ int SbmpcTracker::blockedPoses(const Pose2D& from, const GaitCommand& u) const {
   const Stride st = model.propagate(from, u, p);
   // Poses as dense as the planner checks them: one cell apart, half a heading bin.
   const double turn = std::abs(wrapAngle(st.end.yaw - from.yaw));
-  const int n = std::max(1, static_cast<int>(std::ceil(std::max(st.length / checker.positionStep(), turn / checker.headingStep()))));
+  const int n = std::max(
+      1, static_cast<int>(std::ceil(std::max(st.length / checker.positionStep(), turn / checker.headingStep()))));
   const double c = std::cos(from.yaw), sn = std::sin(from.yaw);
   int blocked = 0;
   for (int k = 1; k <= n; ++k) {
@@ -257,7 +271,8 @@ double SbmpcTracker::changeCost(const GaitCommand& from, const GaitCommand& to, 
          params_.cost_weight * planner_->transitionCost(from.f, to.f) / plan_costs_[static_cast<size_t>(stride)];
 }
 
-double SbmpcTracker::searchDeeper(const Pose2D& from, double s, int stride, int level, const GaitCommand& previous) const {
+double SbmpcTracker::searchDeeper(const Pose2D& from, double s, int stride, int level,
+                                  const GaitCommand& previous) const {
   if (level > params_.horizon) return 0.0;
   const int n = static_cast<int>(plan_.strides.size());
   const int k = std::min(stride, n - 1);
@@ -319,7 +334,8 @@ TrackerDecision SbmpcTracker::correct(const Pose2D& from, double s, int stride, 
     refine.sample(0, &fine);
     for (const GaitCommand& u : fine) evaluate(u, model.predict(u));
   }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
   TrackerDecision d;
   d.stride = stride;
   const Candidate* chosen = &candidates.front();
@@ -413,7 +429,8 @@ TrackerDecision SbmpcTracker::repair(const Pose2D& from) {
   const Plan p = planner_->replan();
   stats_.last_replan_ms = msSince(t0);
   if (!p.found() || p.strides.empty()) {
-    return resolve(from, std::string("the map change blocks the plan and replan() found none (") + toString(p.status) + ")");
+    return resolve(from,
+                   std::string("the map change blocks the plan and replan() found none (") + toString(p.status) + ")");
   }
   setPlan(p);
   double cross = 0.0, heading = 0.0;
@@ -432,8 +449,8 @@ Status SbmpcTracker::start(const Plan& plan, std::array<GaitCommand, 2>* first) 
   if (!plan.found() || plan.strides.empty()) return Status::failure("the plan has no strides to follow");
   for (const PlannedStride& st : plan.strides) {
     if (!planner_->model().domain().contains(st.control)) {
-      return Status::failure("a plan control (f " + std::to_string(st.control.f) + ", dy " + std::to_string(st.control.dy) +
-                             ") lies outside the model's domain");
+      return Status::failure("a plan control (f " + std::to_string(st.control.f) + ", dy " +
+                             std::to_string(st.control.dy) + ") lies outside the model's domain");
     }
   }
   goal_ = plan.goal;
@@ -463,9 +480,14 @@ Status SbmpcTracker::start(const Plan& plan, std::array<GaitCommand, 2>* first) 
 TrackerDecision SbmpcTracker::finish(TrackerDecision d) {
   ++stats_.decisions;
   switch (d.action) {
-    case TrackerAction::kFollow: ++stats_.follows; break;
-    case TrackerAction::kCorrect: ++stats_.corrections; break;
-    default: break;
+    case TrackerAction::kFollow:
+      ++stats_.follows;
+      break;
+    case TrackerAction::kCorrect:
+      ++stats_.corrections;
+      break;
+    default:
+      break;
   }
   if (d.stand) {
     stopped_ = true;
@@ -484,9 +506,8 @@ TrackerDecision SbmpcTracker::next(const Pose2D& measured, const GaitCommand& ex
   if (queue_.size() > 1) queue_.pop_front();
   TrackerDecision d;
   const GaitCommand running = queue_.back();
-  const Pose2D predicted = planner_->model().domain().contains(running)
-                              ? planner_->model().propagate(measured, running).end
-                              : measured;
+  const Pose2D predicted =
+      planner_->model().domain().contains(running) ? planner_->model().propagate(measured, running).end : measured;
   d.predicted = predicted;
   if (stopped_) {
     d.action = TrackerAction::kStand;
@@ -494,7 +515,8 @@ TrackerDecision SbmpcTracker::next(const Pose2D& measured, const GaitCommand& ex
     return finish(d);
   }
   if (last_measured_) {
-    const bool moved = std::hypot(measured.x - last_measured_->x, measured.y - last_measured_->y) >= params_.stall_distance;
+    const bool moved =
+        std::hypot(measured.x - last_measured_->x, measured.y - last_measured_->y) >= params_.stall_distance;
     stalled_ = moved ? 0 : stalled_ + 1;
   }
   last_measured_ = measured;

@@ -92,7 +92,8 @@ double StrideModelAdapter::energyPerMetreLowerBound() const {
     const Interval vx = b[static_cast<size_t>(stride_model::Output::kVx)];
     const Interval vy = b[static_cast<size_t>(stride_model::Output::kVy)];
     const Interval p = b[static_cast<size_t>(stride_model::Output::kPower)];
-    const double vmax = std::hypot(std::max(std::abs(vx.lo), std::abs(vx.hi)), std::max(std::abs(vy.lo), std::abs(vy.hi)));
+    const double vmax =
+        std::hypot(std::max(std::abs(vx.lo), std::abs(vx.hi)), std::max(std::abs(vy.lo), std::abs(vy.hi)));
     if (p.lo <= 0.0) return 0.0;
     return vmax > 0.0 ? p.lo / vmax : std::numeric_limits<double>::infinity();
   };
@@ -106,8 +107,10 @@ double StrideModelAdapter::energyPerMetreLowerBound() const {
   double best = std::numeric_limits<double>::infinity();
   for (int i = 0; i < kStart; ++i) {
     for (int j = 0; j < kStart; ++j) {
-      const double f0 = d.f_min + (d.f_max - d.f_min) * i / kStart, f1 = d.f_min + (d.f_max - d.f_min) * (i + 1) / kStart;
-      const double d0 = d.dy_min + (d.dy_max - d.dy_min) * j / kStart, d1 = d.dy_min + (d.dy_max - d.dy_min) * (j + 1) / kStart;
+      const double f0 = d.f_min + (d.f_max - d.f_min) * i / kStart,
+                   f1 = d.f_min + (d.f_max - d.f_min) * (i + 1) / kStart;
+      const double d0 = d.dy_min + (d.dy_max - d.dy_min) * j / kStart,
+                   d1 = d.dy_min + (d.dy_max - d.dy_min) * (j + 1) / kStart;
       queue.push({f0, f1, d0, d1, boxLower(f0, f1, d0, d1)});
       best = std::min(best, centreValue(f0, f1, d0, d1));
     }

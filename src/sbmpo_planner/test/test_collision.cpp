@@ -13,8 +13,9 @@ using test::cylinder;
 using test::makeGrid;
 
 OccupancyGrid clutteredGrid() {
-  return makeGrid(0.0, 8.0, 0.0, 6.0, 0.05,
-                  {box(2.0, 2.0, 0.4, 2.0), box(5.0, 4.0, 1.5, 0.3, 0.6), cylinder(6.0, 1.5, 0.35), cylinder(3.5, 4.5, 0.2)});
+  return makeGrid(
+      0.0, 8.0, 0.0, 6.0, 0.05,
+      {box(2.0, 2.0, 0.4, 2.0), box(5.0, 4.0, 1.5, 0.3, 0.6), cylinder(6.0, 1.5, 0.35), cylinder(3.5, 4.5, 0.2)});
 }
 
 TEST(CollisionChecker, FreePosesStayFreeWithinTheSamplingTolerance) {

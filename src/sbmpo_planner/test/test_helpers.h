@@ -66,7 +66,8 @@ class ListSampler : public Sampler {
 
 inline std::shared_ptr<const Model> analyticModel() { return std::make_shared<AnalyticModel>(); }
 
-inline std::unique_ptr<Planner> makePlanner(const PlannerParams& params, std::shared_ptr<const Model> model = analyticModel()) {
+inline std::unique_ptr<Planner> makePlanner(const PlannerParams& params,
+                                            std::shared_ptr<const Model> model = analyticModel()) {
   std::unique_ptr<Planner> planner;
   const Status s = Planner::create(params, std::move(model), &planner);
   if (!s.ok()) return nullptr;
@@ -80,7 +81,8 @@ inline bool planCollides(const Plan& plan, const Model& model, const OccupancyGr
   Pose2D from = plan.start;
   for (const PlannedStride& s : plan.strides) {
     for (int k = 0; k <= per_stride; ++k) {
-      const Eigen::Vector3d o = strideOffset(s.prediction, s.duration, static_cast<double>(k) / per_stride, model.propagation());
+      const Eigen::Vector3d o =
+          strideOffset(s.prediction, s.duration, static_cast<double>(k) / per_stride, model.propagation());
       const double c = std::cos(from.yaw), sn = std::sin(from.yaw);
       const Pose2D pose{from.x + c * o.x() - sn * o.y(), from.y + sn * o.x() + c * o.y(), from.yaw + o.z()};
       if (footprintCollidesExact(grid, fp, pose)) return true;

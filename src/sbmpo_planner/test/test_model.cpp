@@ -20,7 +20,7 @@ TEST(Model, PropagationIsEq6To8WithTheNewHeading) {
   EXPECT_NEAR(st.end.x, 1.0 + (p.vx * std::cos(th) - p.vy * std::sin(th)) * t, 1e-12);  // Eq. 7
   EXPECT_NEAR(st.end.y, 2.0 + (p.vx * std::sin(th) + p.vy * std::cos(th)) * t, 1e-12);  // Eq. 8
   EXPECT_DOUBLE_EQ(st.duration, t);
-  EXPECT_NEAR(st.energy, p.power * t, 1e-9);        // Eq. 1 term
+  EXPECT_NEAR(st.energy, p.power * t, 1e-9);  // Eq. 1 term
   EXPECT_NEAR(st.length, std::hypot(p.vx, p.vy) * t, 1e-12);
   // Analytic values of the test model.
   EXPECT_NEAR(p.vx, 0.33 * 4.0 * (1.0 - 8.0 * 0.0025), 1e-12);

@@ -20,7 +20,7 @@ using test::makePlanner;
 OccupancyGrid fieldGrid(const std::vector<llama_world::Obstacle>& extra = {}) {
   // The analytic model turns with a radius of 1.6 m at best: obstacles leave room to steer.
   std::vector<llama_world::Obstacle> obs = {cylinder(4.0, 3.5, 0.35), cylinder(5.5, 2.3, 0.4), box(7.0, 4.3, 0.3, 1.6),
-                                                 cylinder(8.5, 1.6, 0.3)};
+                                            cylinder(8.5, 1.6, 0.3)};
   obs.insert(obs.end(), extra.begin(), extra.end());
   return makeGrid(0.0, 12.0, 0.0, 6.0, 0.05, obs);
 }
@@ -151,14 +151,16 @@ TEST(TurnSampler, RunsAtTheFrequencyWhoseStraightStrideCostsLeastPerMetre) {
 
 /// The cheapest control sequence to the goal region by depth-first enumeration; with @p per_hz,
 /// each change of f between consecutive strides adds per_hz |df| (the energy cost's transitions).
-double bruteForce(const Planner& planner, const Pose2D& start, const GoalRegion& goal, const std::vector<GaitCommand>& controls,
-                  int max_depth, int* deepest, double per_hz = 0.0, double start_per_hz = 0.0) {
+double bruteForce(const Planner& planner, const Pose2D& start, const GoalRegion& goal,
+                  const std::vector<GaitCommand>& controls, int max_depth, int* deepest, double per_hz = 0.0,
+                  double start_per_hz = 0.0) {
   double best = std::numeric_limits<double>::infinity();
   double min_step = std::numeric_limits<double>::infinity();
   for (const GaitCommand& u : controls) {
     min_step = std::min(min_step, planner.costFunction().stepCost(planner.model().propagate(Pose2D{}, u)));
   }
-  std::function<void(const Pose2D&, double, int, double)> dfs = [&](const Pose2D& s, double cost, int depth, double prev_f) {
+  std::function<void(const Pose2D&, double, int, double)> dfs = [&](const Pose2D& s, double cost, int depth,
+                                                                    double prev_f) {
     if (goal.contains(s.x, s.y)) {
       best = std::min(best, cost);
       *deepest = std::max(*deepest, depth);
@@ -187,7 +189,8 @@ std::unique_ptr<Planner> unmergedPlanner(PlannerParams p, const std::vector<Gait
   p.xy_resolution = 0.001;
   p.heading_cells = 4096;
   std::unique_ptr<CostFunction> c = makeCostFunction(p.cost);
-  return std::make_unique<Planner>(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c), p);
+  return std::make_unique<Planner>(test::analyticModel(), std::make_unique<test::ListSampler>(controls), std::move(c),
+                                   p);
 }
 
 TEST(PlannerOptimality, EqualsBruteForceOnASmallProblem) {
@@ -239,7 +242,8 @@ TEST(PlannerOptimality, EqualsBruteForceWithTransitionEnergy) {
     ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
     int deepest = 0;
     // The start energy is paid once, so the depth bound needs more room with it.
-    const double best = bruteForce(planner, start, goal, controls, start_per_hz > 0.0 ? 12 : 10, &deepest, per_hz, start_per_hz);
+    const double best =
+        bruteForce(planner, start, goal, controls, start_per_hz > 0.0 ? 12 : 10, &deepest, per_hz, start_per_hz);
     ASSERT_TRUE(std::isfinite(best));
     EXPECT_NEAR(plan.cost, best, 1e-9 * best) << per_hz;
     double sum = 0.0, transitions = 0.0;
@@ -636,9 +640,13 @@ bool segmentClear(double ax, double ay, double bx, double by, const std::vector<
 TEST(VisibilityFan, SeesWhatASegmentTestSeesAndCertifiesSquares) {
   // Overlapping and touching walls; targets in the open and on wall corners (as the geodesic
   // heuristic's are), random points and small squares.
-  const std::vector<Box2> walls = {{4.0, -3.0, 4.5, 3.0}, {4.0, 2.5, 9.0, 3.0}, {8.5, -1.0, 9.0, 3.0},
-                                   {6.0, -6.0, 7.0, -2.0}, {6.5, -2.5, 10.0, -2.0}};
-  std::vector<Eigen::Vector2d> targets = {{12.0, 0.0}, {0.0, 0.0}, {6.3, 0.4}, {4.0, -3.0}, {9.0, 3.0}, {7.0, -6.0}, {10.0, -2.5}};
+  const std::vector<Box2> walls = {{4.0, -3.0, 4.5, 3.0},
+                                   {4.0, 2.5, 9.0, 3.0},
+                                   {8.5, -1.0, 9.0, 3.0},
+                                   {6.0, -6.0, 7.0, -2.0},
+                                   {6.5, -2.5, 10.0, -2.0}};
+  std::vector<Eigen::Vector2d> targets = {{12.0, 0.0}, {0.0, 0.0},  {6.3, 0.4},  {4.0, -3.0},
+                                          {9.0, 3.0},  {7.0, -6.0}, {10.0, -2.5}};
   // Every corner and every crossing of two walls' sides: half the points fall within 5 cm of one.
   std::vector<Eigen::Vector2d> spots;
   for (const Box2& a : walls)
@@ -672,7 +680,8 @@ TEST(VisibilityFan, SeesWhatASegmentTestSeesAndCertifiesSquares) {
       for (int j = 0; j <= 8; ++j)  // its corners, edges and inside
         for (int k = 0; k <= 8; ++k) {
           const double x = j == 8 ? x0 + a : x0 + a * j / 8.0, y = k == 8 ? y0 + a : y0 + a * k / 8.0;
-          ASSERT_EQ(fan.sees(x, y), v == 1) << "square at " << x0 << ", " << y0 << " side " << a << ": " << x << ", " << y;
+          ASSERT_EQ(fan.sees(x, y), v == 1)
+              << "square at " << x0 << ", " << y0 << " side " << a << ": " << x << ", " << y;
         }
     }
     EXPECT_GT(certified, 2400) << t.transpose();  // most small squares are certified
@@ -746,9 +755,9 @@ TEST(PlannerHeuristic, WallSelectionOnTheWayPlansLikeAllWallsAroundFewerOfThem) 
     walls.push_back(planner->stats().heuristic_walls);
     costs.push_back(plan.cost);
   }
-  EXPECT_GE(walls[0], 3u);          // every wall (the c-space shapes may take two rectangles)
-  EXPECT_GE(walls[1], 1u);          // the one across the straight line
-  EXPECT_LT(walls[1], walls[0]);    // not the wall above the gap nor the one beside the way
+  EXPECT_GE(walls[0], 3u);                           // every wall (the c-space shapes may take two rectangles)
+  EXPECT_GE(walls[1], 1u);                           // the one across the straight line
+  EXPECT_LT(walls[1], walls[0]);                     // not the wall above the gap nor the one beside the way
   EXPECT_NEAR(costs[1], costs[0], 0.02 * costs[0]);  // a lower bound either way; merging may differ
   EXPECT_NE(parseWallSelection("nearest", &p.wall_selection).error.find("wall_selection"), std::string::npos);
 }
@@ -776,51 +785,53 @@ TEST(PlannerReplan, AddingAnObstacleAcrossThePlanMatchesAFreshPlan) {
     double soft;
   };
   for (const Variant& v : {Variant{1, 0.0}, Variant{3, 0.0}, Variant{1, 0.2}})
-  for (const Case& c : {Case{"euclidean", 8.0, 2.0}, Case{"geodesic", 10.0, 0.8}}) {
-    const int fine = v.fine;
-    const std::string& heuristic = c.heuristic;
-    for (const std::string cost : {"energy", "distance"}) {
-      PlannerParams p;
-      p.cost = test::parsed(cost, parseCostKind);
-      p.heuristic = test::parsed(heuristic, parseHeuristicKind);
-      p.fine_xy_factor = fine;
-      p.soft_inflation = v.soft;
-      p.soft_penalty = 0.5;
-      auto planner = makePlanner(p);
-      const OccupancyGrid before = fieldGrid();
-      planner->setMap(before);
-      const Plan original = planner->solve(kStart, kGoal);
-      ASSERT_EQ(original.status, PlanStatus::kExact);
-      const OccupancyGrid after = fieldGrid({box(c.x, crossing(original, c.x), 0.3, c.length)});
-      ASSERT_TRUE(planner->updateMap(after).ok());
-      const Plan repaired = planner->replan();
-      ASSERT_EQ(repaired.status, PlanStatus::kExact) << repaired.message;
-      EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
-      EXPECT_FALSE(test::planCollides(repaired, planner->model(), after, p.footprint));
-      EXPECT_GT(repaired.cost, original.cost);
-      EXPECT_LT(test::repropagationError(repaired, planner->model()), 1e-9);
+    for (const Case& c : {Case{"euclidean", 8.0, 2.0}, Case{"geodesic", 10.0, 0.8}}) {
+      const int fine = v.fine;
+      const std::string& heuristic = c.heuristic;
+      for (const std::string cost : {"energy", "distance"}) {
+        PlannerParams p;
+        p.cost = test::parsed(cost, parseCostKind);
+        p.heuristic = test::parsed(heuristic, parseHeuristicKind);
+        p.fine_xy_factor = fine;
+        p.soft_inflation = v.soft;
+        p.soft_penalty = 0.5;
+        auto planner = makePlanner(p);
+        const OccupancyGrid before = fieldGrid();
+        planner->setMap(before);
+        const Plan original = planner->solve(kStart, kGoal);
+        ASSERT_EQ(original.status, PlanStatus::kExact);
+        const OccupancyGrid after = fieldGrid({box(c.x, crossing(original, c.x), 0.3, c.length)});
+        ASSERT_TRUE(planner->updateMap(after).ok());
+        const Plan repaired = planner->replan();
+        ASSERT_EQ(repaired.status, PlanStatus::kExact) << repaired.message;
+        EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
+        EXPECT_FALSE(test::planCollides(repaired, planner->model(), after, p.footprint));
+        EXPECT_GT(repaired.cost, original.cost);
+        EXPECT_LT(test::repropagationError(repaired, planner->model()), 1e-9);
 
-      auto fresh = makePlanner(p);
-      fresh->setMap(after);
-      const Plan scratch = fresh->solve(kStart, kGoal);
-      ASSERT_EQ(scratch.status, PlanStatus::kExact);
-      EXPECT_NEAR(repaired.cost, scratch.cost, 1e-9 * scratch.cost) << heuristic << " " << cost;
-      EXPECT_LT(repaired.expansions, scratch.expansions) << heuristic << " " << cost;
-      EXPECT_GT(planner->stats().edges_rechecked, 0u);
-      // The barrier narrows the passage, so cells near it became fine ones (fine_xy_factor) and
-      // strides ending there moved to them: the repair covers that graph change as well.
-      if (fine > 1) EXPECT_GT(planner->stats().edges_rekeyed, 0u) << heuristic << " " << cost;
-      else EXPECT_EQ(planner->stats().edges_rekeyed, 0u);
+        auto fresh = makePlanner(p);
+        fresh->setMap(after);
+        const Plan scratch = fresh->solve(kStart, kGoal);
+        ASSERT_EQ(scratch.status, PlanStatus::kExact);
+        EXPECT_NEAR(repaired.cost, scratch.cost, 1e-9 * scratch.cost) << heuristic << " " << cost;
+        EXPECT_LT(repaired.expansions, scratch.expansions) << heuristic << " " << cost;
+        EXPECT_GT(planner->stats().edges_rechecked, 0u);
+        // The barrier narrows the passage, so cells near it became fine ones (fine_xy_factor) and
+        // strides ending there moved to them: the repair covers that graph change as well.
+        if (fine > 1)
+          EXPECT_GT(planner->stats().edges_rekeyed, 0u) << heuristic << " " << cost;
+        else
+          EXPECT_EQ(planner->stats().edges_rekeyed, 0u);
 
-      // Removing it again returns to the original optimum.
-      ASSERT_TRUE(planner->updateMap(before).ok());
-      const Plan back = planner->replan();
-      ASSERT_EQ(back.status, PlanStatus::kExact);
-      EXPECT_NEAR(back.cost, original.cost, 1e-9 * original.cost);
-      EXPECT_LT(back.expansions, original.expansions);
-      EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
+        // Removing it again returns to the original optimum.
+        ASSERT_TRUE(planner->updateMap(before).ok());
+        const Plan back = planner->replan();
+        ASSERT_EQ(back.status, PlanStatus::kExact);
+        EXPECT_NEAR(back.cost, original.cost, 1e-9 * original.cost);
+        EXPECT_LT(back.expansions, original.expansions);
+        EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
+      }
     }
-  }
 }
 
 TEST(PlannerReplan, ANewHeuristicWallMeansAFreshSearch) {
@@ -857,29 +868,31 @@ TEST(PlannerLazyChecks, StridesAreCheckedOnlyWhenTheyCouldImproveTheirCell) {
   // cost could improve their cell. checkInvariants() counts every stride with its true status, so
   // it fails if skipping a check changed any rhs.
   for (const double soft : {0.0, 0.2})
-  for (const std::string cost : {"energy", "distance"}) {
-    PlannerParams p;
-    p.cost = test::parsed(cost, parseCostKind);
-    p.soft_inflation = soft;
-    p.soft_penalty = 0.5;
-    auto planner = makePlanner(p);
-    const OccupancyGrid grid = fieldGrid();
-    planner->setMap(grid);
-    const Plan plan = planner->solve(kStart, kGoal);
-    ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
-    EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
-    EXPECT_FALSE(test::planCollides(plan, planner->model(), grid, p.footprint));
-    const SearchStats& st = planner->stats();
-    EXPECT_GT(st.strides_checked, 0u);
-    EXPECT_LT(st.strides_checked, st.edges) << cost << " " << soft;
-    // The search tree reports every stride's true status, checked or not: a free stride ends free.
-    std::size_t blocked = 0;
-    for (const TreeEdge& e : planner->searchTree()) {
-      if (e.blocked) ++blocked;
-      else EXPECT_FALSE(planner->collisionChecker().blocked(e.to.x, e.to.y, e.to.yaw));
+    for (const std::string cost : {"energy", "distance"}) {
+      PlannerParams p;
+      p.cost = test::parsed(cost, parseCostKind);
+      p.soft_inflation = soft;
+      p.soft_penalty = 0.5;
+      auto planner = makePlanner(p);
+      const OccupancyGrid grid = fieldGrid();
+      planner->setMap(grid);
+      const Plan plan = planner->solve(kStart, kGoal);
+      ASSERT_EQ(plan.status, PlanStatus::kExact) << plan.message;
+      EXPECT_TRUE(planner->checkInvariants().ok()) << planner->checkInvariants().error;
+      EXPECT_FALSE(test::planCollides(plan, planner->model(), grid, p.footprint));
+      const SearchStats& st = planner->stats();
+      EXPECT_GT(st.strides_checked, 0u);
+      EXPECT_LT(st.strides_checked, st.edges) << cost << " " << soft;
+      // The search tree reports every stride's true status, checked or not: a free stride ends free.
+      std::size_t blocked = 0;
+      for (const TreeEdge& e : planner->searchTree()) {
+        if (e.blocked)
+          ++blocked;
+        else
+          EXPECT_FALSE(planner->collisionChecker().blocked(e.to.x, e.to.y, e.to.yaw));
+      }
+      EXPECT_GT(blocked, 0u);
     }
-    EXPECT_GT(blocked, 0u);
-  }
 }
 
 // ---- refused requests and limits ----
@@ -902,8 +915,8 @@ TEST(PlannerStatus, RefusesBadStartsAndGoals) {
 
 TEST(PlannerStatus, UnreachableGoalEndsWithNoPath) {
   // A closed ring of walls around the goal: the reachable space is finite.
-  const OccupancyGrid grid = fieldGrid({box(10.0, 3.0, 0.2, 2.4), box(11.0, 4.1, 2.2, 0.2), box(11.0, 1.9, 2.2, 0.2),
-                                        box(12.0, 3.0, 0.2, 2.4)});
+  const OccupancyGrid grid = fieldGrid(
+      {box(10.0, 3.0, 0.2, 2.4), box(11.0, 4.1, 2.2, 0.2), box(11.0, 1.9, 2.2, 0.2), box(12.0, 3.0, 0.2, 2.4)});
   PlannerParams p;
   auto planner = makePlanner(p);
   planner->setMap(grid);

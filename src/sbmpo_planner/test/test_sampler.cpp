@@ -108,7 +108,8 @@ TEST(TurnSampler, EvenlySpacedTurnsAtOneFrequencyTheSameForEveryNode) {
 TEST(MakeSampler, RejectsUnknownKindAndEmptySets) {
   std::unique_ptr<Sampler> s;
   SamplerKind kind;
-  EXPECT_EQ(parseSamplerKind("sobol", &kind).error, "sampler must be 'halton', 'grid', 'random' or 'turns', got 'sobol'");
+  EXPECT_EQ(parseSamplerKind("sobol", &kind).error,
+            "sampler must be 'halton', 'grid', 'random' or 'turns', got 'sobol'");
   EXPECT_FALSE(makeSampler(SamplerKind::kHalton, ControlDomain(), 0, 0, &s).ok());
   ASSERT_TRUE(makeSampler(SamplerKind::kRandom, ControlDomain(), 5, 1, &s).ok());
   EXPECT_EQ(s->name(), "random");

@@ -119,7 +119,8 @@ TEST(SbmpcTracker, AFrequencyChangeWeightKeepsCorrectionsFromChangingF) {
   const double plan_df = frequencyChanges(planned), free_df = frequencyChanges(a.executed),
                held_df = frequencyChanges(b.executed);
   EXPECT_GT(free_df, plan_df) << "the corrections must change f for this test to mean something";
-  EXPECT_LT(held_df, 0.7 * free_df) << "plan " << plan_df << " Hz, free " << free_df << " Hz, held " << held_df << " Hz";
+  EXPECT_LT(held_df, 0.7 * free_df) << "plan " << plan_df << " Hz, free " << free_df << " Hz, held " << held_df
+                                    << " Hz";
 }
 
 TEST(SbmpcTracker, CorrectionsAreDeterministic) {
@@ -213,7 +214,8 @@ TEST(SbmpcTracker, PlanUsedUpBesideTheGoalRegionPlansAgain) {
   ASSERT_TRUE(plain.reached_goal);
   const std::size_t last = plain.decisions.size();  // its prediction is the plan's end
   const Pose2D end = plan.strides.back().end;
-  ASSERT_NEAR(std::hypot(plain.decisions.back().predicted.x - end.x, plain.decisions.back().predicted.y - end.y), 0.0, 1e-9);
+  ASSERT_NEAR(std::hypot(plain.decisions.back().predicted.x - end.x, plain.decisions.back().predicted.y - end.y), 0.0,
+              1e-9);
   // Again, the last decision seeing the robot 0.5 m to the side (away from the goal's centre) and
   // 0.1 m ahead: its prediction lies beyond the plan's end.
   const double c = std::cos(end.yaw), s = std::sin(end.yaw);
@@ -282,7 +284,8 @@ TEST(SbmpcTracker, PlansEndGoalMarginInsideTheGoalRegion) {
     EXPECT_LE(to_goal, planningRegion(kGoal, margin).tolerance) << margin;
     if (margin == 0.0) edge_end = to_goal;
   }
-  EXPECT_GT(edge_end, planningRegion(kGoal, 0.2).tolerance) << "the plan without the margin ends deep inside: nothing tested";
+  EXPECT_GT(edge_end, planningRegion(kGoal, 0.2).tolerance)
+      << "the plan without the margin ends deep inside: nothing tested";
   TrackerParams bad;
   bad.goal_margin = -0.1;
   EXPECT_NE(bad.validate().error.find("goal_margin"), std::string::npos);
@@ -378,7 +381,7 @@ TEST(StandWatch, PlansAgainOutsideTheGoalRegionThenGivesUp) {
   EXPECT_EQ(w.plans(), 3);
   EXPECT_EQ(w.update(30.0, true, false), StandWatch::Action::kWait);
   EXPECT_EQ(w.update(30.3, true, false), StandWatch::Action::kAbort);  // three plans made: give up
-  w.reset();  // a new goal
+  w.reset();                                                           // a new goal
   EXPECT_EQ(w.plans(), 0);
 }
 
@@ -414,9 +417,9 @@ TEST(GoalResult, JsonHasTheResultFileKeys) {
   r.predicted_energy_J = 1200.0;
   r.planned = {{0.0, 0.0, 0.0}, {1.0, 0.5, 0.2}};
   const nlohmann::json j = toJson(r);
-  for (const char* key : {"scenario", "cost", "outcome", "reason", "reached_goal", "collisions", "fell", "strides",
-                          "distance_m", "energy_J", "duration_s", "planning_time_ms", "predicted", "replans",
-                          "corrections", "planned", "executed"}) {
+  for (const char* key :
+       {"scenario", "cost", "outcome", "reason", "reached_goal", "collisions", "fell", "strides", "distance_m",
+        "energy_J", "duration_s", "planning_time_ms", "predicted", "replans", "corrections", "planned", "executed"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j.at("outcome").get<std::string>(), "succeeded");

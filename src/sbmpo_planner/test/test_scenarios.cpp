@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
-#include <set>
 #include <random>
+#include <set>
 #include <sstream>
 
 #include "sbmpo_planner/plan_io.h"
@@ -153,7 +153,8 @@ TEST(PaperConfig, IsTheShippedConfigWithoutTheStacksAdditions) {
   // spending less.
   PlannerParams params;
   const auto diff = differencesFromShipped("sbmpo_paper.yaml", &params);
-  const std::set<std::string> expected = {"transition_energy_per_hz", "start_energy_per_hz", "turn_margin", "soft_penalty"};
+  const std::set<std::string> expected = {"transition_energy_per_hz", "start_energy_per_hz", "turn_margin",
+                                          "soft_penalty"};
   ASSERT_EQ(keysOf(diff), expected);
   for (const auto& kv : diff) {
     EXPECT_NE(std::stod(kv.second.first), 0.0) << kv.first;
@@ -275,11 +276,11 @@ TEST(SbmpoPlanTool, PrintsThePlanJsonAndWritesTheFile) {
 
 TEST(SbmpoPlanTool, RefusesBadInputWithOneLine) {
   const std::string data = SBMPO_TEST_DATA;
-  for (const std::string& args : std::vector<std::string>{"--scenario /nonexistent.yaml --cost energy",
-                                 "--scenario " + data + "/start_in_obstacle.yaml --cost energy",
-                                 "--scenario " + data + "/goal_in_obstacle.yaml --cost distance",
-                                 "--scenario " + scenariosDir() + "/gap.yaml --cost time",
-                                 "--scenario " + scenariosDir() + "/gap.yaml --cost energy --model /nonexistent.json"}) {
+  for (const std::string& args : std::vector<std::string>{
+           "--scenario /nonexistent.yaml --cost energy", "--scenario " + data + "/start_in_obstacle.yaml --cost energy",
+           "--scenario " + data + "/goal_in_obstacle.yaml --cost distance",
+           "--scenario " + scenariosDir() + "/gap.yaml --cost time",
+           "--scenario " + scenariosDir() + "/gap.yaml --cost energy --model /nonexistent.json"}) {
     const ToolRun r = runTool(args);
     EXPECT_EQ(r.code, 2) << args << ": " << r.err;
     EXPECT_EQ(lines(r.err), 1) << args << ": " << r.err;

@@ -14,7 +14,10 @@ namespace test {
 class BiasedModel : public Model {
  public:
   BiasedModel(std::shared_ptr<const Model> base, double speed_scale, double omega_scale, double omega_offset)
-      : Model(base->propagation()), base_(std::move(base)), speed_(speed_scale), omega_scale_(omega_scale),
+      : Model(base->propagation()),
+        base_(std::move(base)),
+        speed_(speed_scale),
+        omega_scale_(omega_scale),
         omega_offset_(omega_offset) {}
   Prediction predict(const GaitCommand& u) const override {
     Prediction p = base_->predict(u);
@@ -34,9 +37,9 @@ class BiasedModel : public Model {
 /// What a stride-level closed loop did.
 struct LoopResult {
   bool reached_goal = false;
-  bool collided = false;             //!< the exact footprint touched an obstacle (no inflation)
+  bool collided = false;  //!< the exact footprint touched an obstacle (no inflation)
   int strides = 0;
-  std::vector<GaitCommand> executed;     //!< control of every stride, in order
+  std::vector<GaitCommand> executed;  //!< control of every stride, in order
   std::vector<Pose2D> poses;          //!< start and every stride end
   std::vector<TrackerDecision> decisions;
 };

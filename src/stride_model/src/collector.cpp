@@ -8,8 +8,8 @@
 
 namespace stride_model {
 
-Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& factory, RunStore* store,
-                   int jobs, bool keep_going, const std::function<void(const CollectProgress&)>& on_progress,
+Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& factory, RunStore* store, int jobs,
+                   bool keep_going, const std::function<void(const CollectProgress&)>& on_progress,
                    CollectResult* result) {
   if (jobs < 1) return Status::failure("--jobs must be at least 1, got " + std::to_string(jobs));
   const auto start = std::chrono::steady_clock::now();

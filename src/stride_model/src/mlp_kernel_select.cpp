@@ -27,8 +27,8 @@ std::vector<Choice> supported() {
 #ifdef STRIDE_MODEL_HAVE_X86_KERNELS
   // libgcc's CPU detection also checks that the OS saves the vector registers (XCR0).
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
-      __builtin_cpu_supports("avx512vl") && __builtin_cpu_supports("avx512bw"))
+  if (__builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512vl") &&
+      __builtin_cpu_supports("avx512bw"))
     list.push_back({predictAvx512, "avx512"});
   if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) list.push_back({predictAvx2Fma, "avx2-fma"});
 #endif

@@ -38,7 +38,8 @@ Status CollectParams::validate() const {
   if (!s.ok()) return s;
   for (double f : sweep_f)
     if (!domain.contains(f, 0.5 * (domain.dy_min + domain.dy_max)))
-      return Status::failure("sweep_f value " + std::to_string(f) + " is outside the control domain " + domain.describe());
+      return Status::failure("sweep_f value " + std::to_string(f) + " is outside the control domain " +
+                             domain.describe());
   if (!(sweep_dy_step > 0.0)) return Status::failure("sweep_dy_step must be positive");
   if (!(sweep_dy_min <= sweep_dy_max) || sweep_dy_min < domain.dy_min || sweep_dy_max > domain.dy_max)
     return Status::failure("sweep_dy_min..sweep_dy_max must be an interval inside the control domain " +

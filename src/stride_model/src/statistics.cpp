@@ -4,8 +4,7 @@
 
 namespace stride_model {
 
-double rSquared(const Eigen::Ref<const Eigen::VectorXd>& target,
-                const Eigen::Ref<const Eigen::VectorXd>& prediction) {
+double rSquared(const Eigen::Ref<const Eigen::VectorXd>& target, const Eigen::Ref<const Eigen::VectorXd>& prediction) {
   if (target.size() == 0) return std::numeric_limits<double>::quiet_NaN();
   const double ss_res = (target - prediction).squaredNorm();
   const double ss_tot = (target.array() - target.mean()).square().sum();

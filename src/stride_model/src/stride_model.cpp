@@ -80,10 +80,10 @@ Status readCount(const json& v, const std::string& path, std::uint64_t* out) {
   return Status::success();
 }
 
-#define STRIDE_MODEL_TRY(expr)         \
-  do {                                 \
-    const Status s_ = (expr);          \
-    if (!s_.ok()) return s_;           \
+#define STRIDE_MODEL_TRY(expr) \
+  do {                         \
+    const Status s_ = (expr);  \
+    if (!s_.ok()) return s_;   \
   } while (0)
 
 Status readNumberField(const json& obj, const std::string& path, const char* key, double* out) {
@@ -162,8 +162,7 @@ Status readNormalization(const json& root, const char* key, Normalization<kDim>*
 }
 
 Status readR2(const json& obj, const std::string& path, R2Scores* s) {
-  for (int k = 0; k < kNumOutputs; ++k)
-    STRIDE_MODEL_TRY(readNumberField(obj, path, outputName(k), &s->per_output[k]));
+  for (int k = 0; k < kNumOutputs; ++k) STRIDE_MODEL_TRY(readNumberField(obj, path, outputName(k), &s->per_output[k]));
   return readNumberField(obj, path, "overall", &s->overall);
 }
 
@@ -226,7 +225,8 @@ Status parseRoot(const json& root, StrideModel* model) {
   if (!root.is_object()) return Status::failure("top level must be a JSON object");
   std::string format;
   STRIDE_MODEL_TRY(readStringField(root, "", "format", &format));
-  if (format != kFormat) return Status::failure("format must be \"" + std::string(kFormat) + "\", got \"" + format + "\"");
+  if (format != kFormat)
+    return Status::failure("format must be \"" + std::string(kFormat) + "\", got \"" + format + "\"");
   std::uint64_t version = 0;
   STRIDE_MODEL_TRY(readCountField(root, "", "format_version", &version));
   if (version != static_cast<std::uint64_t>(kFormatVersion))
@@ -364,9 +364,8 @@ Prediction StrideModel::predict(double f, double dy) const {
 
 Status StrideModel::predictChecked(double f, double dy, Prediction* out) const {
   if (!domain_.contains(f, dy))
-    return Status::failure("control (f=" + num(f) + " Hz, dy=" + num(dy) +
-                           " m) is outside the model's domain " + domain_.describe() +
-                           "; the model does not extrapolate");
+    return Status::failure("control (f=" + num(f) + " Hz, dy=" + num(dy) + " m) is outside the model's domain " +
+                           domain_.describe() + "; the model does not extrapolate");
   *out = predict(f, dy);
   return Status::success();
 }
@@ -383,8 +382,7 @@ void StrideModel::predictBatch(const Eigen::Ref<const Eigen::Matrix2Xd>& control
 
 StrideModel::Jacobian StrideModel::jacobian(double f, double dy) const {
   const Eigen::Vector2d xn = input_norm_.normalize(Eigen::Vector2d(f, dy));
-  return output_norm_.scale.asDiagonal() * network_.inputJacobian(xn) *
-         input_norm_.scale.cwiseInverse().asDiagonal();
+  return output_norm_.scale.asDiagonal() * network_.inputJacobian(xn) * input_norm_.scale.cwiseInverse().asDiagonal();
 }
 
 std::string StrideModel::toJson() const {
@@ -395,8 +393,8 @@ std::string StrideModel::toJson() const {
   root["activations"] = json::array({kActivations[0], kActivations[1], kActivations[2]});
   root["inputs"] = json::array({kInputNames[0], kInputNames[1]});
   root["outputs"] = json::array({outputName(0), outputName(1), outputName(2), outputName(3)});
-  root["domain"] = {{"f_min", domain_.f_min}, {"f_max", domain_.f_max},
-                    {"dy_min", domain_.dy_min}, {"dy_max", domain_.dy_max}};
+  root["domain"] = {
+      {"f_min", domain_.f_min}, {"f_max", domain_.f_max}, {"dy_min", domain_.dy_min}, {"dy_max", domain_.dy_max}};
   root["input_normalization"] = {{"offset", vectorArray(input_norm_.offset)},
                                  {"scale", vectorArray(input_norm_.scale)}};
   root["output_normalization"] = {{"offset", vectorArray(output_norm_.offset)},

@@ -6,8 +6,8 @@
 
 namespace stride_model {
 
-TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, double f_min, double f_max,
-                                double dy_min, double dy_max, int settle_strides, SampleFilterReport* report) {
+TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, double f_min, double f_max, double dy_min,
+                                double dy_max, int settle_strides, SampleFilterReport* report) {
   SampleFilterReport r;
   std::vector<const StrideRecord*> kept;
   kept.reserve(samples.size());

@@ -30,8 +30,8 @@ Eigen::Matrix<double, kDim, Eigen::Dynamic> columns(const Eigen::Matrix<double, 
 }
 
 /// Normalised network data of one split.
-NetData<StrideMlp> netData(const TrainingData& data, const std::vector<std::size_t>& idx,
-                           const Normalization<2>& in, const Normalization<4>& out) {
+NetData<StrideMlp> netData(const TrainingData& data, const std::vector<std::size_t>& idx, const Normalization<2>& in,
+                           const Normalization<4>& out) {
   NetData<StrideMlp> d;
   d.inputs = ((columns<2>(data.inputs, idx).colwise() - in.offset).array().colwise() / in.scale.array()).matrix();
   d.targets = ((columns<4>(data.targets, idx).colwise() - out.offset).array().colwise() / out.scale.array()).matrix();
@@ -95,8 +95,8 @@ DataSplit splitSamples(std::size_t n, const TrainingParams& params) {
   Random rng(params.seed);
   const std::vector<std::size_t> order = rng.permutation(n);
   const auto n_train = static_cast<std::size_t>(std::llround(params.train_fraction * static_cast<double>(n)));
-  const auto n_val = std::min(n - n_train, static_cast<std::size_t>(
-                                               std::llround(params.validation_fraction * static_cast<double>(n))));
+  const auto n_val = std::min(
+      n - n_train, static_cast<std::size_t>(std::llround(params.validation_fraction * static_cast<double>(n))));
   DataSplit split;
   split.train.assign(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n_train));
   split.validation.assign(order.begin() + static_cast<std::ptrdiff_t>(n_train),
@@ -106,8 +106,8 @@ DataSplit splitSamples(std::size_t n, const TrainingParams& params) {
 }
 
 Status trainStrideModel(const TrainingData& data, const TrainingParams& params, const std::string& source,
-                        const std::vector<std::string>& data_files, const EpochCallback& on_epoch,
-                        StrideModel* model, TrainingReport* report) {
+                        const std::vector<std::string>& data_files, const EpochCallback& on_epoch, StrideModel* model,
+                        TrainingReport* report) {
   Status s = params.validate();
   if (!s.ok()) return s;
   constexpr std::size_t kMinSamples = 20;

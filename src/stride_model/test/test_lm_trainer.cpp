@@ -115,7 +115,9 @@ TEST(Training, TrainsTheStrideModelDeterministicallyAndFillsMetadata) {
   int callbacks = 0;
   StrideModel a, b;
   TrainingReport ra;
-  ASSERT_TRUE(trainStrideModel(data, p, "test", {"x.bag"}, [&](const EpochRecord&) { ++callbacks; }, &a, &ra).ok());
+  ASSERT_TRUE(trainStrideModel(
+                  data, p, "test", {"x.bag"}, [&](const EpochRecord&) { ++callbacks; }, &a, &ra)
+                  .ok());
   ASSERT_TRUE(trainStrideModel(data, p, "test", {"x.bag"}, {}, &b, nullptr).ok());
   EXPECT_EQ(a.network().parameters(), b.network().parameters());  // bit-identical
   EXPECT_EQ(callbacks, static_cast<int>(ra.lm.history.size()));

@@ -90,8 +90,9 @@ TEST(StrideModel, PredictBatchEqualsPredictAndJacobianMatchesFiniteDifferences) 
       up(j) += steps[j];
       down(j) -= steps[j];
       const Prediction pu = model.predict(up(0), up(1)), pd = model.predict(down(0), down(1));
-      const Eigen::Vector4d fd = (Eigen::Vector4d(pu.omega, pu.vx, pu.vy, pu.power) -
-                                  Eigen::Vector4d(pd.omega, pd.vx, pd.vy, pd.power)) / (2 * steps[j]);
+      const Eigen::Vector4d fd =
+          (Eigen::Vector4d(pu.omega, pu.vx, pu.vy, pu.power) - Eigen::Vector4d(pd.omega, pd.vx, pd.vy, pd.power)) /
+          (2 * steps[j]);
       for (int k = 0; k < 4; ++k) EXPECT_NEAR(jac(k, j), fd(k), 1e-5 * std::max(1.0, std::abs(fd(k))));
     }
   }
@@ -136,8 +137,8 @@ TEST(PredictKernels, EveryKernelThisCpuRunsAgreesWithTheEigenNetwork) {
     Eigen::Matrix4Xd out(4, kN);
     kernel(packed, c.data(), kN, out.data());
     for (int i = 0; i < kN; ++i) {
-      const Eigen::Vector4d reference = model.outputNormalization().denormalize(
-          net.evaluate(model.inputNormalization().normalize(c.col(i))));
+      const Eigen::Vector4d reference =
+          model.outputNormalization().denormalize(net.evaluate(model.inputNormalization().normalize(c.col(i))));
       for (int k = 0; k < 4; ++k)
         EXPECT_NEAR(out(k, i), reference(k), 1e-12 * std::max(1.0, std::abs(reference(k)))) << name << " column " << i;
     }

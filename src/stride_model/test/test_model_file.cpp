@@ -15,7 +15,8 @@ using nlohmann::json;
 
 template <typename M>
 bool sameBits(const M& a, const M& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
+  return a.size() == b.size() &&
+         std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<std::size_t>(a.size())) == 0;
 }
 
 TEST(ModelFile, SaveLoadRoundTripIsBitExact) {
@@ -58,18 +59,22 @@ std::string loadEdited(const std::function<void(json&)>& edit) {
 
 void expectError(const std::function<void(json&)>& edit, const std::string& fragment) {
   const std::string error = loadEdited(edit);
-  EXPECT_NE(error.find(fragment), std::string::npos) << "error: '" << error << "', expected to contain '" << fragment << "'";
+  EXPECT_NE(error.find(fragment), std::string::npos)
+      << "error: '" << error << "', expected to contain '" << fragment << "'";
   EXPECT_NE(error.find("edited.json"), std::string::npos) << error;
 }
 
-TEST(ModelFile, UnchangedTextLoads) { EXPECT_EQ(loadEdited([](json&) {}), ""); }
+TEST(ModelFile, UnchangedTextLoads) {
+  EXPECT_EQ(loadEdited([](json&) {}), "");
+}
 
 TEST(ModelFile, WrongLayerSizesAreRejected) {
   expectError([](json& j) { j["layers"] = {2, 10, 20, 4}; }, "layers must be [2,20,20,4]");
   expectError([](json& j) { j["weights"][1]["W"].erase(0); }, "weights[1].W has 19 rows, expected 20");
   expectError([](json& j) { j["weights"][0]["W"][3].push_back(1.0); }, "weights[0].W[3] has 3 columns, expected 2");
   expectError([](json& j) { j["weights"][2]["b"].erase(0); }, "weights[2].b has 3 entries, expected 4");
-  expectError([](json& j) { j["input_normalization"]["scale"].push_back(1.0); }, "input_normalization.scale has 3 entries");
+  expectError([](json& j) { j["input_normalization"]["scale"].push_back(1.0); },
+              "input_normalization.scale has 3 entries");
   expectError([](json& j) { j["activations"][0] = "tanh"; }, "activations must be");
 }
 
@@ -87,7 +92,8 @@ TEST(ModelFile, NonFiniteNumbersAreRejected) {
   expectError([](json& j) { j["weights"][1]["W"][2][3] = nullptr; }, "weights[1].W[2][3] must be a number");
   expectError([](json& j) { j["weights"][1]["b"][5] = std::numeric_limits<double>::infinity(); },
               "weights[1].b[5] must be a number, got null");  // nlohmann writes inf as null
-  expectError([](json& j) { j["output_normalization"]["scale"][0] = 0.0; }, "output_normalization.scale[0] must be positive");
+  expectError([](json& j) { j["output_normalization"]["scale"][0] = 0.0; },
+              "output_normalization.scale[0] must be positive");
   const std::string text = test::randomModel(1).toJson();
   std::string edited = text;
   const auto pos = edited.find("\"f_min\": 2.5");
@@ -102,8 +108,9 @@ TEST(ModelFile, OtherBadFilesAreRejectedAndTheModelIsUnchanged) {
   StrideModel m = test::randomModel(3);
   const Eigen::VectorXd before = m.network().parameters();
   EXPECT_NE(StrideModel::parse("{not json", "x.json", &m).error.find("not valid JSON"), std::string::npos);
-  EXPECT_NE(StrideModel::load("/nonexistent/model.json", &m).error.find("cannot open model file /nonexistent/model.json"),
-            std::string::npos);
+  EXPECT_NE(
+      StrideModel::load("/nonexistent/model.json", &m).error.find("cannot open model file /nonexistent/model.json"),
+      std::string::npos);
   expectError([](json& j) { j["format_version"] = 2; }, "format_version 2 is not supported");
   expectError([](json& j) { j["domain"]["f_min"] = 5.0; }, "f_min < f_max");
   EXPECT_EQ(m.network().parameters(), before);

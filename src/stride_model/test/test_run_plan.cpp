@@ -63,12 +63,12 @@ TEST(RunPlan, InvalidParamsAreNamed) {
 TEST(SyntheticSource, FollowsItsRelationAndFlagsStartup) {
   const SyntheticRelation rel;
   const Eigen::Vector4d straight = rel.steady(4.74, 0.0);
-  EXPECT_NEAR(straight(1), 1.55, 1e-12);    // Section II-B: 1.55 m/s at 4.74 Hz
-  EXPECT_NEAR(straight(3), 1140.0, 1e-9);   // ... at 1140 W
+  EXPECT_NEAR(straight(1), 1.55, 1e-12);   // Section II-B: 1.55 m/s at 4.74 Hz
+  EXPECT_NEAR(straight(3), 1140.0, 1e-9);  // ... at 1140 W
   EXPECT_EQ(straight(0), 0.0);
-  EXPECT_GT(rel.steady(4.74, 0.12)(0), 1.0);               // fast left turn
-  EXPECT_LT(rel.steady(4.74, 0.12)(1), straight(1));       // slower when turning (Fig. 5b)
-  EXPECT_GT(rel.steady(4.74, -0.12)(3), straight(3));      // turning costs power (Fig. 5a)
+  EXPECT_GT(rel.steady(4.74, 0.12)(0), 1.0);           // fast left turn
+  EXPECT_LT(rel.steady(4.74, 0.12)(1), straight(1));   // slower when turning (Fig. 5b)
+  EXPECT_GT(rel.steady(4.74, -0.12)(3), straight(3));  // turning costs power (Fig. 5a)
 
   RunSpec spec;
   spec.startup_strides = 2;
@@ -76,7 +76,13 @@ TEST(SyntheticSource, FollowsItsRelationAndFlagsStartup) {
   spec.seed = 9;
   std::vector<StrideRecord> strides;
   SyntheticStrideSource source;
-  ASSERT_TRUE(source.run(spec, [&](const StrideRecord& s) { strides.push_back(s); return Status::success(); }).ok());
+  ASSERT_TRUE(source
+                  .run(spec,
+                       [&](const StrideRecord& s) {
+                         strides.push_back(s);
+                         return Status::success();
+                       })
+                  .ok());
   ASSERT_EQ(strides.size(), 10u);
   for (std::size_t i = 0; i < strides.size(); ++i) {
     EXPECT_EQ(strides[i].index, i);
@@ -89,7 +95,8 @@ TEST(SyntheticSource, FollowsItsRelationAndFlagsStartup) {
   }
   // A sink failure stops the run with that error.
   int calls = 0;
-  const Status s = source.run(spec, [&](const StrideRecord&) { return ++calls == 3 ? Status::failure("disk full") : Status::success(); });
+  const Status s = source.run(
+      spec, [&](const StrideRecord&) { return ++calls == 3 ? Status::failure("disk full") : Status::success(); });
   EXPECT_EQ(s.error, "disk full");
   EXPECT_EQ(calls, 3);
 }
@@ -153,8 +160,9 @@ TEST(Collector, RunsThePlanInParallelAndResumes) {
   store.done = {1, 4};
   std::vector<int> progress_done;
   CollectResult result;
-  const Status s = collectRuns(plan, syntheticFactory(), &store, 2, false,
-                               [&](const CollectProgress& p) { progress_done.push_back(p.runs_done); }, &result);
+  const Status s = collectRuns(
+      plan, syntheticFactory(), &store, 2, false,
+      [&](const CollectProgress& p) { progress_done.push_back(p.runs_done); }, &result);
   ASSERT_TRUE(s.ok()) << s.error;
   EXPECT_EQ(result.runs_recorded, 11);
   EXPECT_EQ(result.runs_skipped, 2);
@@ -186,29 +194,36 @@ class FailingSource : public StrideSource {
 
 TEST(Collector, StopsAtTheFirstFailureNamingTheRun) {
   MemoryStore store;
-  const Status s = collectRuns(smallPlan(), [](std::unique_ptr<StrideSource>* out) {
-    *out = std::make_unique<FailingSource>();
-    return Status::success();
-  }, &store, 1, false, {}, nullptr);
+  const Status s = collectRuns(
+      smallPlan(),
+      [](std::unique_ptr<StrideSource>* out) {
+        *out = std::make_unique<FailingSource>();
+        return Status::success();
+      },
+      &store, 1, false, {}, nullptr);
   EXPECT_NE(s.error.find("run 2 sweep"), std::string::npos) << s.error;
   EXPECT_NE(s.error.find("robot fell"), std::string::npos);
   EXPECT_EQ(store.runs.size(), 2u);  // runs 0 and 1, nothing after the failure
   // keep_going tries every run, records all but the failed one and lists it.
   MemoryStore all;
   CollectResult r;
-  const Status kept = collectRuns(smallPlan(), [](std::unique_ptr<StrideSource>* out) {
-    *out = std::make_unique<FailingSource>();
-    return Status::success();
-  }, &all, 2, true, {}, &r);
+  const Status kept = collectRuns(
+      smallPlan(),
+      [](std::unique_ptr<StrideSource>* out) {
+        *out = std::make_unique<FailingSource>();
+        return Status::success();
+      },
+      &all, 2, true, {}, &r);
   EXPECT_NE(kept.error.find("robot fell"), std::string::npos);
   EXPECT_EQ(all.runs.size(), smallPlan().size() - 1);
   EXPECT_EQ(all.runs.count(2), 0u);
   ASSERT_EQ(r.failures.size(), 1u);
   EXPECT_NE(r.failures[0].find("run 2 sweep"), std::string::npos);
   EXPECT_EQ(r.runs_recorded, static_cast<int>(smallPlan().size()) - 1);
-  EXPECT_FALSE(collectRuns(smallPlan(), [](std::unique_ptr<StrideSource>*) {
-    return Status::failure("no source");
-  }, &store, 1, false, {}, nullptr).ok());
+  EXPECT_FALSE(collectRuns(
+                   smallPlan(), [](std::unique_ptr<StrideSource>*) { return Status::failure("no source"); }, &store, 1,
+                   false, {}, nullptr)
+                   .ok());
   EXPECT_FALSE(collectRuns(smallPlan(), syntheticFactory(), &store, 0, false, {}, nullptr).ok());
 }
 

@@ -33,11 +33,11 @@ TEST(RSquared, ScoresPerOutputAndOverallMean) {
   t.row(0) << 1, 2, 3, 4;
   p.row(0) << 1.1, 1.9, 3.2, 3.8;  // 0.98
   t.row(1) << 1, 2, 3, 4;
-  p.row(1) << 1, 2, 3, 4;          // 1
+  p.row(1) << 1, 2, 3, 4;  // 1
   t.row(2) << 1, 2, 3, 4;
-  p.row(2).setConstant(2.5);       // 0
+  p.row(2).setConstant(2.5);  // 0
   t.row(3) << 1, 2, 3, 4;
-  p.row(3) << 4, 3, 2, 1;          // -3
+  p.row(3) << 4, 3, 2, 1;  // -3
   const R2Scores s = r2Scores(t, p);
   EXPECT_NEAR(s.per_output[0], 0.98, 1e-14);
   EXPECT_DOUBLE_EQ(s.per_output[1], 1.0);

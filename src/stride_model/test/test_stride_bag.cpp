@@ -25,7 +25,10 @@ std::vector<StrideRecord> someStrides(int n, std::uint64_t seed) {
   spec.seed = seed;
   std::vector<StrideRecord> out;
   SyntheticStrideSource source;
-  source.run(spec, [&](const StrideRecord& s) { out.push_back(s); return Status::success(); });
+  source.run(spec, [&](const StrideRecord& s) {
+    out.push_back(s);
+    return Status::success();
+  });
   return out;
 }
 

@@ -132,8 +132,10 @@ TEST(FitTransientsTool, RecoversTheTransitionAndStartEnergiesOfSyntheticRuns) {
   for (const auto& b : sj) {
     const int k = b.at("strides_since_change").get<int>();
     EXPECT_EQ(b.at("strides").get<int>(), 12 * 5) << k;
-    if (k < 2) EXPECT_GT(b.at("mean_W").get<double>(), 50.0) << k;
-    else EXPECT_NEAR(b.at("mean_W").get<double>(), 0.0, 1e-6) << k;
+    if (k < 2)
+      EXPECT_GT(b.at("mean_W").get<double>(), 50.0) << k;
+    else
+      EXPECT_NEAR(b.at("mean_W").get<double>(), 0.0, 1e-6) << k;
   }
   const Output bad = runTool("fit_transients.py", "--bag " + dir + "/missing.bag");
   EXPECT_NE(bad.code, 0);

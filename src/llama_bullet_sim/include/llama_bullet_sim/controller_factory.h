@@ -30,8 +30,7 @@ Status parseControllerType(const std::string& name, ControllerType* type);
 /// llama_sim_run, the stride collector, the tracker). @p initial_pose receives
 /// the joint angles the robot should start in for it.
 Status makeController(const llama_description::RobotDescription& description, const ControllerChoice& choice,
-                      double stand_leg_length, std::unique_ptr<Controller>* controller,
-                      JointVector* initial_pose);
+                      double stand_leg_length, std::unique_ptr<Controller>* controller, JointVector* initial_pose);
 
 /// Simulator::create() for @p config with the chosen controller hosted and the
 /// robot starting in that controller's standing pose.

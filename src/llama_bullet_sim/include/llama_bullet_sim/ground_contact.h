@@ -74,8 +74,8 @@ class GroundContactLaw {
   const GroundContactParams& params() const { return p_; }
 
  private:
-  Eigen::Vector3d slip(const ContactKinematics& kin, double dt, const Eigen::Vector2d& direction,
-                       double depth, bool limit_to_stop) const;
+  Eigen::Vector3d slip(const ContactKinematics& kin, double dt, const Eigen::Vector2d& direction, double depth,
+                       bool limit_to_stop) const;
   GroundContactParams p_;
 };
 

@@ -13,11 +13,11 @@ namespace llama_bullet_sim {
 
 /// Settings of the rigid-body world.
 struct PhysicsParams {
-  double time_step = 5.0e-4;                             //!< fixed step [s]
+  double time_step = 5.0e-4;                               //!< fixed step [s]
   Eigen::Vector3d gravity = Eigen::Vector3d(0, 0, -9.81);  //!< [m/s^2]
-  GroundContactParams contact;                            //!< penalty ground contact
-  int solver_iterations = 10;       //!< Bullet constraint solver (joint limits, obstacle contacts)
-  double obstacle_friction = 0.7;   //!< Coulomb coefficient robot-obstacle (Bullet's rigid contact)
+  GroundContactParams contact;                             //!< penalty ground contact
+  int solver_iterations = 10;                 //!< Bullet constraint solver (joint limits, obstacle contacts)
+  double obstacle_friction = 0.7;             //!< Coulomb coefficient robot-obstacle (Bullet's rigid contact)
   double obstacle_contact_distance = 1.0e-3;  //!< a robot-obstacle gap below this counts as touching [m]
   /// The mobility W of a ground contact point (for its implicit damper) is
   /// recomputed at touch-down and then every this many steps.
@@ -62,8 +62,7 @@ struct ObstacleContact {
 /// every GroundContactPoint (leg cylinders do not touch the ground).
 class PhysicsWorld {
  public:
-  static Status create(const std::string& urdf_file, const PhysicsParams& params,
-                       std::unique_ptr<PhysicsWorld>* world);
+  static Status create(const std::string& urdf_file, const PhysicsParams& params, std::unique_ptr<PhysicsWorld>* world);
   ~PhysicsWorld();
   PhysicsWorld(const PhysicsWorld&) = delete;
   PhysicsWorld& operator=(const PhysicsWorld&) = delete;
@@ -86,7 +85,7 @@ class PhysicsWorld {
   // State setters (between steps). Each resets contact memory of the changed body.
   void setBasePose(const Eigen::Isometry3d& world_T_base);  //!< URDF root link frame
   void setBaseVelocity(const Eigen::Vector3d& linear, const Eigen::Vector3d& angular);
-  void setJointPositions(const Eigen::VectorXd& q);   //!< [rad] or [m]
+  void setJointPositions(const Eigen::VectorXd& q);  //!< [rad] or [m]
   void setJointVelocities(const Eigen::VectorXd& qd);
   /// Gravity from the next step on [m/s^2] (tilting it stands in for an incline).
   void setGravity(const Eigen::Vector3d& gravity);
@@ -96,11 +95,11 @@ class PhysicsWorld {
   /// One fixed step.
   void step();
 
-  double time() const;   //!< [s]
+  double time() const;  //!< [s]
   long stepCount() const;
-  Eigen::Isometry3d basePose() const;          //!< root link frame in the world
-  Eigen::Vector3d baseLinearVelocity() const;  //!< of the root link origin, world [m/s]
-  Eigen::Vector3d baseAngularVelocity() const; //!< world [rad/s]
+  Eigen::Isometry3d basePose() const;           //!< root link frame in the world
+  Eigen::Vector3d baseLinearVelocity() const;   //!< of the root link origin, world [m/s]
+  Eigen::Vector3d baseAngularVelocity() const;  //!< world [rad/s]
   const Eigen::VectorXd& jointPositions() const;
   const Eigen::VectorXd& jointVelocities() const;
   /// World pose of a URDF link frame. @pre the link exists (else identity).

@@ -25,12 +25,12 @@ struct FollowerOptions {
 
 /// What a follower did so far.
 struct FollowerStatus {
-  bool failed = false;     //!< it gave up and asked the robot to stand
-  std::string reason;      //!< why, one line
-  int decisions = 0;       //!< next() calls
-  int corrections = 0;     //!< commands that differ from the plan's control for that stride
-  int replans = 0;         //!< plan repairs and re-solves
-  int late_commands = 0;   //!< strides that ran another command than the follower chose for them
+  bool failed = false;    //!< it gave up and asked the robot to stand
+  std::string reason;     //!< why, one line
+  int decisions = 0;      //!< next() calls
+  int corrections = 0;    //!< commands that differ from the plan's control for that stride
+  int replans = 0;        //!< plan repairs and re-solves
+  int late_commands = 0;  //!< strides that ran another command than the follower chose for them
 };
 
 /// Executes a plan stride by stride: the loop of `llama_sim_run --plan` and of the tracker node.
@@ -74,12 +74,12 @@ class OpenLoopFollower : public PlanFollower {
 
 /// A plan run (`llama_sim_run --plan`).
 struct PlanRunOptions {
-  SimConfig config;              //!< needs a scenario (its goal ends the run)
-  ControllerChoice controller;   //!< a trot; hosted in a StartStopController that waits for begin()
+  SimConfig config;                 //!< needs a scenario (its goal ends the run)
+  ControllerChoice controller;      //!< a trot; hosted in a StartStopController that waits for begin()
   double stand_before_start = 0.5;  //!< [s] standing before begin()
   /// [s] of simulated time; 0: start-up + 2 x the predicted duration + 20 s.
   double time_limit = 0.0;
-  bool stop_at_goal = true;      //!< end when base_link enters the goal region
+  bool stop_at_goal = true;  //!< end when base_link enters the goal region
   bool stop_on_fall = true;
   Status validate() const;
 };
@@ -89,7 +89,7 @@ struct PlanRunReport {
   FollowerStatus follower;
   /// "goal", "fell", "stopped" (the follower stood the robot), "time_limit".
   std::string end_reason;
-  std::vector<Pose2D> executed;  //!< base_link at the start of the first stride and every stride end
+  std::vector<Pose2D> executed;       //!< base_link at the start of the first stride and every stride end
   std::vector<GaitCommand> commands;  //!< every command sent, in order (begin()'s two first)
 };
 

@@ -11,23 +11,23 @@
 
 #include "llama_bullet_sim/motor_model.h"
 #include "llama_bullet_sim/physics_world.h"
-#include "llama_bullet_sim/world.h"
 #include "llama_bullet_sim/stride_tracker.h"
+#include "llama_bullet_sim/world.h"
 #include "llama_controller/controller.h"
 #include "llama_description/robot_description.h"
 
 namespace llama_bullet_sim {
 
 using llama_controller::Controller;
-using llama_controller::RobotState;
 using llama_controller::GaitCommand;
+using llama_controller::RobotState;
 using llama_description::JointVector;
 using llama_description::kNumJoints;
 using llama_description::kNumLegs;
 
 /// When the robot counts as fallen (checked after every step; latched).
 struct FallParams {
-  double min_trunk_height = 0.20;  //!< base_link origin below this height [m]
+  double min_trunk_height = 0.20;        //!< base_link origin below this height [m]
   double max_tilt = 0.7853981633974483;  //!< trunk z axis further than this from vertical [rad] (45 deg)
   // A trunk box corner touching the ground is a fall as well.
   Status validate() const;
@@ -40,12 +40,12 @@ struct SimConfig {
   PhysicsParams physics;                  //!< step, gravity, ground contact (Table I), solver
   std::optional<Scenario> scenario;       //!< obstacles, map and start; none = open ground
   Pose2D start;                           //!< start pose on open ground (a scenario brings its own)
-  double stand_leg_length = 0.40;   //!< hip-pitch-to-foot-centre distance of the initial pose [m] (L_nom)
+  double stand_leg_length = 0.40;         //!< hip-pitch-to-foot-centre distance of the initial pose [m] (L_nom)
   /// Initial joint angles; unset: standingPose(stand_leg_length).
   std::optional<JointVector> initial_joint_positions;
-  double initial_clearance = 0.005; //!< height of the lowest foot above the ground at t = 0 [m]
-  double map_obstacle_height = 1.0; //!< height of the boxes spawned for occupied map cells [m]
-  double collision_debounce = 0.05; //!< a link-obstacle pair must be apart this long for a new event [s]
+  double initial_clearance = 0.005;  //!< height of the lowest foot above the ground at t = 0 [m]
+  double map_obstacle_height = 1.0;  //!< height of the boxes spawned for occupied map cells [m]
+  double collision_debounce = 0.05;  //!< a link-obstacle pair must be apart this long for a new event [s]
   FallParams fall;
 
   Status validate() const;
@@ -53,8 +53,7 @@ struct SimConfig {
 
 /// Reads Table I from motors.yaml and contact.yaml into @p config (motors and
 /// physics.contact); the other fields are left alone.
-Status loadTableOneParams(SimConfig* config,
-                          const std::string& motors_file = llama_description::defaultMotorsFile(),
+Status loadTableOneParams(SimConfig* config, const std::string& motors_file = llama_description::defaultMotorsFile(),
                           const std::string& contact_file = llama_description::defaultContactFile());
 
 /// Electrical state of the 12 motors during one step, joint order of llama_description.
@@ -73,16 +72,16 @@ struct FootState {
 
 /// Start of a robot-obstacle contact.
 struct CollisionEvent {
-  double time = 0.0;   //!< [s]
-  int obstacle = -1;   //!< index into Simulator::obstacles()
-  std::string link;    //!< robot link that touched it
+  double time = 0.0;                                //!< [s]
+  int obstacle = -1;                                //!< index into Simulator::obstacles()
+  std::string link;                                 //!< robot link that touched it
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  //!< world [m]
 };
 
 struct FallState {
   bool fallen = false;
-  double time = 0.0;     //!< when it was first detected [s]
-  std::string reason;    //!< e.g. "trunk height 0.12 m below 0.20 m"
+  double time = 0.0;   //!< when it was first detected [s]
+  std::string reason;  //!< e.g. "trunk height 0.12 m below 0.20 m"
 };
 
 /// Headless LLAMA simulation: Bullet multibody from the URDF, the 12 DC motors
@@ -109,26 +108,26 @@ class Simulator {
   /// boundary. Returns what was sent; @p warning (optional) says what was clamped.
   GaitCommand setCommand(const GaitCommand& command, std::string* warning = nullptr);
 
-  void step();                 //!< one physics step
-  void run(double until);      //!< steps while time() < until [s]
+  void step();             //!< one physics step
+  void run(double until);  //!< steps while time() < until [s]
 
-  double time() const;         //!< [s]
+  double time() const;  //!< [s]
   long stepCount() const;
-  double timeStep() const;     //!< [s]
+  double timeStep() const;                    //!< [s]
   const RobotState& state() const;            //!< what the controller sees next
   Pose2D pose() const;                        //!< base_link (x, y, yaw)
   const JointVector& appliedTorques() const;  //!< joint torques of the last step after Eq. 3 [N m]
   const PowerSample& power() const;           //!< motors during the last step
   double energy() const;                      //!< electrical energy since t = 0 [J]
   const std::array<FootState, kNumLegs>& feet() const;
-  double verticalFootForce() const;           //!< sum of the feet's ground force z [N]
+  double verticalFootForce() const;  //!< sum of the feet's ground force z [N]
 
   /// Called at the end of every stride (from inside step()).
   void setStrideCallback(std::function<void(const StrideRecord&)> callback);
   const std::vector<StrideRecord>& strides() const;  //!< all finished strides
-  double firstStrideStart() const;                    //!< [s], -1 before any stride
+  double firstStrideStart() const;                   //!< [s], -1 before any stride
 
-  const std::vector<CollisionEvent>& collisions() const;       //!< every contact start
+  const std::vector<CollisionEvent>& collisions() const;         //!< every contact start
   const std::vector<ObstacleContact>& obstacleContacts() const;  //!< touching now
   bool fallen() const;
   const FallState& fall() const;

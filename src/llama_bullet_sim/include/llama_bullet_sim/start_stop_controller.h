@@ -64,10 +64,10 @@ class StartStopController : public Controller {
   RobotState last_state_;  //!< of the last reset() or update()
   bool start_trotting_;
   bool started_by_command_ = false;  //!< the running trot's first stride is a command's
-  bool queued_ = false;    //!< second_ waits for the end of the start-up
+  bool queued_ = false;              //!< second_ waits for the end of the start-up
   GaitCommand second_;
   Stop stop_ = Stop::kNone;
-  int stop_index_ = 0;     //!< trot stride index when the stop stage began
+  int stop_index_ = 0;  //!< trot stride index when the stop stage began
 };
 
 /// Applies a navigation command: kStandCommand (f = 0) asks a hosted StartStopController to stand

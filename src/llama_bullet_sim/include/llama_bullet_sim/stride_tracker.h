@@ -21,8 +21,8 @@ class StrideTracker {
   /// @param time, pose  the step's start state; @param power  total power of the step [W];
   /// @param dt  step length [s]. Returns the stride that just finished, if any.
   std::optional<StrideRecord> update(double time, const Pose2D& pose, int stride_index,
-                                     const llama_controller::GaitCommand& active, bool startup,
-                                     double power, double dt);
+                                     const llama_controller::GaitCommand& active, bool startup, double power,
+                                     double dt);
   /// True between the first boundary and the end.
   bool striding() const { return open_; }
   double firstStrideStart() const { return first_start_; }  //!< [s], -1 before any stride

@@ -77,10 +77,22 @@ class SimNodeTest : public testing::Test {
     last_clock_ = c.clock.toSec();
     ++clocks_;
   }
-  void onJoints(const sensor_msgs::JointState& m) { joints_ = m; ++joint_msgs_; }
-  void onMap(const nav_msgs::OccupancyGrid& m) { map_ = m; ++maps_; }
-  void onPower(const llama_msgs::PowerState& m) { power_ = m; ++powers_; }
-  void onStride(const llama_msgs::StrideReport& m) { stride_ = m; ++strides_; }
+  void onJoints(const sensor_msgs::JointState& m) {
+    joints_ = m;
+    ++joint_msgs_;
+  }
+  void onMap(const nav_msgs::OccupancyGrid& m) {
+    map_ = m;
+    ++maps_;
+  }
+  void onPower(const llama_msgs::PowerState& m) {
+    power_ = m;
+    ++powers_;
+  }
+  void onStride(const llama_msgs::StrideReport& m) {
+    stride_ = m;
+    ++strides_;
+  }
 
   ros::NodeHandle nh_;
   ros::Subscriber clock_sub_, joint_sub_, map_sub_, power_sub_, stride_sub_;

@@ -16,13 +16,13 @@ using llama_world::GaitCommand;
 
 /// Measured state handed to a controller every physics step (world = odom frame).
 struct RobotState {
-  double time = 0.0;                       //!< [s] since the simulation started
-  JointVector q = JointVector::Zero();     //!< joint angles [rad], order of jointIndex()
-  JointVector qd = JointVector::Zero();    //!< joint speeds [rad/s]
-  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();            //!< [m]
+  double time = 0.0;                                        //!< [s] since the simulation started
+  JointVector q = JointVector::Zero();                      //!< joint angles [rad], order of jointIndex()
+  JointVector qd = JointVector::Zero();                     //!< joint speeds [rad/s]
+  Eigen::Vector3d base_position = Eigen::Vector3d::Zero();  //!< [m]
   Eigen::Quaterniond base_orientation = Eigen::Quaterniond::Identity();
-  Eigen::Vector3d base_linear_velocity = Eigen::Vector3d::Zero();     //!< world frame [m/s]
-  Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();    //!< world frame [rad/s]
+  Eigen::Vector3d base_linear_velocity = Eigen::Vector3d::Zero();   //!< world frame [m/s]
+  Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();  //!< world frame [rad/s]
 };
 
 /// A joint-level controller hosted in-process by the simulator, the way

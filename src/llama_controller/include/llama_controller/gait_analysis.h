@@ -9,20 +9,19 @@ namespace llama_controller {
 /// What following the toe trajectory exactly would ask of the legs (for
 /// calibration: compare with the motors' speed limit).
 struct GaitAnalysis {
-  Status workspace;                  //!< TrotController::checkWorkspace()
-  double min_leg_length = 0.0;       //!< smallest target R over a cycle [m]
-  double max_leg_length = 0.0;       //!< largest target R [m]
-  double min_u = 0.0, max_u = 0.0;   //!< fore-aft excursion in units of L_stroke (flight overshoots +-1/2)
-  double stance_toe_speed = 0.0;     //!< L_stroke f / DC [m/s]
+  Status workspace;                 //!< TrotController::checkWorkspace()
+  double min_leg_length = 0.0;      //!< smallest target R over a cycle [m]
+  double max_leg_length = 0.0;      //!< largest target R [m]
+  double min_u = 0.0, max_u = 0.0;  //!< fore-aft excursion in units of L_stroke (flight overshoots +-1/2)
+  double stance_toe_speed = 0.0;    //!< L_stroke f / DC [m/s]
   /// Largest |qdot| over a cycle and over all legs, per joint (ab/ad, pitch, knee) [rad/s].
   LegJointVector peak_joint_speed = LegJointVector::Zero();
-  double joint_velocity_limit = 0.0; //!< URDF (no-load speed / gear ratio) [rad/s]
+  double joint_velocity_limit = 0.0;  //!< URDF (no-load speed / gear ratio) [rad/s]
 };
 
 /// Samples one gait cycle of every leg at @p samples phases with @p command's
 /// f and DY at full amplitude; joint speeds are J^-1 times the target rates.
-GaitAnalysis analyseGait(const llama_description::RobotDescription& description,
-                         const GaitParams& params, const GaitCommand& command,
-                         int samples = 2000);
+GaitAnalysis analyseGait(const llama_description::RobotDescription& description, const GaitParams& params,
+                         const GaitCommand& command, int samples = 2000);
 
 }  // namespace llama_controller

@@ -20,27 +20,27 @@ struct Bounds {
 /// Gait parameters of the trot controller. Defaults: Table II values, DY = 0,
 /// 1 s standing start-up (Fig. 4 caption), and the trunk feedback of config/gait.yaml.
 struct GaitParams {
-  double stroke_length = 0.156;       //!< L_stroke [m]
-  double nominal_leg_length = 0.40;   //!< L_nom [m]
-  double flight_offset = 0.169;       //!< L_off [m], apex lift above the ground line
-  double frequency = 4.74;            //!< f [Hz], command of the first stride
-  double duty_cycle = 0.40;           //!< DC [-], stance fraction of the cycle (Table II: 40 %)
-  double k_r = 16000.0;               //!< K_R [N/m]
-  double k_phi = 695.0;               //!< K_phi [N m/rad]
-  double k_psi = 500.0;               //!< K_psi [N m/rad]
-  double b_r = 500.0;                 //!< B_R [N s/m]
-  double b_phi = 13.25;               //!< B_phi [N m s/rad]
-  double b_psi = 49.8;                //!< B_psi [N m s/rad]
-  double dy = 0.0;                    //!< DY [-] (turn gain, toe_trajectory.h), command of the first stride
-  double startup_duration = 1.0;      //!< [s] standing at L_nom before the first stride
+  double stroke_length = 0.156;      //!< L_stroke [m]
+  double nominal_leg_length = 0.40;  //!< L_nom [m]
+  double flight_offset = 0.169;      //!< L_off [m], apex lift above the ground line
+  double frequency = 4.74;           //!< f [Hz], command of the first stride
+  double duty_cycle = 0.40;          //!< DC [-], stance fraction of the cycle (Table II: 40 %)
+  double k_r = 16000.0;              //!< K_R [N/m]
+  double k_phi = 695.0;              //!< K_phi [N m/rad]
+  double k_psi = 500.0;              //!< K_psi [N m/rad]
+  double b_r = 500.0;                //!< B_R [N s/m]
+  double b_phi = 13.25;              //!< B_phi [N m s/rad]
+  double b_psi = 49.8;               //!< B_psi [N m s/rad]
+  double dy = 0.0;                   //!< DY [-] (turn gain, toe_trajectory.h), command of the first stride
+  double startup_duration = 1.0;     //!< [s] standing at L_nom before the first stride
   // Trunk feedback (beyond the paper, whose trot is open loop; all 0 gives the paper's controller;
   // trunkFeedbackOffset(), trot_controller.h).
-  double lateral_velocity_gain = 0.2; //!< [s] toe targets shifted sideways by this times the trunk's lateral velocity
-  double attitude_gain = 0.3;         //!< [-] leg length changed by this times each hip's height error from roll and pitch
-  double attitude_damping = 0.02;     //!< [s] the same on the roll and pitch rates
+  double lateral_velocity_gain = 0.2;  //!< [s] toe targets shifted sideways by this times the trunk's lateral velocity
+  double attitude_gain = 0.3;      //!< [-] leg length changed by this times each hip's height error from roll and pitch
+  double attitude_damping = 0.02;  //!< [s] the same on the roll and pitch rates
   // Turning, beyond the paper's trajectory (every toe travels L_stroke there; 0 gives it): the inner toes'
   // stroke shortened by this times the amount that stops the diagonal pairs scrubbing (innerStrokeScale()).
-  double inner_stroke_gain = 1.0;     //!< [-] 1: the inner toes move with the ground at the trunk's yaw rate
+  double inner_stroke_gain = 1.0;  //!< [-] 1: the inner toes move with the ground at the trunk's yaw rate
 
   /// Every value finite and inside its bound of gaitParamTable().
   Status validate() const;
@@ -54,10 +54,10 @@ struct GaitParams {
 /// feedback gains (0 switches each off).
 /// A gait file may narrow a bound (e.g. for the optimiser), never widen it.
 struct GaitParamInfo {
-  const char* key;              //!< YAML key
-  double GaitParams::*member;   //!< the field it sets
-  Bounds bounds;                //!< allowed range
-  bool optimised;               //!< one of the 11 Table II parameters
+  const char* key;             //!< YAML key
+  double GaitParams::*member;  //!< the field it sets
+  Bounds bounds;               //!< allowed range
+  bool optimised;              //!< one of the 11 Table II parameters
 };
 constexpr int kNumGaitParams = 17;
 /// All parameters in YAML order (the 11 optimised ones first).

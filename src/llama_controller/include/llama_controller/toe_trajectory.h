@@ -11,11 +11,11 @@ using llama_description::Leg;
 /// The 3-point trajectory of one toe over one gait cycle, normalised: fore-aft
 /// coordinate u in units of L_stroke (+ = forward), lift h in units of L_off.
 struct TrajectorySample {
-  double u = 0.0;         //!< [-] in [-1/2, 1/2] during stance
-  double h = 0.0;         //!< [-] 0 on the ground line, 1 at the apex
-  double du = 0.0;        //!< du / d(leg phase) [-/cycle]
-  double dh = 0.0;        //!< dh / d(leg phase) [-/cycle]
-  bool stance = false;    //!< leg phase in [0, DC)
+  double u = 0.0;       //!< [-] in [-1/2, 1/2] during stance
+  double h = 0.0;       //!< [-] 0 on the ground line, 1 at the apex
+  double du = 0.0;      //!< du / d(leg phase) [-/cycle]
+  double dh = 0.0;      //!< dh / d(leg phase) [-/cycle]
+  bool stance = false;  //!< leg phase in [0, DC)
 };
 
 /// Toe target in the hip frame (base_link axes, origin at the ab/ad joint).
@@ -27,10 +27,10 @@ struct ToeTarget {
 
 /// Shape parameters of Fig. 3b.
 struct TrajectoryShape {
-  double stroke_length = 0.156;       //!< L_stroke [m]
-  double nominal_leg_length = 0.40;   //!< L_nom [m]
-  double flight_offset = 0.169;       //!< L_off [m]
-  double duty_cycle = 0.40;           //!< DC [-], stance fraction of the cycle
+  double stroke_length = 0.156;      //!< L_stroke [m]
+  double nominal_leg_length = 0.40;  //!< L_nom [m]
+  double flight_offset = 0.169;      //!< L_off [m]
+  double duty_cycle = 0.40;          //!< DC [-], stance fraction of the cycle
 };
 
 /// 3-point toe trajectory (Fig. 3b), a function of the leg phase
@@ -59,8 +59,8 @@ class ToeTrajectory {
   /// Normalised sample; @p leg_phase is wrapped into [0, 1).
   TrajectorySample sample(double leg_phase) const;
   /// Toe position and velocity (velocity = frequency * d/d(phase)); @p stroke_scale: k above.
-  ToeTarget target(double leg_phase, double frequency, double dy, double dy_sign,
-                   double lateral_offset, double stroke_scale = 1.0) const;
+  ToeTarget target(double leg_phase, double frequency, double dy, double dy_sign, double lateral_offset,
+                   double stroke_scale = 1.0) const;
   /// Standing point (u, h) = (0, 0): the toe straight below the hip pitch joint at L_nom.
   Eigen::Vector3d standPoint(double lateral_offset) const;
   /// Hip-frame position of normalised (u, h).
@@ -91,8 +91,8 @@ double dySign(Leg leg);
 /// (@p yaw_rate: the trunk's measured one, + = left), at most at the rate omega_dy that the
 /// lateral sweep of DY implies. 1 for the outer legs, for DY = 0 and for gain = 0.
 /// @p toe_y: the toe's signed lateral position (hip y + abad_offset) [m]; @p hip_x: the hip's x [m].
-double innerStrokeScale(const TrajectoryShape& shape, double frequency, double dy, double yaw_rate,
-                        double gain, double toe_y, double hip_x);
+double innerStrokeScale(const TrajectoryShape& shape, double frequency, double dy, double yaw_rate, double gain,
+                        double toe_y, double hip_x);
 /// True for the diagonal pair FL + RR (pair A); FR + RL is pair B.
 bool inPairA(Leg leg);
 /// Leg phase at stride phase @p stride_phase in [0, 1). A stride starts when

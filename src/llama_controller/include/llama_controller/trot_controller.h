@@ -16,30 +16,30 @@ namespace llama_controller {
 /// What the controller did for one leg in the last update() (for logging,
 /// plots and the simulator's stride bookkeeping).
 struct LegStatus {
-  double phase = 0.0;  //!< leg phase [0, 1), 0 = touchdown (start-up: where stride 1 starts)
-  bool stance = true;                                     //!< desired phase is stance (true in start-up)
-  bool clamped = false;                                   //!< target R clamped to the reachable range
-  Eigen::Vector3d toe_target = Eigen::Vector3d::Zero();   //!< hip frame [m]
+  double phase = 0.0;    //!< leg phase [0, 1), 0 = touchdown (start-up: where stride 1 starts)
+  bool stance = true;    //!< desired phase is stance (true in start-up)
+  bool clamped = false;  //!< target R clamped to the reachable range
+  Eigen::Vector3d toe_target = Eigen::Vector3d::Zero();           //!< hip frame [m]
   Eigen::Vector3d toe_target_velocity = Eigen::Vector3d::Zero();  //!< [m/s]
-  VirtualVector desired = VirtualVector::Zero();          //!< (R, phi, psi) target
-  VirtualVector desired_rate = VirtualVector::Zero();     //!< its rate
-  VirtualVector measured = VirtualVector::Zero();         //!< (R, phi, psi) of the joint state
-  VirtualVector measured_rate = VirtualVector::Zero();    //!< J * qdot
-  VirtualVector force = VirtualVector::Zero();            //!< (F_R [N], tau_phi, tau_psi [N m])
+  VirtualVector desired = VirtualVector::Zero();                  //!< (R, phi, psi) target
+  VirtualVector desired_rate = VirtualVector::Zero();             //!< its rate
+  VirtualVector measured = VirtualVector::Zero();                 //!< (R, phi, psi) of the joint state
+  VirtualVector measured_rate = VirtualVector::Zero();            //!< J * qdot
+  VirtualVector force = VirtualVector::Zero();                    //!< (F_R [N], tau_phi, tau_psi [N m])
 };
 
 /// Roll, pitch and velocities of the trunk in its own frame (from a RobotState).
 struct TrunkMotion {
-  double roll = 0.0;                                            //!< [rad], + lifts the left side
-  double pitch = 0.0;                                           //!< [rad], + lowers the nose
+  double roll = 0.0;                                           //!< [rad], + lifts the left side
+  double pitch = 0.0;                                          //!< [rad], + lowers the nose
   Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();  //!< base_link frame [rad/s]
   Eigen::Vector3d linear_velocity = Eigen::Vector3d::Zero();   //!< base_link frame [m/s]
 };
 TrunkMotion trunkMotion(const RobotState& state);
 
 /// The trunk feedback's change of one leg's toe target (hip frame) [m], beyond the paper, with the
-/// gains of @p params: the toe moves sideways by lateral_velocity_gain x the lateral velocity (a Raibert-style foot placement:
-/// a stance foot ahead of the sideways motion brakes it, a swing foot lands there), and down by
+/// gains of @p params: the toe moves sideways by lateral_velocity_gain x the lateral velocity (a Raibert-style foot
+/// placement: a stance foot ahead of the sideways motion brakes it, a swing foot lands there), and down by
 /// attitude_gain x (the height error of the leg's hip from roll and pitch) plus attitude_damping x
 /// its rate (the leg lengthens under a hip that is low). @p hip: the leg's ab/ad joint in base_link.
 Eigen::Vector3d trunkFeedbackOffset(const GaitParams& params, const Eigen::Vector3d& hip, const TrunkMotion& motion);
@@ -90,8 +90,7 @@ class TrotController : public Controller {
   /// Checks that the standing point and the whole trajectory, for every DY of
   /// the control domain, are reachable by every leg within its joint limits
   /// (targets that are not get clamped in R at run time).
-  static Status checkWorkspace(const llama_description::RobotDescription& description,
-                               const GaitParams& params);
+  static Status checkWorkspace(const llama_description::RobotDescription& description, const GaitParams& params);
 
  private:
   ToeTarget legTarget(Leg leg, double leg_phase, const LegKinematics& kinematics) const;

@@ -16,8 +16,7 @@ struct VirtualGains {
 /// to the target and a damper on the tracking-error rate in each coordinate.
 /// Joint torques are then LegKinematics::jointTorques(q, F) = J^T F.
 inline VirtualVector virtualPdForce(const VirtualGains& gains, const VirtualVector& x_des,
-                                    const VirtualVector& xdot_des, const VirtualVector& x,
-                                    const VirtualVector& xdot) {
+                                    const VirtualVector& xdot_des, const VirtualVector& x, const VirtualVector& xdot) {
   return gains.stiffness.cwiseProduct(x_des - x) + gains.damping.cwiseProduct(xdot_des - xdot);
 }
 

@@ -10,8 +10,7 @@ Status loadParams(const ros::NodeHandle& nh, GaitParams* params) {
   return loadGaitParams(gait_file, params);
 }
 
-Status fromMsg(const llama_msgs::GaitCommand& msg, GaitCommand* command,
-                       std::string* warning) {
+Status fromMsg(const llama_msgs::GaitCommand& msg, GaitCommand* command, std::string* warning) {
   if (std::isnan(msg.f) || std::isnan(msg.dy)) {
     return Status::failure("GaitCommand with NaN f or dy ignored");
   }

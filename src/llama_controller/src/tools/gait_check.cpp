@@ -31,9 +31,14 @@ int main(int argc, char** argv) {
   const llama_controller::GaitCommand command{f > 0.0 ? f : params.frequency, dy};
   const auto a = llama_controller::analyseGait(description, params, command);
   nlohmann::json out = {
-      {"f", command.f}, {"dy", command.dy}, {"workspace_ok", a.workspace.ok()},
-      {"workspace_error", a.workspace.error}, {"min_leg_length_m", a.min_leg_length},
-      {"max_leg_length_m", a.max_leg_length}, {"min_u", a.min_u}, {"max_u", a.max_u},
+      {"f", command.f},
+      {"dy", command.dy},
+      {"workspace_ok", a.workspace.ok()},
+      {"workspace_error", a.workspace.error},
+      {"min_leg_length_m", a.min_leg_length},
+      {"max_leg_length_m", a.max_leg_length},
+      {"min_u", a.min_u},
+      {"max_u", a.max_u},
       {"stance_toe_speed_mps", a.stance_toe_speed},
       {"peak_joint_speed_radps", {a.peak_joint_speed(0), a.peak_joint_speed(1), a.peak_joint_speed(2)}},
       {"joint_velocity_limit_radps", a.joint_velocity_limit}};

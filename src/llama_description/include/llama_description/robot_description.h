@@ -28,8 +28,7 @@ std::string jointName(int index);
 /// URDF foot link name, e.g. "fl_foot".
 std::string footLinkName(Leg leg);
 /// All four legs in order, for range-for loops.
-constexpr std::array<Leg, kNumLegs> kAllLegs = {Leg::kFrontLeft, Leg::kFrontRight, Leg::kRearLeft,
-                                                 Leg::kRearRight};
+constexpr std::array<Leg, kNumLegs> kAllLegs = {Leg::kFrontLeft, Leg::kFrontRight, Leg::kRearLeft, Leg::kRearRight};
 
 /// Geometry of one leg read from the URDF, expressed in base_link at zero joint angles.
 struct LegGeometry {
@@ -43,13 +42,13 @@ struct LegGeometry {
 
 /// What the controller and simulator need to know of the robot, taken from the URDF.
 struct RobotDescription {
-  std::string urdf_file;                 //!< where it was loaded from
-  double total_mass = 0.0;               //!< [kg]
-  double trunk_mass = 0.0;               //!< [kg]
-  Eigen::Vector3d trunk_size;            //!< trunk collision box [m]
+  std::string urdf_file;       //!< where it was loaded from
+  double total_mass = 0.0;     //!< [kg]
+  double trunk_mass = 0.0;     //!< [kg]
+  Eigen::Vector3d trunk_size;  //!< trunk collision box [m]
   std::array<LegGeometry, kNumLegs> legs;
-  double joint_effort_limit = 0.0;       //!< smallest URDF effort limit [N m]
-  double joint_velocity_limit = 0.0;     //!< smallest URDF velocity limit [rad/s]
+  double joint_effort_limit = 0.0;    //!< smallest URDF effort limit [N m]
+  double joint_velocity_limit = 0.0;  //!< smallest URDF velocity limit [rad/s]
 };
 
 using JointVector = Eigen::Matrix<double, kNumJoints, 1>;

@@ -16,8 +16,8 @@ struct Status {
 }  // namespace llama_description
 
 /// Returns the Status of @p expr from the enclosing function when it is a failure.
-#define LLAMA_RETURN_IF_ERROR(expr)                         \
-  do {                                                      \
-    const ::llama_description::Status _status = (expr);     \
-    if (!_status.ok()) return _status;                      \
+#define LLAMA_RETURN_IF_ERROR(expr)                     \
+  do {                                                  \
+    const ::llama_description::Status _status = (expr); \
+    if (!_status.ok()) return _status;                  \
   } while (0)

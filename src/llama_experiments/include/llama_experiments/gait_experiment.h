@@ -29,13 +29,13 @@ using llama_bullet_sim::Status;
 /// then turning). Commands go through Simulator::setCommand() and so take effect
 /// at the next stride boundary.
 struct GaitExperiment {
-  SimConfig sim;                                //!< open ground by default
-  ControllerChoice controller;                  //!< the trot controller with its gait file
+  SimConfig sim;                               //!< open ground by default
+  ControllerChoice controller;                 //!< the trot controller with its gait file
   std::optional<GaitCommand> initial_command;  //!< applied from stride 1 (sent during the start-up)
   std::optional<GaitCommand> turn_command;     //!< sent straight_duration after the first stride boundary
-  double straight_duration = 3.0;               //!< [s] only used with turn_command
-  double duration = 30.0;                       //!< simulated time, start-up included [s]
-  double trace_period = 0.0;                    //!< base_link trace sampling [s]; 0: no trace
+  double straight_duration = 3.0;              //!< [s] only used with turn_command
+  double duration = 30.0;                      //!< simulated time, start-up included [s]
+  double trace_period = 0.0;                   //!< base_link trace sampling [s]; 0: no trace
   bool stop_on_fall = true;
   /// Called after every physics step (e.g. to log joints); may be empty.
   std::function<void(const Simulator&)> on_step;
@@ -60,13 +60,13 @@ struct TracePoint {
 /// left out. The window ends with the run (at the fall, if the run stops there).
 struct GaitMetrics {
   bool fell = false;
-  double fall_time = 0.0;          //!< [s]
+  double fall_time = 0.0;  //!< [s]
   std::string fall_reason;
   bool window_reached = false;     //!< false: the run ended before the window began
   double window_start = 0.0;       //!< [s]
   double window_end = 0.0;         //!< [s]
   int strides = 0;                 //!< stride boundaries inside the window
-  GaitCommand command;           //!< the measured command (as the controller applied it)
+  GaitCommand command;             //!< the measured command (as the controller applied it)
   double forward_speed = 0.0;      //!< mean of the base_link velocity along its heading [m/s]
   double lateral_speed = 0.0;      //!< mean of the base_link velocity to its left [m/s]
   double yaw_rate = 0.0;           //!< unwrapped yaw change / window length [rad/s]
@@ -75,7 +75,7 @@ struct GaitMetrics {
   double cost_of_transport = 0.0;  //!< power / (m g forward_speed) [-]; NaN when forward_speed <= 0
   double distance = 0.0;           //!< path length of base_link in the ground plane [m]
   double forward_distance = 0.0;   //!< displacement along the heading at the window start [m]
-  double lateral_drift = 0.0;      //!< largest distance from the line through the window-start pose along its heading [m]
+  double lateral_drift = 0.0;  //!< largest distance from the line through the window-start pose along its heading [m]
   double max_yaw_deviation = 0.0;  //!< largest |yaw - yaw at the window start| [rad] (Eq. 5's max(yaw))
   double max_tilt = 0.0;           //!< largest angle of the trunk's z axis from the vertical [rad]
   double sim_time = 0.0;           //!< simulated time of the run [s]
@@ -125,11 +125,11 @@ Status runGaitSweep(const GaitExperiment& base, const std::vector<double>& frequ
 struct SweepTrends {
   int runs = 0;
   int falls = 0;
-  int sign_violations = 0;       //!< runs with DY != 0 whose yaw rate has the other sign
-  int monotony_violations = 0;   //!< neighbouring DY on one side with |yaw rate| not growing
-  int pairs = 0;                 //!< run pairs compared for speed and power
-  int speed_violations = 0;      //!< pairs where the faster-turning run is faster
-  int power_violations = 0;      //!< pairs where the faster-turning run draws less power
+  int sign_violations = 0;      //!< runs with DY != 0 whose yaw rate has the other sign
+  int monotony_violations = 0;  //!< neighbouring DY on one side with |yaw rate| not growing
+  int pairs = 0;                //!< run pairs compared for speed and power
+  int speed_violations = 0;     //!< pairs where the faster-turning run is faster
+  int power_violations = 0;     //!< pairs where the faster-turning run draws less power
 };
 SweepTrends checkSweepTrends(const std::vector<SweepPoint>& points);
 

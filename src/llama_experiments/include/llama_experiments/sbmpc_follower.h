@@ -24,7 +24,7 @@ class SbmpcFollower : public llama_bullet_sim::PlanFollower {
                     const llama_bullet_sim::FollowerOptions& options) override;
   std::array<llama_bullet_sim::GaitCommand, 2> begin(const llama_bullet_sim::Pose2D& pose) override;
   llama_bullet_sim::GaitCommand next(const llama_bullet_sim::Pose2D& measured,
-                                       const llama_bullet_sim::StrideRecord& finished) override;
+                                     const llama_bullet_sim::StrideRecord& finished) override;
   const llama_bullet_sim::FollowerStatus& status() const override { return status_; }
   std::string name() const override { return "sbmpc"; }
 

@@ -6,10 +6,10 @@
 #include <cstdio>
 #include <thread>
 
+#include "llama_experiments/sim_stride_source.h"
 #include "stride_model/cli.h"
 #include "stride_model/collector.h"
 #include "stride_model/ros/stride_bag.h"
-#include "llama_experiments/sim_stride_source.h"
 #include "stride_model/synthetic_source.h"
 
 namespace stride_model {
@@ -41,8 +41,9 @@ Options parse(int argc, char** argv, int* exit_code) {
                  "sim: headless simulator with the trot controller; synthetic: the provisional analytic relation")
       ->check(CLI::IsMember({"sim", "synthetic"}));
   app.add_option("--config", o.config_file, "run plan parameters (YAML, default: the installed config/collect.yaml)");
-  app.add_option("--parts-dir", o.parts_dir, "one bag per finished run goes here (default: OUT.parts); "
-                                             "an interrupted collection resumes from it");
+  app.add_option("--parts-dir", o.parts_dir,
+                 "one bag per finished run goes here (default: OUT.parts); "
+                 "an interrupted collection resumes from it");
   app.add_flag("--keep-parts", o.keep_parts, "keep the per-run bags after merging");
   app.add_flag("--allow-failed-runs", o.allow_failed,
                "merge the recorded runs even if some failed (e.g. the robot fell); default: exit 1");
@@ -79,21 +80,23 @@ Status run(const Options& o, Result* out) {
   for (const RunSpec& r : plan) planned += r.totalStrides();
   std::fprintf(stderr, "collect: %zu runs, %d strides planned (source %s, %d jobs)\n", plan.size(), planned,
                probe->source().c_str(), o.jobs);
-  if (::mkdir(o.parts_dir.c_str(), 0755) != 0 && errno != EEXIST) return Status::failure("cannot create " + o.parts_dir);
+  if (::mkdir(o.parts_dir.c_str(), 0755) != 0 && errno != EEXIST)
+    return Status::failure("cannot create " + o.parts_dir);
 
   BagRunStore store(o.parts_dir);
   CollectResult& result = out->collect;
   // Every run is tried, so that one collection shows all the runs that fail.
-  s = collectRuns(plan, factory, &store, o.jobs, true,
-                  [](const CollectProgress& p) {
-                    const double eta = p.runs_done > p.runs_skipped
-                                           ? p.elapsed_s / (p.runs_done - p.runs_skipped) * (p.runs_total - p.runs_done)
-                                           : 0.0;
-                    std::fprintf(stderr, "collect: [%3d/%3d] %s%s%s; %zu strides, %.1f s elapsed, ETA %.0f s\n",
-                                 p.runs_done, p.runs_total, p.last_run.c_str(), p.last_error.empty() ? "" : " FAILED: ",
-                                 p.last_error.c_str(), p.strides, p.elapsed_s, eta);
-                  },
-                  &result);
+  s = collectRuns(
+      plan, factory, &store, o.jobs, true,
+      [](const CollectProgress& p) {
+        const double eta = p.runs_done > p.runs_skipped
+                               ? p.elapsed_s / (p.runs_done - p.runs_skipped) * (p.runs_total - p.runs_done)
+                               : 0.0;
+        std::fprintf(stderr, "collect: [%3d/%3d] %s%s%s; %zu strides, %.1f s elapsed, ETA %.0f s\n", p.runs_done,
+                     p.runs_total, p.last_run.c_str(), p.last_error.empty() ? "" : " FAILED: ", p.last_error.c_str(),
+                     p.strides, p.elapsed_s, eta);
+      },
+      &result);
   if (!s.ok() && result.failures.empty()) return s;
   if (!result.failures.empty() && !o.allow_failed)
     return Status::failure(std::to_string(result.failures.size()) + " of " + std::to_string(plan.size()) +
@@ -116,7 +119,8 @@ int write(const Options& o, const Result& r) {
     for (const std::string& p : r.parts) std::remove(p.c_str());
     ::rmdir(o.parts_dir.c_str());
   }
-  std::fprintf(stderr, "collect: wrote %s: %zu strides from %zu runs (%d recorded now, %d resumed, %zu failed) in %.1f s\n",
+  std::fprintf(stderr,
+               "collect: wrote %s: %zu strides from %zu runs (%d recorded now, %d resumed, %zu failed) in %.1f s\n",
                o.out_file.c_str(), strides, r.parts.size(), result.runs_recorded, result.runs_skipped,
                result.failures.size(), result.wall_time_s);
   if (o.as_json) {

@@ -13,11 +13,11 @@
 #include "llama_controller/gait_params.h"
 
 namespace fs = std::filesystem;
-using llama_experiments::Status;
-using llama_experiments::tools::fail;
 using llama_controller::GaitParams;
 using llama_controller::gaitParamTable;
 using llama_controller::kNumGaitParams;
+using llama_experiments::Status;
+using llama_experiments::tools::fail;
 
 namespace {
 
@@ -160,8 +160,10 @@ Options parse(int argc, char** argv, int* exit_code) {
   app.add_option("--out", o.out_file, "write the best parameters here (gait.yaml format)")->required();
   app.add_option("--max-evals", o.max_evals, "evaluation budget")->capture_default_str();
   app.add_option("--max-time", o.max_time, "wall-clock budget [s]")->capture_default_str();
-  app.add_option("--initial-step", o.initial_step, "initial simplex size as a fraction of each bound")->capture_default_str();
-  app.add_option("--xtol", o.xtol, "stop when the simplex moves less than this (fraction of each bound)")->capture_default_str();
+  app.add_option("--initial-step", o.initial_step, "initial simplex size as a fraction of each bound")
+      ->capture_default_str();
+  app.add_option("--xtol", o.xtol, "stop when the simplex moves less than this (fraction of each bound)")
+      ->capture_default_str();
   app.add_flag("--json", o.json, "print the result as JSON");
   *exit_code = llama_experiments::tools::parse(&app, argc, argv, "gait_optimize");
   if (*exit_code < 0 &&
@@ -198,11 +200,20 @@ Status run(const Options& o, Result* out) {
   try {
     const nlopt::result r = opt.optimize(x, value);
     switch (r) {
-      case nlopt::MAXEVAL_REACHED: out->stop = "evaluation budget"; break;
-      case nlopt::MAXTIME_REACHED: out->stop = "time budget"; break;
-      case nlopt::XTOL_REACHED: out->stop = "simplex converged (xtol)"; break;
-      case nlopt::FTOL_REACHED: out->stop = "cost converged (ftol)"; break;
-      default: out->stop = "nlopt result " + std::to_string(static_cast<int>(r));
+      case nlopt::MAXEVAL_REACHED:
+        out->stop = "evaluation budget";
+        break;
+      case nlopt::MAXTIME_REACHED:
+        out->stop = "time budget";
+        break;
+      case nlopt::XTOL_REACHED:
+        out->stop = "simplex converged (xtol)";
+        break;
+      case nlopt::FTOL_REACHED:
+        out->stop = "cost converged (ftol)";
+        break;
+      default:
+        out->stop = "nlopt result " + std::to_string(static_cast<int>(r));
     }
   } catch (const std::exception& e) {
     // NLopt reports budgets as results; anything thrown is a real failure, but

@@ -30,11 +30,12 @@ Status writeCsv(const fs::path& dir, const std::vector<SweepPoint>& points) {
     const llama_experiments::GaitMetrics& m = p.result.metrics;
     const bool down = m.fell || !m.window_reached;
     sweep << p.f << "," << p.dy << "," << (down ? 1 : 0) << "," << m.fall_time << "," << m.window_start << ","
-          << m.window_end << "," << m.strides << "," << m.forward_speed << "," << m.lateral_speed << ","
-          << m.yaw_rate << "," << m.power << "," << m.energy << ","
+          << m.window_end << "," << m.strides << "," << m.forward_speed << "," << m.lateral_speed << "," << m.yaw_rate
+          << "," << m.power << "," << m.energy << ","
           << (std::isfinite(m.cost_of_transport) ? std::to_string(m.cost_of_transport) : std::string("nan")) << ","
           << m.lateral_drift << "," << m.max_tilt << "\n";
-    for (const auto& t : p.result.trace) traj << p.f << "," << p.dy << "," << t.t << "," << t.x << "," << t.y << "," << t.yaw << "\n";
+    for (const auto& t : p.result.trace)
+      traj << p.f << "," << p.dy << "," << t.t << "," << t.x << "," << t.y << "," << t.yaw << "\n";
   }
   if (!sweep || !traj) return Status::failure((dir / "sweep.csv").string() + ": cannot write");
   return Status::success();
@@ -63,9 +64,11 @@ Options parse(int argc, char** argv, int* exit_code) {
   CLI::App app{"Runs the range-of-motion grid (f x DY) headless and plots Fig. 4 and Fig. 5."};
   Options o;
   o.common.add(&app, 30.0);
-  app.add_option("--out-dir", o.out_dir, "directory for sweep.csv, trajectories.csv, summary.json and the PNGs")->required();
+  app.add_option("--out-dir", o.out_dir, "directory for sweep.csv, trajectories.csv, summary.json and the PNGs")
+      ->required();
   app.add_option("--jobs", o.jobs, "runs in parallel")->capture_default_str();
-  app.add_option("--straight", o.straight, "seconds of straight trotting after the start-up before the turn")->capture_default_str();
+  app.add_option("--straight", o.straight, "seconds of straight trotting after the start-up before the turn")
+      ->capture_default_str();
   app.add_option("--trace-period", o.trace_period, "trajectory sampling [s]")->capture_default_str();
   app.add_option("--f", o.frequencies, "frequencies (comma separated; default: the paper's six)")->delimiter(',');
   app.add_option("--dy", o.turn_gains, "turn gains (comma separated; default: -0.12:0.02:0.12)")->delimiter(',');

@@ -25,7 +25,8 @@ struct CommonOptions {
     app->add_option("--urdf", urdf, "robot model (default: the installed llama.urdf)");
     app->add_option("--gait-file", gait_file, "gait parameters (default: the installed Table II gait.yaml)");
     app->add_option("--duration", duration, "simulated seconds per run, start-up included")->capture_default_str();
-    app->add_option("--start-yaw", start_yaw, "heading of the start pose [rad] (the physics does not care; the rounding does)")
+    app->add_option("--start-yaw", start_yaw,
+                    "heading of the start pose [rad] (the physics does not care; the rounding does)")
         ->capture_default_str();
   }
 

@@ -34,13 +34,20 @@ Status parseGait(const std::string& text, llama_bullet_sim::GaitCommand* gait) {
 }
 
 nlohmann::json toJson(const llama_bullet_sim::RunSummary& s) {
-  return {{"reached_goal", s.reached_goal},   {"collisions", s.collisions},
-          {"fell", s.fell},                   {"fall_reason", s.fall_reason},
-          {"strides", s.strides},             {"distance_m", s.distance_m},
-          {"energy_J", s.energy_J},           {"duration_s", s.duration_s},
-          {"mean_speed_mps", s.mean_speed_mps}, {"mean_yaw_rate_radps", s.mean_yaw_rate_radps},
-          {"mean_power_W", s.mean_power_W},   {"motion_start_s", s.motion_start_s},
-          {"sim_time_s", s.sim_time_s},       {"wall_time_s", s.wall_time_s},
+  return {{"reached_goal", s.reached_goal},
+          {"collisions", s.collisions},
+          {"fell", s.fell},
+          {"fall_reason", s.fall_reason},
+          {"strides", s.strides},
+          {"distance_m", s.distance_m},
+          {"energy_J", s.energy_J},
+          {"duration_s", s.duration_s},
+          {"mean_speed_mps", s.mean_speed_mps},
+          {"mean_yaw_rate_radps", s.mean_yaw_rate_radps},
+          {"mean_power_W", s.mean_power_W},
+          {"motion_start_s", s.motion_start_s},
+          {"sim_time_s", s.sim_time_s},
+          {"wall_time_s", s.wall_time_s},
           {"min_contact_mass_kg", s.min_contact_mass_kg}};
 }
 

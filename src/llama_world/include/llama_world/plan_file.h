@@ -27,14 +27,14 @@ struct PlanStride {
 /// A plan file (docs/design.md "Plan"), as `sbmpo_plan --out` writes it and a follower reads it.
 struct PlanFile {
   std::string scenario;
-  std::string cost;       //!< "energy" or "distance"
-  std::string status;     //!< "exact", "approximate", "timeout", "no_path", ...
+  std::string cost;    //!< "energy" or "distance"
+  std::string status;  //!< "exact", "approximate", "timeout", "no_path", ...
   std::string message;
-  std::string model;      //!< the stride model the plan was made with (may be empty)
+  std::string model;  //!< the stride model the plan was made with (may be empty)
   double planning_time_ms = 0.0;
   std::size_t expansions = 0;
-  std::optional<Pose2D> start;  //!< when the file gives one
-  std::optional<GoalRegion> goal;     //!< when the file gives one
+  std::optional<Pose2D> start;     //!< when the file gives one
+  std::optional<GoalRegion> goal;  //!< when the file gives one
   double predicted_distance_m = 0.0;
   double predicted_energy_J = 0.0;
   double predicted_duration_s = 0.0;

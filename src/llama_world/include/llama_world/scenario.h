@@ -16,9 +16,7 @@ using llama_description::Status;
 /// Axis-aligned world bounds [m].
 struct Bounds {
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
-  bool contains(double x, double y) const {
-    return x >= x_min && x <= x_max && y >= y_min && y <= y_max;
-  }
+  bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
 };
 
 enum class ObstacleType { kBox, kCylinder };
@@ -26,12 +24,12 @@ enum class ObstacleType { kBox, kCylinder };
 /// A static obstacle standing on the ground (z from 0 to height).
 struct Obstacle {
   ObstacleType type = ObstacleType::kBox;
-  double x = 0.0, y = 0.0;   //!< centre [m]
-  double yaw = 0.0;          //!< box orientation [rad]
-  double size_x = 0.0;       //!< box extent along its own x [m]
-  double size_y = 0.0;       //!< box extent along its own y [m]
-  double radius = 0.0;       //!< cylinder radius [m]
-  double height = 1.0;       //!< [m]
+  double x = 0.0, y = 0.0;  //!< centre [m]
+  double yaw = 0.0;         //!< box orientation [rad]
+  double size_x = 0.0;      //!< box extent along its own x [m]
+  double size_y = 0.0;      //!< box extent along its own y [m]
+  double radius = 0.0;      //!< cylinder radius [m]
+  double height = 1.0;      //!< [m]
 
   /// True when the point (px, py) lies inside the obstacle grown by @p inflation [m].
   bool contains(double px, double py, double inflation = 0.0) const;
@@ -59,13 +57,13 @@ struct OccupancyGrid {
 struct Scenario {
   std::string name;
   std::string frame_id = "map";
-  std::string file;                    //!< where it was loaded from
+  std::string file;  //!< where it was loaded from
   Bounds bounds;
-  double resolution = 0.05;            //!< planning grid cell size [m]
+  double resolution = 0.05;  //!< planning grid cell size [m]
   Pose2D start;
   GoalRegion goal;
   std::vector<Obstacle> obstacles;
-  std::optional<OccupancyGrid> map;    //!< set when the scenario names a map_server map
+  std::optional<OccupancyGrid> map;  //!< set when the scenario names a map_server map
 };
 
 /// Loads and validates a scenario file. Unknown keys, missing keys, bad values

@@ -74,10 +74,10 @@ struct GoalResult {
   std::string outcome = "aborted";  //!< "succeeded", "aborted" or "preempted"
   std::string reason;
   bool reached_goal = false;
-  int collisions = 0;               //!< robot-obstacle contacts during the goal
+  int collisions = 0;  //!< robot-obstacle contacts during the goal
   bool fell = false;
-  int strides = 0;                  //!< finished strides of the goal
-  double distance_m = 0.0;          //!< from the first commanded stride to the goal's end
+  int strides = 0;          //!< finished strides of the goal
+  double distance_m = 0.0;  //!< from the first commanded stride to the goal's end
   double energy_J = 0.0;
   double duration_s = 0.0;
   double planning_time_ms = 0.0;
@@ -86,8 +86,8 @@ struct GoalResult {
   double predicted_duration_s = 0.0;
   int replans = 0;
   int corrections = 0;
-  std::vector<Pose2D> planned;       //!< plan start and stride ends
-  std::vector<Pose2D> executed;      //!< executed path
+  std::vector<Pose2D> planned;   //!< plan start and stride ends
+  std::vector<Pose2D> executed;  //!< executed path
 };
 
 /// The JSON object: scenario, cost, outcome, reason, reached_goal, collisions, fell, strides,

@@ -83,13 +83,13 @@ class Model {
 /// With the defaults, f = 4.74 Hz runs at 1.55 m/s and about 1.1 kW (Section II-B-2), and the
 /// energy per metre P / v is lowest near f = 3.65 Hz, dy = 0.
 struct AnalyticModelParams {
-  double a = 0.33;    //!< [m]  (forward stride length at dy = 0)
-  double b = 8.0;     //!< [1/m^2]
-  double c = 0.2;     //!< [1/s]
-  double k = 1.5;     //!< [rad/m]
-  double p0 = 400.0;  //!< [W]
-  double p1 = 30.0;   //!< [W s^2]
-  double p2 = 3000.0; //!< [W s / m^2]
+  double a = 0.33;     //!< [m]  (forward stride length at dy = 0)
+  double b = 8.0;      //!< [1/m^2]
+  double c = 0.2;      //!< [1/s]
+  double k = 1.5;      //!< [rad/m]
+  double p0 = 400.0;   //!< [W]
+  double p1 = 30.0;    //!< [W s^2]
+  double p2 = 3000.0;  //!< [W s / m^2]
   ControlDomain domain;
 };
 

@@ -14,27 +14,27 @@ namespace sbmpo_planner {
 struct PlannerParams {
   CostKind cost = CostKind::kEnergy;
   SamplerKind sampler = SamplerKind::kHalton;
-  int samples_per_expansion = 24;       //!< controls propagated per expansion
+  int samples_per_expansion = 24;  //!< controls propagated per expansion
   /// [Hz] the turns sampler's stride frequency; 0: the one whose straight stride costs least per
   /// metre under the planner's cost (cheapestStraightFrequency()). Ignored by the other samplers.
   double turn_frequency = 0.0;
-  std::uint64_t seed = 0;               //!< Halton skip / random seed
-  double xy_resolution = 0.3;           //!< implicit grid cell size in x and y [m]
-  int heading_cells = 96;               //!< implicit grid cells over 2 pi of heading
+  std::uint64_t seed = 0;      //!< Halton skip / random seed
+  double xy_resolution = 0.3;  //!< implicit grid cell size in x and y [m]
+  int heading_cells = 96;      //!< implicit grid cells over 2 pi of heading
   /// Clearance-adaptive merging: where the collision checker's clearance (CollisionChecker::
   /// clearance()) is below the footprint's reach plus fine_clearance, x/y cells are this many times
   /// smaller (1: off).
   int fine_xy_factor = 1;
-  double fine_clearance = 0.1;          //!< [m] see fine_xy_factor
-  Propagation propagation = Propagation::kPaper;   //!< the model's propagation (checked by Planner::create())
+  double fine_clearance = 0.1;                    //!< [m] see fine_xy_factor
+  Propagation propagation = Propagation::kPaper;  //!< the model's propagation (checked by Planner::create())
   HeuristicKind heuristic = HeuristicKind::kGeodesic;
-  double wall_min_length = 2.0;         //!< [m] shortest wall the geodesic heuristic goes around
-  int max_walls = 4;                    //!< walls the geodesic heuristic uses at most
+  double wall_min_length = 2.0;                             //!< [m] shortest wall the geodesic heuristic goes around
+  int max_walls = 4;                                        //!< walls the geodesic heuristic uses at most
   WallSelection wall_selection = WallSelection::kOnTheWay;  //!< walls a search goes around (wallsOnTheWay())
-  FootprintParams footprint;            //!< robot footprint for collision checking
-  int max_expansions = 200000;          //!< per solve() / replan() call
-  double time_limit = 1.0;              //!< [s] deadline of solve() / replan() when none is given
-  bool allow_approximate = false;       //!< on a limit, return the path to the node nearest the goal
+  FootprintParams footprint;                                //!< robot footprint for collision checking
+  int max_expansions = 200000;                              //!< per solve() / replan() call
+  double time_limit = 1.0;                                  //!< [s] deadline of solve() / replan() when none is given
+  bool allow_approximate = false;  //!< on a limit, return the path to the node nearest the goal
   /// [J per Hz] energy of a change of the stride frequency between consecutive strides (the
   /// transient after a new command, which the steady-stride model does not see): a stride whose f
   /// differs by |df| from its predecessor's costs this times |df| more energy. 0 is the paper's
@@ -78,9 +78,9 @@ struct PlannerParams {
   /// the zone beyond it is what it avoids where room costs little, so that the tracker's error
   /// (0.1-0.3 m in the simulator, docs/navigation.md) does not take the trunk onto the obstacle.
   /// Only the cost changes, not the predicted energy or distance. 0 (either) is the paper's planner.
-  double soft_inflation = 0.0;          //!< [m]
-  double soft_penalty = 0.0;            //!< fraction of the step cost
-  double goal_tolerance = 0.5;          //!< [m] goal radius used when a request gives none
+  double soft_inflation = 0.0;  //!< [m]
+  double soft_penalty = 0.0;    //!< fraction of the step cost
+  double goal_tolerance = 0.5;  //!< [m] goal radius used when a request gives none
 
   /// Readable error naming the first bad field, or success.
   Status validate() const;

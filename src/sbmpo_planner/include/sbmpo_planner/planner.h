@@ -32,47 +32,48 @@ const char* toString(PlanStatus status);
 struct PlannedStride {
   GaitCommand control;
   Prediction prediction;
-  double duration = 0.0;  //!< [s]
-  double energy = 0.0;    //!< [J], transition_energy included
+  double duration = 0.0;           //!< [s]
+  double energy = 0.0;             //!< [J], transition_energy included
   double transition_energy = 0.0;  //!< [J] of the change of f from the previous stride (params)
-  double length = 0.0;    //!< [m]
-  double cost = 0.0;      //!< stepCost of the planner's cost function (+ transition for energy)
-  Pose2D end;              //!< predicted pose at the end of the stride
+  double length = 0.0;             //!< [m]
+  double cost = 0.0;               //!< stepCost of the planner's cost function (+ transition for energy)
+  Pose2D end;                      //!< predicted pose at the end of the stride
 };
 
 /// A plan: the stride sequence and its predicted totals.
 struct Plan {
   PlanStatus status = PlanStatus::kNoPath;
-  std::string message;              //!< one line describing the outcome
+  std::string message;  //!< one line describing the outcome
   Pose2D start;
   GoalRegion goal;
   std::vector<PlannedStride> strides;
-  double cost = 0.0;                //!< sum of stride costs (J or m)
-  double energy = 0.0;              //!< sum of stride energies [J]
-  double distance = 0.0;            //!< sum of stride lengths [m]
-  double duration = 0.0;            //!< sum of stride durations [s]
-  std::size_t expansions = 0;       //!< nodes expanded by this call
-  double planning_time_ms = 0.0;    //!< wall time of this call [ms]
+  double cost = 0.0;              //!< sum of stride costs (J or m)
+  double energy = 0.0;            //!< sum of stride energies [J]
+  double distance = 0.0;          //!< sum of stride lengths [m]
+  double duration = 0.0;          //!< sum of stride durations [s]
+  std::size_t expansions = 0;     //!< nodes expanded by this call
+  double planning_time_ms = 0.0;  //!< wall time of this call [ms]
   /// exact or approximate: strides hold a path.
   bool found() const { return status == PlanStatus::kExact || status == PlanStatus::kApproximate; }
 };
 
 /// Counters of the current search.
 struct SearchStats {
-  std::size_t nodes = 0;            //!< grid cells touched (including the virtual goal)
-  std::size_t edges = 0;            //!< live strides in the graph (blocked ones included)
-  std::size_t strides_checked = 0;  //!< strides checked for collisions since the last solve(); a stride
-                                    //!< is checked only once it could improve its cell (replan() included)
-  std::size_t edges_rechecked = 0;  //!< strides re-checked by the last replan()
-  std::size_t edges_rekeyed = 0;    //!< strides moved to another cell by the last replan() (fine region changed)
-  std::size_t total_expansions = 0; //!< since the last solve(), replans included
-  std::size_t state_changes = 0;    //!< expansions that moved a node's state (cheaper merge), last call
-  std::size_t underconsistent = 0;  //!< expansions that raised g to infinity, last call
-  std::size_t dropped_controls = 0; //!< sampled controls refused (non-positive cost or speed)
+  std::size_t nodes = 0;                  //!< grid cells touched (including the virtual goal)
+  std::size_t edges = 0;                  //!< live strides in the graph (blocked ones included)
+  std::size_t strides_checked = 0;        //!< strides checked for collisions since the last solve(); a stride
+                                          //!< is checked only once it could improve its cell (replan() included)
+  std::size_t edges_rechecked = 0;        //!< strides re-checked by the last replan()
+  std::size_t edges_rekeyed = 0;          //!< strides moved to another cell by the last replan() (fine region changed)
+  std::size_t total_expansions = 0;       //!< since the last solve(), replans included
+  std::size_t state_changes = 0;          //!< expansions that moved a node's state (cheaper merge), last call
+  std::size_t underconsistent = 0;        //!< expansions that raised g to infinity, last call
+  std::size_t dropped_controls = 0;       //!< sampled controls refused (non-positive cost or speed)
   double heuristic_cost_per_metre = 0.0;  //!< the heuristic's multiplier
-  std::size_t heuristic_walls = 0;  //!< walls the geodesic heuristic goes around, last solve() (PlannerParams::wall_selection)
-  int refinements = 0;              //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
-  bool shifted = false;             //!< the last solve() searched on shifted cells (shift_on_exhaustion)
+  std::size_t heuristic_walls =
+      0;                 //!< walls the geodesic heuristic goes around, last solve() (PlannerParams::wall_selection)
+  int refinements = 0;   //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
+  bool shifted = false;  //!< the last solve() searched on shifted cells (shift_on_exhaustion)
 };
 
 /// One branch of the search tree (Fig. 1): a propagated stride.
@@ -109,15 +110,14 @@ class Planner {
   using Clock = std::chrono::steady_clock;
 
   /// @pre params.validate() is ok and the sampler's domain lies inside the model's domain.
-  Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sampler,
-          std::unique_ptr<CostFunction> cost, const PlannerParams& params);
+  Planner(std::shared_ptr<const Model> model, std::unique_ptr<Sampler> sampler, std::unique_ptr<CostFunction> cost,
+          const PlannerParams& params);
   ~Planner();
   Planner(const Planner&) = delete;
   Planner& operator=(const Planner&) = delete;
 
   /// Builds the sampler and cost function named by @p params (validated) over @p model.
-  static Status create(const PlannerParams& params, std::shared_ptr<const Model> model,
-                       std::unique_ptr<Planner>* out);
+  static Status create(const PlannerParams& params, std::shared_ptr<const Model> model, std::unique_ptr<Planner>* out);
 
   /// New map (any geometry); discards the search.
   Status setMap(const OccupancyGrid& grid);

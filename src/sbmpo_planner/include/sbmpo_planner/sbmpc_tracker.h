@@ -20,10 +20,10 @@ struct TrackerParams {
   /// Weight of the along-track error relative to the cross-track error in the tracking cost: a
   /// stride's length hardly depends on its control, so being a little ahead or behind is cheap.
   double along_track_weight = 0.3;
-  int horizon = 2;                   //!< strides the receding-horizon search looks ahead (1..4)
-  int samples = 32;                  //!< controls sampled for the first stride (planner's sampler kind)
-  int deep_samples = 12;             //!< controls sampled for each later stride
-  int refine_samples = 16;           //!< second round around the best first control (0: none)
+  int horizon = 2;          //!< strides the receding-horizon search looks ahead (1..4)
+  int samples = 32;         //!< controls sampled for the first stride (planner's sampler kind)
+  int deep_samples = 12;    //!< controls sampled for each later stride
+  int refine_samples = 16;  //!< second round around the best first control (0: none)
   /// Weight of the planner's step cost (energy or distance) in the tracking cost, per stride, as
   /// m^2 per the nominal stride's cost: among equally good corrections, prefer the cheaper one.
   double cost_weight = 0.002;
@@ -35,13 +35,13 @@ struct TrackerParams {
   /// each change spends transition energy the plan did not count (Planner::transitionEnergy()),
   /// and the distance cost prices none, so without it corrections change f freely.
   double frequency_change_weight = 0.0;
-  double rejoin_distance = 0.75;     //!< [m] farther from the plan than this: plan again from the robot
-  double rejoin_heading = 1.2;       //!< [rad] heading error beyond which the robot plans again
-  int lookahead_strides = 4;         //!< plan strides ahead of the last position searched for the robot
+  double rejoin_distance = 0.75;  //!< [m] farther from the plan than this: plan again from the robot
+  double rejoin_heading = 1.2;    //!< [rad] heading error beyond which the robot plans again
+  int lookahead_strides = 4;      //!< plan strides ahead of the last position searched for the robot
   /// The robot counts as stuck (pushing against an obstacle, say) after this many strides in a
   /// row that each moved it less than stall_distance; the tracker then gives up (kFailed).
   int stall_strides = 4;
-  double stall_distance = 0.05;      //!< [m]
+  double stall_distance = 0.05;  //!< [m]
   /// [m] the robot stands when its predicted pose lies this far inside the goal region (at most
   /// half the region's radius), or once it is inside: a plan ends at the region's edge, and a robot
   /// stood on a prediction at the edge stops beside the region as often as in it (the odometry
@@ -86,14 +86,14 @@ const char* toString(TrackerAction action);
 /// One decision: the command for the stride after the one that is running.
 struct TrackerDecision {
   TrackerAction action = TrackerAction::kFollow;
-  GaitCommand control;                //!< the command (meaningless when stand is true)
-  bool stand = false;             //!< stand instead (kStand, kFailed)
+  GaitCommand control;             //!< the command (meaningless when stand is true)
+  bool stand = false;              //!< stand instead (kStand, kFailed)
   Pose2D predicted;                //!< pose predicted where the command's stride begins
-  double progress = 0.0;          //!< arc length of the plan at the predicted pose [m]
-  int stride = 0;                 //!< index of the plan stride the command stands for
-  double cross_track_error = 0.0; //!< predicted pose to the plan [m]
-  double heading_error = 0.0;     //!< predicted heading minus the plan's there [rad]
-  std::string message;            //!< why, for repairs and failures
+  double progress = 0.0;           //!< arc length of the plan at the predicted pose [m]
+  int stride = 0;                  //!< index of the plan stride the command stands for
+  double cross_track_error = 0.0;  //!< predicted pose to the plan [m]
+  double heading_error = 0.0;      //!< predicted heading minus the plan's there [rad]
+  std::string message;             //!< why, for repairs and failures
 };
 
 /// Counters over a run.
@@ -101,9 +101,9 @@ struct TrackerStats {
   int decisions = 0;
   int follows = 0;
   int corrections = 0;
-  int repairs = 0;          //!< successful LPA* replan() repairs
-  int resolves = 0;         //!< new plans from the robot's pose
-  int late_commands = 0;    //!< finished strides that ran another control than the one chosen for them
+  int repairs = 0;              //!< successful LPA* replan() repairs
+  int resolves = 0;             //!< new plans from the robot's pose
+  int late_commands = 0;        //!< finished strides that ran another control than the one chosen for them
   int blocked_corrections = 0;  //!< corrections where every candidate collided (the best was sent anyway)
   double last_replan_ms = 0.0;  //!< wall time of the last repair or re-solve [ms]
 };
@@ -208,21 +208,21 @@ class SbmpcTracker {
   GoalRegion goal_;
   Plan plan_;
   std::vector<Pose2D> nodes_;                 //!< plan start and stride ends
-  std::vector<double> arc_;                  //!< arc length at each node [m]
-  std::vector<Prediction> plan_predictions_; //!< of each plan stride's control
-  std::vector<double> plan_costs_;           //!< each plan stride's cost from its node (> 0)
-  std::vector<GaitCommand> set_;                 //!< the sampler's first-level controls
+  std::vector<double> arc_;                   //!< arc length at each node [m]
+  std::vector<Prediction> plan_predictions_;  //!< of each plan stride's control
+  std::vector<double> plan_costs_;            //!< each plan stride's cost from its node (> 0)
+  std::vector<GaitCommand> set_;              //!< the sampler's first-level controls
   std::vector<Prediction> set_predictions_;
-  std::vector<GaitCommand> deep_set_;            //!< deeper levels (a subset of set_)
+  std::vector<GaitCommand> deep_set_;  //!< deeper levels (a subset of set_)
   std::vector<Prediction> deep_predictions_;
-  std::deque<GaitCommand> queue_;                //!< commands of the finished-next and running strides
-  double progress_ = 0.0;                    //!< arc length at the last decision [m]
+  std::deque<GaitCommand> queue_;  //!< commands of the finished-next and running strides
+  double progress_ = 0.0;          //!< arc length at the last decision [m]
   bool map_changed_ = false;
   bool has_map_ = false;
-  bool stopped_ = false;                     //!< a stand was decided
-  std::optional<Pose2D> last_measured_;       //!< the measured pose of the previous decision
-  int stalled_ = 0;                          //!< strides in a row that hardly moved
-  int failed_resolves_ = 0;                  //!< strides in a row whose re-plan from the robot failed
+  bool stopped_ = false;                 //!< a stand was decided
+  std::optional<Pose2D> last_measured_;  //!< the measured pose of the previous decision
+  int stalled_ = 0;                      //!< strides in a row that hardly moved
+  int failed_resolves_ = 0;              //!< strides in a row whose re-plan from the robot failed
   TrackerStats stats_;
 };
 

@@ -25,13 +25,13 @@ struct ControlDomain {
   double f_max = 4.74;    //!< [Hz]
   double dy_min = -0.12;  //!< [-]
   double dy_max = 0.12;   //!< [-]
-  bool contains(const GaitCommand& u) const {
-    return u.f >= f_min && u.f <= f_max && u.dy >= dy_min && u.dy <= dy_max;
-  }
+  bool contains(const GaitCommand& u) const { return u.f >= f_min && u.f <= f_max && u.dy >= dy_min && u.dy <= dy_max; }
   /// Finite bounds, f_min > 0, min < max.
   Status validate() const;
   /// Maps (a, b) in [0, 1]^2 to the domain.
-  GaitCommand fromUnit(double a, double b) const { return {f_min + a * (f_max - f_min), dy_min + b * (dy_max - dy_min)}; }
+  GaitCommand fromUnit(double a, double b) const {
+    return {f_min + a * (f_max - f_min), dy_min + b * (dy_max - dy_min)};
+  }
 };
 
 }  // namespace sbmpo_planner

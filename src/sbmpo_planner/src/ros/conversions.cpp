@@ -52,7 +52,8 @@ Status poseInFrame(const tf2_ros::Buffer& tf, const geometry_msgs::PoseStamped& 
         tf.lookupTransform(frame, in.header.frame_id, ros::Time(0), ros::Duration(timeout));
     geometry_msgs::Pose pose = in.pose;
     const geometry_msgs::Quaternion& q = pose.orientation;
-    if (q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0) pose.orientation.w = 1.0;  // no rotation, as stateFromPose()
+    if (q.x == 0.0 && q.y == 0.0 && q.z == 0.0 && q.w == 0.0)
+      pose.orientation.w = 1.0;  // no rotation, as stateFromPose()
     tf2::doTransform(pose, *out, t);
     return Status::success();
   } catch (const tf2::TransformException& e) {
@@ -117,8 +118,8 @@ llama_msgs::StridePlan toStridePlan(const Plan& plan, const std::string& cost, c
   return msg;
 }
 
-visualization_msgs::MarkerArray treeMarkers(const std::vector<TreeEdge>& tree, const Plan& plan, const std::string& frame,
-                                            const ros::Time& stamp, int max_edges) {
+visualization_msgs::MarkerArray treeMarkers(const std::vector<TreeEdge>& tree, const Plan& plan,
+                                            const std::string& frame, const ros::Time& stamp, int max_edges) {
   visualization_msgs::MarkerArray array;
   auto marker = [&](int id, const std::string& ns, int type, double scale, const std_msgs::ColorRGBA& color) {
     visualization_msgs::Marker m;
@@ -135,8 +136,10 @@ visualization_msgs::MarkerArray treeMarkers(const std::vector<TreeEdge>& tree, c
     m.color = color;
     return m;
   };
-  visualization_msgs::Marker free_edges = marker(0, "tree", visualization_msgs::Marker::LINE_LIST, 0.01, rgba(0.3f, 0.5f, 0.9f, 0.6f));
-  visualization_msgs::Marker blocked = marker(1, "tree_blocked", visualization_msgs::Marker::LINE_LIST, 0.01, rgba(0.9f, 0.2f, 0.2f, 0.5f));
+  visualization_msgs::Marker free_edges =
+      marker(0, "tree", visualization_msgs::Marker::LINE_LIST, 0.01, rgba(0.3f, 0.5f, 0.9f, 0.6f));
+  visualization_msgs::Marker blocked =
+      marker(1, "tree_blocked", visualization_msgs::Marker::LINE_LIST, 0.01, rgba(0.9f, 0.2f, 0.2f, 0.5f));
   int drawn = 0;
   for (const TreeEdge& e : tree) {
     if (drawn++ >= max_edges) break;
@@ -144,8 +147,10 @@ visualization_msgs::MarkerArray treeMarkers(const std::vector<TreeEdge>& tree, c
     m.points.push_back(point(e.from.x, e.from.y));
     m.points.push_back(point(e.to.x, e.to.y));
   }
-  visualization_msgs::Marker path = marker(2, "plan", visualization_msgs::Marker::LINE_STRIP, 0.05, rgba(0.0f, 0.8f, 0.8f, 1.0f));
-  visualization_msgs::Marker dots = marker(3, "plan_strides", visualization_msgs::Marker::SPHERE_LIST, 0.08, rgba(0.0f, 0.6f, 0.6f, 1.0f));
+  visualization_msgs::Marker path =
+      marker(2, "plan", visualization_msgs::Marker::LINE_STRIP, 0.05, rgba(0.0f, 0.8f, 0.8f, 1.0f));
+  visualization_msgs::Marker dots =
+      marker(3, "plan_strides", visualization_msgs::Marker::SPHERE_LIST, 0.08, rgba(0.0f, 0.6f, 0.6f, 1.0f));
   if (plan.found()) {
     path.points.push_back(point(plan.start.x, plan.start.y, 0.08));
     for (const PlannedStride& s : plan.strides) {

@@ -22,7 +22,8 @@ PlannerRos::PlannerRos(ros::NodeHandle nh, ros::NodeHandle pnh)
   // The services are advertised once the first map is in (onMap()): a client that waits for them
   // (the tracker's auto goal, waitForService) then never gets "no map received yet".
   map_sub_ = nh_.subscribe("map", 1, &PlannerRos::onMap, this);
-  ROS_INFO_STREAM("sbmpo_planner_node: " << toString(params.planner.cost) << " cost, " << toString(params.planner.sampler) << " sampler ("
+  ROS_INFO_STREAM("sbmpo_planner_node: " << toString(params.planner.cost) << " cost, "
+                                         << toString(params.planner.sampler) << " sampler ("
                                          << params.planner.samples_per_expansion << " per expansion), waiting for "
                                          << nh_.resolveName("map"));
 }

@@ -1,9 +1,9 @@
 #include "sbmpo_planner/ros/sbmpc_tracker_ros.h"
 
-#include <algorithm>
 #include <llama_msgs/GaitCommand.h>
 #include <llama_msgs/MakeStridePlan.h>
 #include <tf2/utils.h>
+#include <algorithm>
 
 #include <cmath>
 
@@ -48,18 +48,21 @@ Pose2D compose(const Pose2D& frame, const Pose2D& local) {
 }
 
 constexpr double kStillSpeed = 0.05;  // [m/s] below this the robot counts as standing still
-constexpr int kMaxPlansPerGoal = 3;  // when the robot stands outside the goal region (StandWatch)
+constexpr int kMaxPlansPerGoal = 3;   // when the robot stands outside the goal region (StandWatch)
 
 }  // namespace
 
 Status TrackerRosParams::validate() const {
   CostKind kind;
-  if (!cost.empty() && !parseCostKind(cost, &kind).ok()) return Status::failure("~cost must be energy, distance or empty");
+  if (!cost.empty() && !parseCostKind(cost, &kind).ok())
+    return Status::failure("~cost must be energy, distance or empty");
   if (global_frame.empty()) return Status::failure("~global_frame must not be empty");
-  if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0)) return Status::failure("~goal_tolerance must be positive");
+  if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0))
+    return Status::failure("~goal_tolerance must be positive");
   if (!(std::isfinite(stale_strides) && stale_strides > 0.0)) return Status::failure("~stale_strides must be positive");
   if (!(std::isfinite(stale_min_s) && stale_min_s >= 0.0)) return Status::failure("~stale_min_s must be >= 0");
-  if (!(std::isfinite(real_time_factor) && real_time_factor >= 0.0)) return Status::failure("~real_time_factor must be >= 0");
+  if (!(std::isfinite(real_time_factor) && real_time_factor >= 0.0))
+    return Status::failure("~real_time_factor must be >= 0");
   if (!(std::isfinite(settle_time) && settle_time >= 0.0)) return Status::failure("~settle_time must be >= 0");
   if (!(std::isfinite(plan_timeout) && plan_timeout > 0.0)) return Status::failure("~plan_timeout must be positive");
   if (auto_goal && scenario_file.empty()) return Status::failure("~auto_goal needs ~scenario_file");
@@ -68,14 +71,15 @@ Status TrackerRosParams::validate() const {
 
 Status loadParams(const ros::NodeHandle& pnh, TrackerRosParams* params) {
   TrackerRosParams p = *params;
-  for (Status s : {readParam(pnh, "planner_service", &p.planner_service), readParam(pnh, "cost", &p.cost),
-                   readParam(pnh, "model_file", &p.model_file), readParam(pnh, "params_file", &p.params_file),
-                   readParam(pnh, "tracker_params_file", &p.tracker_params_file),
-                   readParam(pnh, "global_frame", &p.global_frame), readParam(pnh, "goal_tolerance", &p.goal_tolerance),
-                   readParam(pnh, "stale_strides", &p.stale_strides), readParam(pnh, "stale_min_s", &p.stale_min_s),
-                   readParam(pnh, "real_time_factor", &p.real_time_factor), readParam(pnh, "settle_time", &p.settle_time),
-                   readParam(pnh, "plan_timeout", &p.plan_timeout), readParam(pnh, "result_file", &p.result_file),
-                   readParam(pnh, "scenario_file", &p.scenario_file), readParam(pnh, "auto_goal", &p.auto_goal)}) {
+  for (Status s :
+       {readParam(pnh, "planner_service", &p.planner_service), readParam(pnh, "cost", &p.cost),
+        readParam(pnh, "model_file", &p.model_file), readParam(pnh, "params_file", &p.params_file),
+        readParam(pnh, "tracker_params_file", &p.tracker_params_file), readParam(pnh, "global_frame", &p.global_frame),
+        readParam(pnh, "goal_tolerance", &p.goal_tolerance), readParam(pnh, "stale_strides", &p.stale_strides),
+        readParam(pnh, "stale_min_s", &p.stale_min_s), readParam(pnh, "real_time_factor", &p.real_time_factor),
+        readParam(pnh, "settle_time", &p.settle_time), readParam(pnh, "plan_timeout", &p.plan_timeout),
+        readParam(pnh, "result_file", &p.result_file), readParam(pnh, "scenario_file", &p.scenario_file),
+        readParam(pnh, "auto_goal", &p.auto_goal)}) {
     if (!s.ok()) return s;
   }
   const Status s = p.validate();
@@ -126,8 +130,8 @@ Status SbmpcTrackerRos::init() {
   server_->start();
   timer_ = nh_.createWallTimer(ros::WallDuration(0.02), &SbmpcTrackerRos::onTimer, this);
   ROS_INFO_STREAM("sbmpc_tracker: move_base action ready; plans from " << params_.planner_service << ", model "
-                                                                        << model_->describe()
-                                                                        << (params_.auto_goal ? ", auto goal" : ""));
+                                                                       << model_->describe()
+                                                                       << (params_.auto_goal ? ", auto goal" : ""));
   return Status::success();
 }
 
@@ -151,8 +155,8 @@ void SbmpcTrackerRos::sendAutoGoal() {
   msg->pose.position.x = scenario_goal_->x;
   msg->pose.position.y = scenario_goal_->y;
   msg->pose.orientation.w = 1.0;
-  ROS_INFO_STREAM("sbmpc_tracker: sending the goal of scenario '" << scenario_name_ << "' (" << scenario_goal_->x << ", "
-                                                                   << scenario_goal_->y << ")");
+  ROS_INFO_STREAM("sbmpc_tracker: sending the goal of scenario '" << scenario_name_ << "' (" << scenario_goal_->x
+                                                                  << ", " << scenario_goal_->y << ")");
   onSimpleGoal(msg);
   auto_goal_sent_ = true;
 }
@@ -188,7 +192,8 @@ void SbmpcTrackerRos::onGoal() {
     return;
   }
   double tolerance = params_.goal_tolerance;
-  if (scenario_goal_ && std::hypot(in_global.position.x - scenario_goal_->x, in_global.position.y - scenario_goal_->y) < 1e-6) {
+  if (scenario_goal_ &&
+      std::hypot(in_global.position.x - scenario_goal_->x, in_global.position.y - scenario_goal_->y) < 1e-6) {
     tolerance = scenario_goal_->tolerance;
   }
   goal_ = {in_global.position.x, in_global.position.y, tolerance};
@@ -285,8 +290,8 @@ bool SbmpcTrackerRos::startGoal() {
   running_duration_ = 1.0 / first[0].f;
   phase_ = Phase::kRunning;
   ROS_INFO_STREAM("sbmpc_tracker: " << sp.cost << " plan of " << plan.strides.size() << " strides, "
-                                    << sp.predicted_distance << " m, " << sp.predicted_energy << " J predicted, planned in "
-                                    << sp.planning_time_ms << " ms");
+                                    << sp.predicted_distance << " m, " << sp.predicted_energy
+                                    << " J predicted, planned in " << sp.planning_time_ms << " ms");
   return true;
 }
 
@@ -329,10 +334,12 @@ void SbmpcTrackerRos::onStride(const llama_msgs::StrideReport::ConstPtr& msg) {
   ++result_.strides;
   const Pose2D measured = toGlobal({msg->end_pose.x, msg->end_pose.y, msg->end_pose.theta});
   const TrackerDecision d = tracker_->next(measured, {msg->f, msg->dy});
-  ROS_DEBUG_STREAM("sbmpc_tracker: stride " << result_.strides << " at (" << measured.x << ", " << measured.y << ", "
-                   << measured.yaw << "), predicted (" << d.predicted.x << ", " << d.predicted.y << ", " << d.predicted.yaw
+  ROS_DEBUG_STREAM("sbmpc_tracker: stride "
+                   << result_.strides << " at (" << measured.x << ", " << measured.y << ", " << measured.yaw
+                   << "), predicted (" << d.predicted.x << ", " << d.predicted.y << ", " << d.predicted.yaw
                    << "), cross-track " << d.cross_track_error << " m, heading error " << d.heading_error << " rad, "
-                   << toString(d.action) << " plan stride " << d.stride << ": f " << d.control.f << " DY " << d.control.dy);
+                   << toString(d.action) << " plan stride " << d.stride << ": f " << d.control.f << " DY "
+                   << d.control.dy);
   sendCommand(d.control, d.stand, msg->header.stamp);
   running_duration_ = 1.0 / tracker_->running().f;
   move_base_msgs::MoveBaseFeedback feedback;
@@ -350,7 +357,8 @@ void SbmpcTrackerRos::onStatus(const llama_msgs::SimStatus::ConstPtr& msg) {
   have_status_ = true;
   totals_.add({msg->header.stamp.toSec(), msg->energy, msg->distance});
   if (phase_ != Phase::kIdle && msg->fallen) {
-    endGoal("aborted", "robot fell: " + msg->fall_reason, msg->fall_time > 0.0 ? msg->fall_time : msg->header.stamp.toSec());
+    endGoal("aborted", "robot fell: " + msg->fall_reason,
+            msg->fall_time > 0.0 ? msg->fall_time : msg->header.stamp.toSec());
   }
 }
 
@@ -373,8 +381,7 @@ void SbmpcTrackerRos::onTimer(const ros::WallTimerEvent& /*event*/) {
                           ros::WallTime::now() - result_wall_ > ros::WallDuration(2.0))) {
     writeResult();
   }
-  if (params_.auto_goal && !auto_goal_sent_ && map_ && odom_time_ >= 0.0 && have_status_ &&
-      planner_client_.exists()) {
+  if (params_.auto_goal && !auto_goal_sent_ && map_ && odom_time_ >= 0.0 && have_status_ && planner_client_.exists()) {
     sendAutoGoal();
   }
   if (phase_ == Phase::kIdle) return;
@@ -396,13 +403,13 @@ void SbmpcTrackerRos::onTimer(const ros::WallTimerEvent& /*event*/) {
     const StandWatch::Action a = stand_watch_.update(odom_time_, still, goal_.contains(pose_.x, pose_.y));
     const double off = std::hypot(pose_.x - goal_.x, pose_.y - goal_.y);
     if (a == StandWatch::Action::kAbort) {
-      endGoal("aborted", "the robot stands " + std::to_string(off) + " m from the goal, outside its " +
-                             std::to_string(goal_.tolerance) + " m, after " + std::to_string(stand_watch_.plans()) +
-                             " plans",
+      endGoal("aborted",
+              "the robot stands " + std::to_string(off) + " m from the goal, outside its " +
+                  std::to_string(goal_.tolerance) + " m, after " + std::to_string(stand_watch_.plans()) + " plans",
               odom_time_);
     } else if (a == StandWatch::Action::kPlanAgain) {
       ROS_WARN_STREAM("sbmpc_tracker: the robot stands " << off << " m from the goal, outside its " << goal_.tolerance
-                                                        << " m: planning again from here");
+                                                         << " m: planning again from here");
       startGoal();
     }
     return;
@@ -424,7 +431,8 @@ void SbmpcTrackerRos::onTimer(const ros::WallTimerEvent& /*event*/) {
   }
 }
 
-void SbmpcTrackerRos::endGoal(const std::string& outcome, const std::string& reason, double end_time, bool answer_server) {
+void SbmpcTrackerRos::endGoal(const std::string& outcome, const std::string& reason, double end_time,
+                              bool answer_server) {
   if (phase_ == Phase::kIdle) return;
   const bool was_running = phase_ == Phase::kRunning && tracker_;
   if (was_running) sendCommand({}, true, ros::Time::now());

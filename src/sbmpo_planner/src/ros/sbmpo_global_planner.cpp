@@ -67,7 +67,8 @@ Plan SbmpoGlobalPlanner::plan(const Pose2D& start, const GoalRegion& goal, const
   }
   bool map_changed = false;
   if (s->map_version != costmap_->version()) {
-    const Status m = s->map_version == 0 ? s->planner->setMap(costmap_->grid()) : s->planner->updateMap(costmap_->grid());
+    const Status m =
+        s->map_version == 0 ? s->planner->setMap(costmap_->grid()) : s->planner->updateMap(costmap_->grid());
     if (!m.ok()) {
       out.status = PlanStatus::kInvalidStart;
       out.message = "bad map: " + m.error;
@@ -116,7 +117,8 @@ bool SbmpoGlobalPlanner::makePlan(const geometry_msgs::PoseStamped& start, const
     }
   }
   const Pose2D goal_state = stateFromPose(goal.pose);
-  const Plan result = this->plan(stateFromPose(start.pose), {goal_state.x, goal_state.y, params_.planner.goal_tolerance});
+  const Plan result =
+      this->plan(stateFromPose(start.pose), {goal_state.x, goal_state.y, params_.planner.goal_tolerance});
   if (!result.found()) {
     ROS_WARN_STREAM("SbmpoGlobalPlanner: " << toString(result.status) << ": " << result.message);
     return false;

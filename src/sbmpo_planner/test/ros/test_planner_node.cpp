@@ -52,7 +52,9 @@ class PlannerNodeTest : public ::testing::Test {
 
   /// Calls ~make_plan until the node has received the map (the first call may come before it).
   bool planWhenMapArrived(nav_msgs::GetPlan* srv) {
-    return waitFor([&] { return ros::service::call("/sbmpo_planner/make_plan", *srv) && !srv->response.plan.poses.empty(); }, 20.0);
+    return waitFor(
+        [&] { return ros::service::call("/sbmpo_planner/make_plan", *srv) && !srv->response.plan.poses.empty(); },
+        20.0);
   }
 
   void onPath(const nav_msgs::Path::ConstPtr& m) { path_ = m; }
@@ -152,7 +154,8 @@ TEST_F(PlannerNodeTest, TakesRequestPosesInOtherFramesThroughTf) {
   srv.request.start = poseStamped(in_site(problem_.start), "site", ros::Time::now());
   srv.request.goal = poseStamped(in_site({problem_.goal.x, problem_.goal.y, 0.0}), "site", ros::Time::now());
   // The listener may need a moment for the static transform.
-  ASSERT_TRUE(waitFor([&] { return ros::service::call("/sbmpo_planner/make_plan", srv) && !srv.response.plan.poses.empty(); }, 10.0));
+  ASSERT_TRUE(waitFor(
+      [&] { return ros::service::call("/sbmpo_planner/make_plan", srv) && !srv.response.plan.poses.empty(); }, 10.0));
   const auto& poses = srv.response.plan.poses;
   EXPECT_EQ(srv.response.plan.header.frame_id, "map");  // plans come in the map's frame
   EXPECT_NEAR(poses.front().pose.position.x, problem_.start.x, 1e-9);

@@ -1,6 +1,6 @@
 #include <gtest/gtest.h>
-#include <pluginlib/class_loader.hpp>
 #include <ros/ros.h>
+#include <pluginlib/class_loader.hpp>
 
 #include <algorithm>
 
@@ -28,22 +28,22 @@ TEST(SbmpoGlobalPlannerPlugin, LoadsByNameAndPlans) {
   std::vector<geometry_msgs::PoseStamped> plan;
   double cost = 0.0;
   const ros::Time now = ros::Time::now();
-  ASSERT_TRUE(planner->makePlan(poseStamped(problem.start, "map", now), poseStamped({sc.goal.x, sc.goal.y, 0.0}, "map", now),
-                                plan, cost));
+  ASSERT_TRUE(planner->makePlan(poseStamped(problem.start, "map", now),
+                                poseStamped({sc.goal.x, sc.goal.y, 0.0}, "map", now), plan, cost));
   ASSERT_GE(plan.size(), 2u);
   EXPECT_GT(cost, 0.0);
   EXPECT_LT(std::hypot(plan.back().pose.position.x - sc.goal.x, plan.back().pose.position.y - sc.goal.y), 0.5 + 1e-9);
   std::vector<geometry_msgs::PoseStamped> plain;
-  EXPECT_TRUE(planner->makePlan(poseStamped(problem.start, "map", now), poseStamped({sc.goal.x, sc.goal.y, 0.0}, "map", now),
-                                plain));
+  EXPECT_TRUE(planner->makePlan(poseStamped(problem.start, "map", now),
+                                poseStamped({sc.goal.x, sc.goal.y, 0.0}, "map", now), plain));
   EXPECT_EQ(plain.size(), plan.size());
   // Inside a cylinder (3, 0.6): refused.
-  EXPECT_FALSE(planner->makePlan(poseStamped({3.0, 0.6, 0.0}, "map", now), poseStamped({sc.goal.x, sc.goal.y, 0.0}, "map", now),
-                                 plan));
+  EXPECT_FALSE(planner->makePlan(poseStamped({3.0, 0.6, 0.0}, "map", now),
+                                 poseStamped({sc.goal.x, sc.goal.y, 0.0}, "map", now), plan));
   EXPECT_TRUE(plan.empty());
   // A pose in another frame: refused.
-  EXPECT_FALSE(planner->makePlan(poseStamped(problem.start, "odom", now), poseStamped({sc.goal.x, sc.goal.y, 0.0}, "map", now),
-                                 plan));
+  EXPECT_FALSE(planner->makePlan(poseStamped(problem.start, "odom", now),
+                                 poseStamped({sc.goal.x, sc.goal.y, 0.0}, "map", now), plan));
 }
 
 }  // namespace

@@ -31,8 +31,8 @@ class RunStore {
 
 /// Reported after each finished run (from the worker that finished it, under a lock).
 struct CollectProgress {
-  int runs_done = 0;      //!< recorded now or found recorded already
-  int runs_skipped = 0;   //!< of runs_done: already recorded by an earlier collection
+  int runs_done = 0;     //!< recorded now or found recorded already
+  int runs_skipped = 0;  //!< of runs_done: already recorded by an earlier collection
   int runs_total = 0;
   std::size_t strides = 0;  //!< recorded in this collection so far
   double elapsed_s = 0.0;   //!< wall time
@@ -45,7 +45,7 @@ struct CollectResult {
   int runs_recorded = 0;
   int runs_skipped = 0;
   std::size_t strides = 0;
-  std::string source;      //!< StrideSource::source() of the workers
+  std::string source;  //!< StrideSource::source() of the workers
   double wall_time_s = 0.0;
   std::vector<std::string> failures;  //!< "run N ...: reason" of every failed run (keep_going)
 };
@@ -55,8 +55,8 @@ struct CollectResult {
 /// fell) is not recorded. Without @p keep_going the first failure stops the dispatch of further
 /// runs (runs in flight finish); with it every run is tried and the failures are listed in
 /// @p result. Returns the first failure, if any.
-Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& factory, RunStore* store,
-                   int jobs, bool keep_going, const std::function<void(const CollectProgress&)>& on_progress,
+Status collectRuns(const std::vector<RunSpec>& plan, const StrideSourceFactory& factory, RunStore* store, int jobs,
+                   bool keep_going, const std::function<void(const CollectProgress&)>& on_progress,
                    CollectResult* result);
 
 }  // namespace stride_model

@@ -21,12 +21,12 @@ struct LmParams {
   int max_epochs = 1000;
   /// Stop after this many epochs in a row whose validation error is not below the best so far.
   int max_validation_failures = 6;
-  double mu_initial = 1e-3;   //!< damping at the start
-  double mu_decrease = 0.1;   //!< factor after an accepted step, in (0, 1)
-  double mu_increase = 10.0;  //!< factor after a rejected step, > 1
-  double mu_max = 1e10;       //!< stop when the damping exceeds this
-  double min_gradient = 1e-7; //!< stop when |J^T e| / residual count falls below this
-  double goal_mse = 0.0;      //!< stop when the training MSE reaches this (normalised units)
+  double mu_initial = 1e-3;    //!< damping at the start
+  double mu_decrease = 0.1;    //!< factor after an accepted step, in (0, 1)
+  double mu_increase = 10.0;   //!< factor after a rejected step, > 1
+  double mu_max = 1e10;        //!< stop when the damping exceeds this
+  double min_gradient = 1e-7;  //!< stop when |J^T e| / residual count falls below this
+  double goal_mse = 0.0;       //!< stop when the training MSE reaches this (normalised units)
   Status validate() const;
 };
 
@@ -134,8 +134,7 @@ LmResult trainLevenbergMarquardt(Net* net, const NetData<Net>& train, const NetD
       const Eigen::Index count = std::min(kBlockSamples, n - start);
       for (Eigen::Index i = 0; i < count; ++i) {
         const auto x = train.inputs.col(start + i);
-        const typename Net::Output y =
-            net->evaluateWithParamJacobian(x, jblock.template middleRows<kOut>(i * kOut));
+        const typename Net::Output y = net->evaluateWithParamJacobian(x, jblock.template middleRows<kOut>(i * kOut));
         eblock.template segment<kOut>(i * kOut) = y - train.targets.col(start + i);
       }
       const auto jb = jblock.topRows(count * kOut);

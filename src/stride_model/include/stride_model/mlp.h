@@ -47,7 +47,12 @@ class Mlp {
   Mlp() { setZero(); }
 
   void setZero() {
-    w1_.setZero(); b1_.setZero(); w2_.setZero(); b2_.setZero(); w3_.setZero(); b3_.setZero();
+    w1_.setZero();
+    b1_.setZero();
+    w2_.setZero();
+    b2_.setZero();
+    w3_.setZero();
+    b3_.setZero();
   }
 
   /// Network output for one input.
@@ -81,8 +86,7 @@ class Mlp {
     const B1Vector h1 = sigmoid<kH1, 1>(w1_ * x + b1_);
     const B2Vector h2 = sigmoid<kH2, 1>(w2_ * h1 + b2_);
     // delta2(k, i) = d y_k / d z2_i, delta1(k, i) = d y_k / d z1_i.
-    const Eigen::Matrix<double, kOut, kH2> delta2 =
-        w3_ * (h2.array() * (1.0 - h2.array())).matrix().asDiagonal();
+    const Eigen::Matrix<double, kOut, kH2> delta2 = w3_ * (h2.array() * (1.0 - h2.array())).matrix().asDiagonal();
     const Eigen::Matrix<double, kOut, kH1> delta1 =
         (delta2 * w2_) * (h1.array() * (1.0 - h1.array())).matrix().asDiagonal();
     int p = 0;
@@ -111,8 +115,7 @@ class Mlp {
   InputJacobian inputJacobian(const Input& x) const {
     const B1Vector h1 = sigmoid<kH1, 1>(w1_ * x + b1_);
     const B2Vector h2 = sigmoid<kH2, 1>(w2_ * h1 + b2_);
-    const Eigen::Matrix<double, kOut, kH2> delta2 =
-        w3_ * (h2.array() * (1.0 - h2.array())).matrix().asDiagonal();
+    const Eigen::Matrix<double, kOut, kH2> delta2 = w3_ * (h2.array() * (1.0 - h2.array())).matrix().asDiagonal();
     return (delta2 * w2_) * (h1.array() * (1.0 - h1.array())).matrix().asDiagonal() * w1_;
   }
 
@@ -124,7 +127,12 @@ class Mlp {
       p.segment(i, m.size()) = Eigen::Map<const Eigen::VectorXd>(m.data(), m.size());
       i += static_cast<int>(m.size());
     };
-    put(w1_); put(b1_); put(w2_); put(b2_); put(w3_); put(b3_);
+    put(w1_);
+    put(b1_);
+    put(w2_);
+    put(b2_);
+    put(w3_);
+    put(b3_);
     return p;
   }
 
@@ -135,7 +143,12 @@ class Mlp {
       Eigen::Map<Eigen::VectorXd>(m.data(), m.size()) = p.segment(i, m.size());
       i += static_cast<int>(m.size());
     };
-    get(w1_); get(b1_); get(w2_); get(b2_); get(w3_); get(b3_);
+    get(w1_);
+    get(b1_);
+    get(w2_);
+    get(b2_);
+    get(w3_);
+    get(b3_);
   }
 
   const W1Matrix& w1() const { return w1_; }

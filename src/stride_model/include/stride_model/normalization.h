@@ -12,9 +12,7 @@ struct Normalization {
   Vector scale = Vector::Ones();  //!< > 0 in every dimension
 
   Vector normalize(const Vector& raw) const { return ((raw - offset).array() / scale.array()).matrix(); }
-  Vector denormalize(const Vector& normalised) const {
-    return (normalised.array() * scale.array()).matrix() + offset;
-  }
+  Vector denormalize(const Vector& normalised) const { return (normalised.array() * scale.array()).matrix() + offset; }
 };
 
 /// Maps the range of each row of @p data to [-1, 1] (a constant row gets scale 1).

@@ -16,9 +16,7 @@ class Random {
   /// Uniform in [lo, hi).
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   /// Uniform integer in [lo, hi] (tiny modulo bias is irrelevant at these sizes).
-  int uniformInt(int lo, int hi) {
-    return lo + static_cast<int>(engine_() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
+  int uniformInt(int lo, int hi) { return lo + static_cast<int>(engine_() % static_cast<std::uint64_t>(hi - lo + 1)); }
   /// Standard normal (Box-Muller, one value per call).
   double normal();
   /// Fisher-Yates permutation of 0 .. n-1.

@@ -10,20 +10,20 @@ namespace stride_model {
 
 /// A constant command held for a number of strides.
 struct Segment {
-  double f = 0.0;    //!< [Hz]
-  double dy = 0.0;   //!< [m]
-  int strides = 0;   //!< > 0
+  double f = 0.0;   //!< [Hz]
+  double dy = 0.0;  //!< [m]
+  int strides = 0;  //!< > 0
 };
 
 /// One data-collection run: the robot starts standing, trots through @p segments in order and
 /// reports every stride. The first @p startup_strides strides are the start-up transient and
 /// are reported with startup = true (they count towards the first segment).
 struct RunSpec {
-  int id = 0;                     //!< position in the plan; names the run's part file
-  std::string kind;               //!< "sweep" (one constant command) or "random" (commands change)
+  int id = 0;        //!< position in the plan; names the run's part file
+  std::string kind;  //!< "sweep" (one constant command) or "random" (commands change)
   int startup_strides = 0;
   std::vector<Segment> segments;
-  std::uint64_t seed = 0;         //!< for sources with randomness of their own
+  std::uint64_t seed = 0;  //!< for sources with randomness of their own
   int totalStrides() const;
   /// e.g. "run 3 sweep f=2.5 dy=-0.06" or "run 80 random 19 segments".
   std::string describe() const;
@@ -32,17 +32,17 @@ struct RunSpec {
 /// The data-collection plan of Section III-A plus command-changing runs.
 struct CollectParams {
   std::vector<double> sweep_f = {2.5, 3.0, 3.5, 4.0, 4.5, 4.74};  //!< [Hz]
-  double sweep_dy_min = -0.12;   //!< [m]
-  double sweep_dy_max = 0.12;    //!< [m]
-  double sweep_dy_step = 0.02;   //!< [m]
-  int sweep_strides = 80;        //!< strides per sweep run after the start-up
-  int random_runs = 22;          //!< runs whose command changes every few strides
-  int random_strides = 80;       //!< strides per random run after the start-up
-  int segment_min_strides = 2;   //!< a random command is held this many strides at least
-  int segment_max_strides = 5;   //!< ... and at most
-  int startup_strides = 3;       //!< flagged start-up strides at the start of every run
-  std::uint64_t seed = 7;        //!< random runs' commands and per-run seeds
-  ControlDomain domain;          //!< random commands are drawn uniformly from it
+  double sweep_dy_min = -0.12;                                    //!< [m]
+  double sweep_dy_max = 0.12;                                     //!< [m]
+  double sweep_dy_step = 0.02;                                    //!< [m]
+  int sweep_strides = 80;                                         //!< strides per sweep run after the start-up
+  int random_runs = 22;                                           //!< runs whose command changes every few strides
+  int random_strides = 80;                                        //!< strides per random run after the start-up
+  int segment_min_strides = 2;  //!< a random command is held this many strides at least
+  int segment_max_strides = 5;  //!< ... and at most
+  int startup_strides = 3;      //!< flagged start-up strides at the start of every run
+  std::uint64_t seed = 7;       //!< random runs' commands and per-run seeds
+  ControlDomain domain;         //!< random commands are drawn uniformly from it
   Status validate() const;
 };
 

@@ -36,9 +36,7 @@ struct ControlDomain {
   double dy_min = -0.12;  //!< [m]
   double dy_max = 0.12;   //!< [m]
   /// True when f in [f_min, f_max] and dy in [dy_min, dy_max] (NaN is outside).
-  bool contains(double f, double dy) const {
-    return f >= f_min && f <= f_max && dy >= dy_min && dy <= dy_max;
-  }
+  bool contains(double f, double dy) const { return f >= f_min && f <= f_max && dy >= dy_min && dy <= dy_max; }
   /// Finite bounds with min < max.
   Status validate() const;
   /// One line naming the bounds, e.g. "f in [2.5, 4.74] Hz, dy in [-0.12, 0.12] m".
@@ -48,24 +46,24 @@ struct ControlDomain {
 /// Coefficient of determination per output and their mean ("overall").
 struct R2Scores {
   std::array<double, kNumOutputs> per_output{{0.0, 0.0, 0.0, 0.0}};  //!< order of Output
-  double overall = 0.0;  //!< mean of per_output
+  double overall = 0.0;                                              //!< mean of per_output
 };
 
 /// Where a model came from and how well it fits; stored in the model file.
 struct ModelMetadata {
-  std::string source;              //!< "simulation", "synthetic-provisional", ... (data provenance)
-  std::size_t samples = 0;         //!< strides used (after excluding start-up strides)
+  std::string source;       //!< "simulation", "synthetic-provisional", ... (data provenance)
+  std::size_t samples = 0;  //!< strides used (after excluding start-up strides)
   std::size_t train_samples = 0;
   std::size_t validation_samples = 0;
   std::size_t test_samples = 0;
-  double r2_validation = 0.0;      //!< overall R^2 on the validation split
+  double r2_validation = 0.0;  //!< overall R^2 on the validation split
   R2Scores r2_train, r2_val, r2_test;
-  std::string dataset_hash;        //!< datasetHash() of the samples used, "fnv1a64:..."
-  std::uint64_t seed = 0;          //!< split and weight-initialisation seed
-  std::string training_date;       //!< ISO 8601 UTC, e.g. "2024-05-01T12:00:00Z"
-  int epochs = 0;                  //!< LM epochs run
-  int best_epoch = 0;              //!< epoch whose weights were kept (lowest validation error)
-  std::string stop_reason;         //!< why training stopped
+  std::string dataset_hash;             //!< datasetHash() of the samples used, "fnv1a64:..."
+  std::uint64_t seed = 0;               //!< split and weight-initialisation seed
+  std::string training_date;            //!< ISO 8601 UTC, e.g. "2024-05-01T12:00:00Z"
+  int epochs = 0;                       //!< LM epochs run
+  int best_epoch = 0;                   //!< epoch whose weights were kept (lowest validation error)
+  std::string stop_reason;              //!< why training stopped
   std::vector<std::string> data_files;  //!< bag file names the samples came from
 };
 
@@ -81,8 +79,7 @@ class StrideModel {
   StrideModel();
   /// @p input_norm / @p output_norm map raw <-> network units (normalised = (raw - offset) / scale).
   StrideModel(const StrideMlp& network, const Normalization<2>& input_norm,
-              const Normalization<kNumOutputs>& output_norm, const ControlDomain& domain,
-              ModelMetadata metadata);
+              const Normalization<kNumOutputs>& output_norm, const ControlDomain& domain, ModelMetadata metadata);
 
   /// Reads a model file (JSON). On failure @p model is unchanged and the error names the problem
   /// (file, field, expected vs found).

@@ -15,10 +15,10 @@ using llama_world::StrideRecord;
 /// Why samples were left out of a training set.
 struct SampleFilterReport {
   std::size_t kept = 0;
-  std::size_t startup = 0;         //!< flagged start-up strides
-  std::size_t settling = 0;        //!< strides_since_change below the settling count
-  std::size_t non_finite = 0;      //!< a control or an output is NaN/inf
-  std::size_t out_of_domain = 0;   //!< control outside the model's control domain
+  std::size_t startup = 0;        //!< flagged start-up strides
+  std::size_t settling = 0;       //!< strides_since_change below the settling count
+  std::size_t non_finite = 0;     //!< a control or an output is NaN/inf
+  std::size_t out_of_domain = 0;  //!< control outside the model's control domain
 };
 
 /// Training inputs (f, dy) and targets (omega, vx, vy, power) as matrix columns.
@@ -30,8 +30,8 @@ struct TrainingData {
 
 /// Keeps the strides usable for training: not start-up, settled (strides_since_change at least
 /// @p settle_strides), finite, control inside [f_min, f_max] x [dy_min, dy_max]. Order is preserved.
-TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, double f_min, double f_max,
-                                double dy_min, double dy_max, int settle_strides, SampleFilterReport* report);
+TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, double f_min, double f_max, double dy_min,
+                                double dy_max, int settle_strides, SampleFilterReport* report);
 
 /// FNV-1a (64 bit) over the IEEE-754 bytes, least significant first, of
 /// f, dy, omega, vx, vy, power of every column in order; "fnv1a64:" + 16 hex digits.

@@ -17,23 +17,24 @@ namespace stride_model {
 /// a command change is the mean of the old and new steady strides (a transient); start-up
 /// strides ramp vx up linearly and are flagged. Noise is Gaussian, per stride.
 struct SyntheticRelation {
-  double k_omega = 2.0;        //!< yaw per stride per metre of dy [rad/m]
-  double stroke = 0.156;       //!< L_stroke of Table II [m]
+  double k_omega = 2.0;                //!< yaw per stride per metre of dy [rad/m]
+  double stroke = 0.156;               //!< L_stroke of Table II [m]
   double k_v = 1.55 / (0.156 * 4.74);  //!< so that vx = 1.55 m/s straight at 4.74 Hz (Sec. II-B)
-  double c_turn = 0.3;         //!< relative forward-speed drop at the fastest turn
-  double f_ref = 4.74;         //!< [Hz]
-  double dy_ref = 0.12;        //!< [m]
-  double c_drift = 0.05;       //!< outward lateral drift [s]
-  double p0 = 400.0;           //!< standing/support power [W]
-  double p_f = 720.0;          //!< frequency-dependent power at f_ref [W]; p0 + p_f + p_turn eps = 1140 W straight at 4.74 Hz (Sec. II-B)
-  double p_turn = 200.0;       //!< turning power [W s/rad]
-  double eps_omega = 0.1;      //!< smooths |omega| near 0 [rad/s]
-  double noise_omega = 0.02;   //!< [rad/s] standard deviation
-  double noise_vx = 0.02;      //!< relative
-  double noise_vy = 0.005;     //!< [m/s]
-  double noise_power = 0.02;   //!< relative
+  double c_turn = 0.3;                 //!< relative forward-speed drop at the fastest turn
+  double f_ref = 4.74;                 //!< [Hz]
+  double dy_ref = 0.12;                //!< [m]
+  double c_drift = 0.05;               //!< outward lateral drift [s]
+  double p0 = 400.0;                   //!< standing/support power [W]
+  double p_f = 720.0;  //!< frequency-dependent power at f_ref [W]; p0 + p_f + p_turn eps = 1140 W straight at 4.74 Hz
+                       //!< (Sec. II-B)
+  double p_turn = 200.0;          //!< turning power [W s/rad]
+  double eps_omega = 0.1;         //!< smooths |omega| near 0 [rad/s]
+  double noise_omega = 0.02;      //!< [rad/s] standard deviation
+  double noise_vx = 0.02;         //!< relative
+  double noise_vy = 0.005;        //!< [m/s]
+  double noise_power = 0.02;      //!< relative
   double noise_duration = 0.005;  //!< relative
-  double stand_time = 1.0;     //!< standing before the first stride [s]
+  double stand_time = 1.0;        //!< standing before the first stride [s]
 
   /// Noise-free steady stride at (f, dy): omega, vx, vy, power.
   Eigen::Vector4d steady(double f, double dy) const;

@@ -18,7 +18,7 @@ struct TrainingParams {
   /// below this): the planner adds their extra energy as its transition term.
   int settle_strides = 2;
   LmParams lm;
-  ControlDomain domain;               //!< stored in the model; samples outside are excluded
+  ControlDomain domain;  //!< stored in the model; samples outside are excluded
   Status validate() const;
 };
 
@@ -49,8 +49,8 @@ struct TrainingReport {
 /// the metadata (samples, R^2 per split, data set hash, seed, date, epochs).
 /// @p data: already filtered (selectTrainingData()); at least 20 samples.
 Status trainStrideModel(const TrainingData& data, const TrainingParams& params, const std::string& source,
-                        const std::vector<std::string>& data_files, const EpochCallback& on_epoch,
-                        StrideModel* model, TrainingReport* report);
+                        const std::vector<std::string>& data_files, const EpochCallback& on_epoch, StrideModel* model,
+                        TrainingReport* report);
 
 /// Current UTC time as ISO 8601, "YYYY-MM-DDTHH:MM:SSZ".
 std::string utcTimestamp();

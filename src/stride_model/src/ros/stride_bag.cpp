@@ -4,10 +4,10 @@
 #include <rosbag/view.h>
 #include <std_msgs/String.h>
 
+#include <sys/stat.h>
 #include <cstdio>
 #include <mutex>
 #include <set>
-#include <sys/stat.h>
 
 namespace stride_model {
 
@@ -15,7 +15,10 @@ namespace {
 
 ros::Time bagTime(double stamp) {
   ros::Time t;
-  if (stamp > ros::TIME_MIN.toSec()) t.fromSec(stamp); else t = ros::TIME_MIN;
+  if (stamp > ros::TIME_MIN.toSec())
+    t.fromSec(stamp);
+  else
+    t = ros::TIME_MIN;
   return t;
 }
 
@@ -47,7 +50,9 @@ Status readStrideBag(const std::string& file, StrideBagContents* out) {
     for (const rosbag::MessageInstance& m : view) {
       if (m.getDataType() == stride_type) {
         const auto msg = m.instantiate<llama_msgs::StrideReport>();
-        if (!msg) return Status::failure("bag " + file + ": a StrideReport on " + m.getTopic() + " does not match the message definition");
+        if (!msg)
+          return Status::failure("bag " + file + ": a StrideReport on " + m.getTopic() +
+                                 " does not match the message definition");
         read.samples.push_back(llama_world::fromMsg(*msg));
       } else if (m.getTopic() == kDataSourceTopic && m.getDataType() == string_type) {
         const auto msg = m.instantiate<std_msgs::String>();

@@ -24,8 +24,14 @@ int main(int argc, char** argv) {
   s = model.predictChecked(f, dy, &p);
   if (!s.ok()) return cli::fail("predict", s.error);
   if (as_json) {
-    cli::printJson({{"f", f}, {"dy", dy}, {"omega_radps", p.omega}, {"vx_mps", p.vx}, {"vy_mps", p.vy},
-                    {"power_W", p.power}, {"model", model_file}, {"source", model.metadata().source}});
+    cli::printJson({{"f", f},
+                    {"dy", dy},
+                    {"omega_radps", p.omega},
+                    {"vx_mps", p.vx},
+                    {"vy_mps", p.vy},
+                    {"power_W", p.power},
+                    {"model", model_file},
+                    {"source", model.metadata().source}});
   } else {
     std::printf("f=%g Hz dy=%g m -> omega=%.4f rad/s vx=%.4f m/s vy=%.4f m/s power=%.1f W\n", f, dy, p.omega, p.vx,
                 p.vy, p.power);

@@ -147,7 +147,8 @@ Status run(const Options& o, Result* out) {
   }
   SampleFilterReport& filter = out->filter;
   const ControlDomain& d = params.domain;
-  out->data = selectTrainingData(contents.samples, d.f_min, d.f_max, d.dy_min, d.dy_max, params.settle_strides, &filter);
+  out->data =
+      selectTrainingData(contents.samples, d.f_min, d.f_max, d.dy_min, d.dy_max, params.settle_strides, &filter);
   std::fprintf(stderr,
                "train: %zu strides used, excluded %zu start-up, %zu settling (fewer than %d strides since a change), "
                "%zu non-finite, %zu out of domain\n",
@@ -155,13 +156,13 @@ Status run(const Options& o, Result* out) {
                filter.out_of_domain);
   const std::string source = dataSource(sources);
 
-  return trainStrideModel(out->data, params, source, names,
-                          [](const EpochRecord& e) {
-                            std::fprintf(stderr,
-                                         "train: epoch %4d  mu %8.1e  mse train %.6g  validation %.6g  test %.6g\n",
-                                         e.epoch, e.mu, e.train_mse, e.validation_mse, e.test_mse);
-                          },
-                          &out->model, &out->report);
+  return trainStrideModel(
+      out->data, params, source, names,
+      [](const EpochRecord& e) {
+        std::fprintf(stderr, "train: epoch %4d  mu %8.1e  mse train %.6g  validation %.6g  test %.6g\n", e.epoch, e.mu,
+                     e.train_mse, e.validation_mse, e.test_mse);
+      },
+      &out->model, &out->report);
 }
 
 /// Prints the fit on stderr, writes the model and the plots, prints the JSON report; returns the exit code.
@@ -187,22 +188,26 @@ int write(const Options& o, const Result& r) {
   if (o.as_json) {
     const ModelMetadata& md = model.metadata();
     const SampleFilterReport& filter = r.filter;
-    cli::printJson({{"model", o.out_file},
-                    {"source", md.source},
-                    {"samples", md.samples},
-                    {"excluded", {{"startup", filter.startup}, {"settling", filter.settling}, {"non_finite", filter.non_finite},
-                                  {"out_of_domain", filter.out_of_domain}}},
-                    {"split_samples", {{"train", md.train_samples}, {"validation", md.validation_samples},
-                                       {"test", md.test_samples}}},
-                    {"epochs", md.epochs},
-                    {"best_epoch", md.best_epoch},
-                    {"stop_reason", md.stop_reason},
-                    {"validation_mse", report.validation_mse},
-                    {"r2_validation", md.r2_validation},
-                    {"r2", {{"train", r2ToJson(md.r2_train)}, {"validation", r2ToJson(md.r2_val)},
-                            {"test", r2ToJson(md.r2_test)}}},
-                    {"dataset_hash", md.dataset_hash},
-                    {"seed", md.seed}});
+    cli::printJson(
+        {{"model", o.out_file},
+         {"source", md.source},
+         {"samples", md.samples},
+         {"excluded",
+          {{"startup", filter.startup},
+           {"settling", filter.settling},
+           {"non_finite", filter.non_finite},
+           {"out_of_domain", filter.out_of_domain}}},
+         {"split_samples",
+          {{"train", md.train_samples}, {"validation", md.validation_samples}, {"test", md.test_samples}}},
+         {"epochs", md.epochs},
+         {"best_epoch", md.best_epoch},
+         {"stop_reason", md.stop_reason},
+         {"validation_mse", report.validation_mse},
+         {"r2_validation", md.r2_validation},
+         {"r2",
+          {{"train", r2ToJson(md.r2_train)}, {"validation", r2ToJson(md.r2_val)}, {"test", r2ToJson(md.r2_test)}}},
+         {"dataset_hash", md.dataset_hash},
+         {"seed", md.seed}});
   }
   return 0;
 }

@@ -17,7 +17,9 @@ class StrideModelNodeTest : public ::testing::Test {
     ASSERT_TRUE(waitForService("/stride_model/predict"));
     ASSERT_TRUE(waitForService("/stride_model/reload"));
   }
-  static bool waitForService(const std::string& name) { return ros::service::waitForService(name, ros::Duration(20.0)); }
+  static bool waitForService(const std::string& name) {
+    return ros::service::waitForService(name, ros::Duration(20.0));
+  }
 
   llama_msgs::PredictStride::Response predict(double f, double dy) {
     llama_msgs::PredictStride srv;

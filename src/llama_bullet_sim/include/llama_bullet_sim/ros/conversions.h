@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "llama_bullet_sim/world.h"
 #include "llama_bullet_sim/simulator.h"
+#include "llama_bullet_sim/world.h"
 #include "llama_world/ros/conversions.h"
 
 namespace llama_bullet_sim {

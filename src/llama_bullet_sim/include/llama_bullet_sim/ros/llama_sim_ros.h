@@ -15,19 +15,19 @@ namespace llama_bullet_sim {
 
 /// Parameters of llama_sim_node (private namespace).
 struct SimRosParams {
-  std::string scenario;              //!< ~scenario: scenario file, empty = open ground
-  double real_time_factor = 1.0;     //!< ~real_time_factor: 1 = wall-clock pace, 0 = as fast as possible
-  double publish_rate = 100.0;       //!< ~publish_rate: joint states, odom, tf, power [Hz of sim time]
-  double clock_rate = 1000.0;        //!< ~clock_rate: /clock [Hz of sim time]
-  std::string controller = "trot";   //!< ~controller: trot or stand
+  std::string scenario;             //!< ~scenario: scenario file, empty = open ground
+  double real_time_factor = 1.0;    //!< ~real_time_factor: 1 = wall-clock pace, 0 = as fast as possible
+  double publish_rate = 100.0;      //!< ~publish_rate: joint states, odom, tf, power [Hz of sim time]
+  double clock_rate = 1000.0;       //!< ~clock_rate: /clock [Hz of sim time]
+  std::string controller = "trot";  //!< ~controller: trot or stand
   std::string gait_file = llama_controller::defaultGaitFile();  //!< ~gait_file (trot)
-  double open_ground_size = 20.0;    //!< ~open_ground_size: side of the free /map without a scenario [m]
+  double open_ground_size = 20.0;  //!< ~open_ground_size: side of the free /map without a scenario [m]
   /// ~wait_for_command: the robot stands until the first GaitCommand instead of trotting from the start.
   bool wait_for_command = false;
   /// ~lockstep: after every stride boundary (while trotting) wait for a GaitCommand stamped at or after
   /// the boundary before stepping on, so that a closed loop is deterministic at any real_time_factor.
   bool lockstep = false;
-  double lockstep_timeout = 5.0;     //!< ~lockstep_timeout: wall-clock seconds to wait, then step on [s]
+  double lockstep_timeout = 5.0;  //!< ~lockstep_timeout: wall-clock seconds to wait, then step on [s]
 
   Status validate() const;
 };
@@ -65,10 +65,10 @@ class LlamaSimRos {
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
   bool fall_reported_ = false;
-  double distance_ = 0.0;              //!< base_link ground distance since the start [m]
+  double distance_ = 0.0;  //!< base_link ground distance since the start [m]
   Pose2D last_pose_;
-  double boundary_time_ = -1.0;        //!< lockstep: start of the stride that awaits its command [s]
-  double last_command_stamp_ = -1.0;   //!< stamp of the last GaitCommand [s]
+  double boundary_time_ = -1.0;       //!< lockstep: start of the stride that awaits its command [s]
+  double last_command_stamp_ = -1.0;  //!< stamp of the last GaitCommand [s]
   bool lockstep_warned_ = false;
 };
 

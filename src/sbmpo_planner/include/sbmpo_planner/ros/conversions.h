@@ -39,7 +39,7 @@ llama_msgs::StridePlan toStridePlan(const Plan& plan, const std::string& cost, c
 
 /// The search tree as in Fig. 1: free strides (thin lines), colliding ones (red), the plan
 /// (thick line) and its stride ends (dots), at most @p max_edges strides.
-visualization_msgs::MarkerArray treeMarkers(const std::vector<TreeEdge>& tree, const Plan& plan, const std::string& frame,
-                                            const ros::Time& stamp, int max_edges);
+visualization_msgs::MarkerArray treeMarkers(const std::vector<TreeEdge>& tree, const Plan& plan,
+                                            const std::string& frame, const ros::Time& stamp, int max_edges);
 
 }  // namespace sbmpo_planner

@@ -26,22 +26,23 @@ namespace sbmpo_planner {
 /// Parameters of sbmpc_tracker_node (private namespace).
 struct TrackerRosParams {
   std::string planner_service = "/sbmpo_planner/make_stride_plan";  //!< ~planner_service
-  std::string cost;                 //!< ~cost: energy or distance; empty: the planner's own
-  std::string model_file;           //!< ~model_file: stride model; empty: the installed default
-  std::string params_file;          //!< ~params_file: planner parameters; empty: config/sbmpo.yaml
-  std::string tracker_params_file;  //!< ~tracker_params_file; empty: config/sbmpc_tracker.yaml
-  std::string global_frame = "map"; //!< ~global_frame: frame of goals and plans
-  double goal_tolerance = 0.5;      //!< ~goal_tolerance [m]: success radius (the planner's goal_tolerance)
-  double stale_strides = 2.0;       //!< ~stale_strides: abort when odometry is older than this many strides
-  double stale_min_s = 6.0;         //!< ~stale_min_s: ... and older than this [s of wall clock] (a loaded
-                                    //!< machine may delay a decision; more than the sim's lockstep_timeout)
+  std::string cost;                  //!< ~cost: energy or distance; empty: the planner's own
+  std::string model_file;            //!< ~model_file: stride model; empty: the installed default
+  std::string params_file;           //!< ~params_file: planner parameters; empty: config/sbmpo.yaml
+  std::string tracker_params_file;   //!< ~tracker_params_file; empty: config/sbmpc_tracker.yaml
+  std::string global_frame = "map";  //!< ~global_frame: frame of goals and plans
+  double goal_tolerance = 0.5;       //!< ~goal_tolerance [m]: success radius (the planner's goal_tolerance)
+  double stale_strides = 2.0;        //!< ~stale_strides: abort when odometry is older than this many strides
+  double stale_min_s = 6.0;          //!< ~stale_min_s: ... and older than this [s of wall clock] (a loaded
+                                     //!< machine may delay a decision; more than the sim's lockstep_timeout)
   /// ~real_time_factor of the simulator: wall-clock timeouts are divided by it (0: as 1).
   double real_time_factor = 1.0;
-  double settle_time = 0.3;         //!< ~settle_time [s of sim time] standing still before planning
-  double plan_timeout = 10.0;       //!< ~plan_timeout [s of wall time] for the planner service and for a subscriber of the commands
-  std::string result_file;          //!< ~result_file: write the goal's result JSON here, then exit
-  std::string scenario_file;        //!< ~scenario_file: names the result; with auto_goal its goal is sent
-  bool auto_goal = false;           //!< ~auto_goal: send the scenario's goal once everything is up
+  double settle_time = 0.3;  //!< ~settle_time [s of sim time] standing still before planning
+  double plan_timeout =
+      10.0;  //!< ~plan_timeout [s of wall time] for the planner service and for a subscriber of the commands
+  std::string result_file;    //!< ~result_file: write the goal's result JSON here, then exit
+  std::string scenario_file;  //!< ~scenario_file: names the result; with auto_goal its goal is sent
+  bool auto_goal = false;     //!< ~auto_goal: send the scenario's goal once everything is up
   Status validate() const;
 };
 
@@ -104,38 +105,38 @@ class SbmpcTrackerRos {
   ros::WallTimer timer_;
 
   std::optional<OccupancyGrid> map_;
-  bool map_updated_ = false;             //!< a new map arrived while a goal runs
+  bool map_updated_ = false;  //!< a new map arrived while a goal runs
   std::string scenario_name_;
   std::optional<GoalRegion> scenario_goal_;
   bool auto_goal_sent_ = false;
 
   Phase phase_ = Phase::kIdle;
   GoalRegion goal_;
-  Pose2D odom_to_global_;                 //!< pose of the odometry frame in the global frame
-  Pose2D pose_;                           //!< latest robot pose (global frame)
-  double speed_ = 0.0;                   //!< latest planar speed [m/s]
-  double odom_time_ = -1.0;              //!< stamp of the latest odometry [s]
-  ros::WallTime odom_wall_;              //!< when it arrived
-  double last_stride_end_ = 0.0;         //!< [s] of sim time
-  double settle_since_ = -1.0;           //!< [s] robot still since (sim time)
-  ros::WallTime goal_wall_;              //!< when the current goal arrived
+  Pose2D odom_to_global_;         //!< pose of the odometry frame in the global frame
+  Pose2D pose_;                   //!< latest robot pose (global frame)
+  double speed_ = 0.0;            //!< latest planar speed [m/s]
+  double odom_time_ = -1.0;       //!< stamp of the latest odometry [s]
+  ros::WallTime odom_wall_;       //!< when it arrived
+  double last_stride_end_ = 0.0;  //!< [s] of sim time
+  double settle_since_ = -1.0;    //!< [s] robot still since (sim time)
+  ros::WallTime goal_wall_;       //!< when the current goal arrived
   /// [s] of wall time a goal that arrives before the first map waits for it (the latched map can
   /// reach a node that starts with the simulator after the first goal; CI's 2 loaded cores).
   static constexpr double kMapWait = 10.0;
-  double goal_start_time_ = 0.0;         //!< sim time the goal was accepted [s]
-  double command_time_ = 0.0;            //!< sim time the goal's first commands were sent [s]
-  double first_stride_start_ = -1.0;     //!< sim time the goal's first stride began [s]
-  double running_duration_ = 0.4;        //!< duration of the running stride [s]
+  double goal_start_time_ = 0.0;      //!< sim time the goal was accepted [s]
+  double command_time_ = 0.0;         //!< sim time the goal's first commands were sent [s]
+  double first_stride_start_ = -1.0;  //!< sim time the goal's first stride began [s]
+  double running_duration_ = 0.4;     //!< duration of the running stride [s]
   int collisions_at_start_ = 0;
   /// Plans of the goal so far; a robot stood outside the goal region is planned for again.
-  StandWatch stand_watch_;  //!< configured in init() (~settle_time), reset per goal
+  StandWatch stand_watch_;                             //!< configured in init() (~settle_time), reset per goal
   int earlier_replans_ = 0, earlier_corrections_ = 0;  //!< of the earlier approaches' trackers
   llama_msgs::SimStatus status_;
   bool have_status_ = false;
   TotalsHistory totals_;
   GoalResult result_;
   nav_msgs::Path executed_path_;
-  bool result_pending_ = false;          //!< waiting for the totals at result_end_time_
+  bool result_pending_ = false;  //!< waiting for the totals at result_end_time_
   double result_end_time_ = 0.0;
   ros::WallTime result_wall_;
 };

@@ -15,15 +15,15 @@ constexpr int kKernelOut = 4;
 
 /// Weights stored so that the kernels' inner loops run over contiguous memory.
 struct PackedStrideMlp {
-  double w1[kKernelIn][kKernelH1];    //!< w1[j][i] = W1(i, j) (column-major)
+  double w1[kKernelIn][kKernelH1];  //!< w1[j][i] = W1(i, j) (column-major)
   double b1[kKernelH1];
-  double w2[kKernelH1][kKernelH2];    //!< w2[j][i] = W2(i, j)
+  double w2[kKernelH1][kKernelH2];  //!< w2[j][i] = W2(i, j)
   double b2[kKernelH2];
-  double w3[kKernelH2][kKernelOut];   //!< w3[j][k] = W3(k, j)
+  double w3[kKernelH2][kKernelOut];  //!< w3[j][k] = W3(k, j)
   double b3[kKernelOut];
-  double in_offset[kKernelIn];        //!< normalised input = (raw - offset) * inv_scale
+  double in_offset[kKernelIn];  //!< normalised input = (raw - offset) * inv_scale
   double in_inv_scale[kKernelIn];
-  double out_offset[kKernelOut];      //!< raw output = normalised * scale + offset
+  double out_offset[kKernelOut];  //!< raw output = normalised * scale + offset
   double out_scale[kKernelOut];
 };
 

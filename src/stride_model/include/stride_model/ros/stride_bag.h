@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "llama_world/ros/conversions.h"
 #include "stride_model/collector.h"
 #include "stride_model/stride_sample.h"
-#include "llama_world/ros/conversions.h"
 
 namespace rosbag {
 class Bag;
