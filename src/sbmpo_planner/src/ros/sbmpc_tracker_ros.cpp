@@ -158,25 +158,20 @@ void SbmpcTrackerRos::sendAutoGoal() {
 }
 
 void SbmpcTrackerRos::onGoal() {
-  if (result_pending_) writeResult();
+  if (recorder_.pending()) writeResult();
   const bool was_running = phase_ == Phase::kRunning;
   if (was_running) {
     // acceptNewGoal() below preempts the server's goal; close our books on it first.
     endGoal("preempted", "a new goal was received", ros::Time::now().toSec(), false);
-    if (result_pending_) writeResult();
+    if (recorder_.pending()) writeResult();
   }
   const move_base_msgs::MoveBaseGoal::ConstPtr goal = server_->acceptNewGoal();
   const geometry_msgs::PoseStamped& target = goal->target_pose;
-  result_ = GoalResult();
-  result_.scenario = scenario_name_;
-  result_.cost = params_.cost;
+  recorder_.start(scenario_name_, params_.cost);
   executed_path_ = nav_msgs::Path();
   executed_path_.header.frame_id = params_.global_frame;
-  first_stride_start_ = -1.0;
-  goal_start_time_ = ros::Time::now().toSec();
-  collisions_at_start_ = have_status_ ? static_cast<int>(status_.collisions) : 0;
+  const double start_time = ros::Time::now().toSec();
   stand_watch_.reset();
-  earlier_replans_ = earlier_corrections_ = 0;
   tracker_.reset();
   // A goal in another frame (rviz's fixed frame, odom) is moved into the global frame once, as
   // move_base does.
@@ -184,7 +179,7 @@ void SbmpcTrackerRos::onGoal() {
   const Status in_frame = poseInFrame(tf_buffer_, target, params_.global_frame, kPoseTransformTimeout, &in_global);
   if (!in_frame.ok()) {
     phase_ = Phase::kRunning;  // so that endGoal() answers the server
-    endGoal("aborted", "goal: " + in_frame.error, goal_start_time_);
+    endGoal("aborted", "goal: " + in_frame.error, start_time);
     return;
   }
   double tolerance = params_.goal_tolerance;
@@ -248,11 +243,8 @@ bool SbmpcTrackerRos::startGoal() {
   stand_watch_.planned();
   const bool first_plan = stand_watch_.plans() == 1;
   if (first_plan) {  // the goal's prediction is its first plan's
-    result_.cost = sp.cost;
-    result_.planning_time_ms = sp.planning_time_ms;
-    result_.predicted_distance_m = sp.predicted_distance;
-    result_.predicted_energy_J = sp.predicted_energy;
-    result_.predicted_duration_s = sp.predicted_duration;
+    recorder_.firstPlanAnswered(sp.cost, sp.planning_time_ms, sp.predicted_distance, sp.predicted_energy,
+                                sp.predicted_duration);
   }
   Plan plan;
   Status s = fromStridePlan(sp, goal_, &plan);
@@ -261,11 +253,9 @@ bool SbmpcTrackerRos::startGoal() {
     return false;
   }
   if (first_plan) {
-    result_.planned.assign(1, plan.start);
-    for (const PlannedStride& st : plan.strides) result_.planned.push_back(st.end);
+    recorder_.firstPlanAccepted(plan);
   } else if (tracker_) {
-    earlier_replans_ += tracker_->stats().repairs + tracker_->stats().resolves + 1;  // + this plan
-    earlier_corrections_ += tracker_->stats().corrections;
+    recorder_.replanned(tracker_->stats());
   }
   PlannerParams pp = planner_params_;
   s = parseCostKind(sp.cost, &pp.cost);
@@ -305,19 +295,13 @@ void SbmpcTrackerRos::onOdom(const nav_msgs::Odometry::ConstPtr& msg) {
   odom_time_ = msg->header.stamp.toSec();
   odom_wall_ = ros::WallTime::now();
   if (phase_ != Phase::kRunning) return;
-  const auto& poses = executed_path_.poses;
   const bool reached = goal_.contains(pose_.x, pose_.y);
-  // Every 5 cm, and the pose the goal succeeds at (so that the path ends inside the goal region).
-  if (poses.empty() || reached ||
-      std::hypot(poses.back().pose.position.x - pose_.x, poses.back().pose.position.y - pose_.y) >= 0.05) {
+  if (recorder_.odometry(pose_, reached)) {
     executed_path_.poses.push_back(poseStamped(pose_, params_.global_frame, msg->header.stamp));
     executed_path_.header.stamp = msg->header.stamp;
     path_pub_.publish(executed_path_);
   }
-  if (reached) {
-    result_.reached_goal = true;
-    endGoal("succeeded", "reached the goal region", odom_time_);
-  }
+  if (reached) endGoal("succeeded", "reached the goal region", odom_time_);
 }
 
 void SbmpcTrackerRos::onStride(const llama_msgs::StrideReport::ConstPtr& msg) {
@@ -325,11 +309,10 @@ void SbmpcTrackerRos::onStride(const llama_msgs::StrideReport::ConstPtr& msg) {
   if (phase_ != Phase::kRunning || !tracker_) return;
   const double start = msg->header.stamp.toSec() - msg->duration;
   if (start < command_time_ - 1e-6) return;  // a stride from before this goal's commands
-  if (first_stride_start_ < 0.0) first_stride_start_ = start;
-  ++result_.strides;
+  const int strides = recorder_.stride(start);
   const Pose2D measured = toGlobal({msg->end_pose.x, msg->end_pose.y, msg->end_pose.theta});
   const TrackerDecision d = tracker_->next(measured, {msg->f, msg->dy});
-  ROS_DEBUG_STREAM("sbmpc_tracker: stride " << result_.strides << " at (" << measured.x << ", " << measured.y << ", "
+  ROS_DEBUG_STREAM("sbmpc_tracker: stride " << strides << " at (" << measured.x << ", " << measured.y << ", "
                    << measured.yaw << "), predicted (" << d.predicted.x << ", " << d.predicted.y << ", " << d.predicted.yaw
                    << "), cross-track " << d.cross_track_error << " m, heading error " << d.heading_error << " rad, "
                    << toString(d.action) << " plan stride " << d.stride << ": f " << d.control.f << " DY " << d.control.dy);
@@ -346,9 +329,10 @@ void SbmpcTrackerRos::onStride(const llama_msgs::StrideReport::ConstPtr& msg) {
 }
 
 void SbmpcTrackerRos::onStatus(const llama_msgs::SimStatus::ConstPtr& msg) {
-  status_ = *msg;
-  have_status_ = true;
-  totals_.add({msg->header.stamp.toSec(), msg->energy, msg->distance});
+  recorder_.simStatus({{msg->header.stamp.toSec(), msg->energy, msg->distance},
+                       static_cast<int>(msg->collisions),
+                       static_cast<bool>(msg->fallen),
+                       msg->fall_time});
   if (phase_ != Phase::kIdle && msg->fallen) {
     endGoal("aborted", "robot fell: " + msg->fall_reason, msg->fall_time > 0.0 ? msg->fall_time : msg->header.stamp.toSec());
   }
@@ -369,11 +353,8 @@ void SbmpcTrackerRos::onMap(const nav_msgs::OccupancyGrid::ConstPtr& msg) {
 }
 
 void SbmpcTrackerRos::onTimer(const ros::WallTimerEvent& /*event*/) {
-  if (result_pending_ && ((have_status_ && status_.header.stamp.toSec() >= result_end_time_ - 1e-9) ||
-                          ros::WallTime::now() - result_wall_ > ros::WallDuration(2.0))) {
-    writeResult();
-  }
-  if (params_.auto_goal && !auto_goal_sent_ && map_ && odom_time_ >= 0.0 && have_status_ &&
+  if (recorder_.due(ros::WallTime::now().toSec())) writeResult();
+  if (params_.auto_goal && !auto_goal_sent_ && map_ && odom_time_ >= 0.0 && recorder_.hasStatus() &&
       planner_client_.exists()) {
     sendAutoGoal();
   }
@@ -439,39 +420,19 @@ void SbmpcTrackerRos::endGoal(const std::string& outcome, const std::string& rea
       server_->setAborted(r, reason);
     }
   }
-  result_.outcome = outcome;
-  result_.reason = reason;
-  result_.fell = have_status_ && status_.fallen;
-  result_.collisions = have_status_ ? static_cast<int>(status_.collisions) - collisions_at_start_ : 0;
-  if (tracker_) {
-    result_.replans = earlier_replans_ + tracker_->stats().repairs + tracker_->stats().resolves;
-    result_.corrections = earlier_corrections_ + tracker_->stats().corrections;
-  }
-  result_.executed.clear();
-  for (const auto& p : executed_path_.poses) result_.executed.push_back({p.pose.position.x, p.pose.position.y, 0.0});
-  result_end_time_ = end_time;
-  result_pending_ = true;
-  result_wall_ = ros::WallTime::now();
+  recorder_.end(outcome, reason, end_time, ros::WallTime::now().toSec(), tracker_ ? &tracker_->stats() : nullptr);
   ROS_INFO_STREAM("sbmpc_tracker: goal " << outcome << ": " << reason);
 }
 
 void SbmpcTrackerRos::writeResult() {
-  result_pending_ = false;
-  TotalsSample end, begin;
-  if (first_stride_start_ >= 0.0 && totals_.at(result_end_time_, &end) && totals_.at(first_stride_start_, &begin)) {
-    result_.energy_J = end.energy - begin.energy;
-    result_.distance_m = end.distance - begin.distance;
-    result_.duration_s = result_end_time_ - first_stride_start_;
-  }
-  // The collision and fall flags as of the goal's end, now that the totals up to it arrived.
-  result_.fell = result_.fell || (have_status_ && status_.fallen && status_.fall_time <= result_end_time_ + 1e-9);
-  ROS_INFO_STREAM("sbmpc_tracker: " << result_.outcome << ", " << result_.strides << " strides, " << result_.distance_m
-                                    << " m, " << result_.energy_J << " J, " << result_.duration_s << " s (predicted "
-                                    << result_.predicted_distance_m << " m, " << result_.predicted_energy_J << " J), "
-                                    << result_.corrections << " corrections, " << result_.replans << " replans, "
-                                    << result_.collisions << " collisions");
+  const GoalResult& result = recorder_.finish();
+  ROS_INFO_STREAM("sbmpc_tracker: " << result.outcome << ", " << result.strides << " strides, " << result.distance_m
+                                    << " m, " << result.energy_J << " J, " << result.duration_s << " s (predicted "
+                                    << result.predicted_distance_m << " m, " << result.predicted_energy_J << " J), "
+                                    << result.corrections << " corrections, " << result.replans << " replans, "
+                                    << result.collisions << " collisions");
   if (params_.result_file.empty()) return;
-  const Status s = writeJsonFile(params_.result_file, toJson(result_));
+  const Status s = writeJsonFile(params_.result_file, toJson(result));
   if (!s.ok()) ROS_ERROR_STREAM("sbmpc_tracker: " << s.error);
   ROS_INFO_STREAM("sbmpc_tracker: result written to " << params_.result_file << "; shutting down");
   ros::shutdown();

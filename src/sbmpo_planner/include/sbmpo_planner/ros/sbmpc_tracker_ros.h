@@ -17,6 +17,7 @@
 #include <optional>
 #include <string>
 
+#include "sbmpo_planner/goal_recorder.h"
 #include "sbmpo_planner/goal_result.h"
 #include "sbmpo_planner/model.h"
 #include "sbmpo_planner/sbmpc_tracker.h"
@@ -82,7 +83,7 @@ class SbmpcTrackerRos {
   bool startGoal();
   void sendCommand(const GaitCommand& u, bool stand, const ros::Time& stamp);
   /// Stops the robot and ends the goal (answering the action server unless @p answer_server is
-  /// false); the result is written once the totals at @p end_time have arrived.
+  /// false); the result is written once the recorder has the totals at @p end_time (or gave up).
   void endGoal(const std::string& outcome, const std::string& reason, double end_time, bool answer_server = true);
   void writeResult();
   /// Pose in the global frame of a pose in the odometry frame.
@@ -104,7 +105,6 @@ class SbmpcTrackerRos {
   ros::WallTimer timer_;
 
   std::optional<OccupancyGrid> map_;
-  bool map_updated_ = false;             //!< a new map arrived while a goal runs
   std::string scenario_name_;
   std::optional<GoalRegion> scenario_goal_;
   bool auto_goal_sent_ = false;
@@ -122,22 +122,12 @@ class SbmpcTrackerRos {
   /// [s] of wall time a goal that arrives before the first map waits for it (the latched map can
   /// reach a node that starts with the simulator after the first goal; CI's 2 loaded cores).
   static constexpr double kMapWait = 10.0;
-  double goal_start_time_ = 0.0;         //!< sim time the goal was accepted [s]
   double command_time_ = 0.0;            //!< sim time the goal's first commands were sent [s]
-  double first_stride_start_ = -1.0;     //!< sim time the goal's first stride began [s]
   double running_duration_ = 0.4;        //!< duration of the running stride [s]
-  int collisions_at_start_ = 0;
   /// Plans of the goal so far; a robot stood outside the goal region is planned for again.
   StandWatch stand_watch_;  //!< configured in init() (~settle_time), reset per goal
-  int earlier_replans_ = 0, earlier_corrections_ = 0;  //!< of the earlier approaches' trackers
-  llama_msgs::SimStatus status_;
-  bool have_status_ = false;
-  TotalsHistory totals_;
-  GoalResult result_;
-  nav_msgs::Path executed_path_;
-  bool result_pending_ = false;          //!< waiting for the totals at result_end_time_
-  double result_end_time_ = 0.0;
-  ros::WallTime result_wall_;
+  GoalRecorder recorder_;                 //!< the goal's result, written once its totals arrived
+  nav_msgs::Path executed_path_;         //!< ~executed_path: the recorder's executed poses, stamped
 };
 
 }  // namespace sbmpo_planner
