@@ -11,7 +11,7 @@ namespace stride_model {
 /// A constant command held for a number of strides.
 struct Segment {
   double f = 0.0;   //!< [Hz]
-  double dy = 0.0;  //!< [m]
+  double dy = 0.0;  //!< turn gain DY [-]
   int strides = 0;  //!< > 0
 };
 
@@ -32,9 +32,9 @@ struct RunSpec {
 /// The data-collection plan of Section III-A plus command-changing runs.
 struct CollectParams {
   std::vector<double> sweep_f = {2.5, 3.0, 3.5, 4.0, 4.5, 4.74};  //!< [Hz]
-  double sweep_dy_min = -0.12;                                    //!< [m]
-  double sweep_dy_max = 0.12;                                     //!< [m]
-  double sweep_dy_step = 0.02;                                    //!< [m]
+  double sweep_dy_min = -0.12;                                    //!< [-]
+  double sweep_dy_max = 0.12;                                     //!< [-]
+  double sweep_dy_step = 0.02;                                    //!< [-]
   int sweep_strides = 80;                                         //!< strides per sweep run after the start-up
   int random_runs = 22;                                           //!< runs whose command changes every few strides
   int random_strides = 80;                                        //!< strides per random run after the start-up

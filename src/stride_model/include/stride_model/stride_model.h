@@ -33,8 +33,8 @@ struct Prediction {
 struct ControlDomain {
   double f_min = 2.5;     //!< [Hz]
   double f_max = 4.74;    //!< [Hz]
-  double dy_min = -0.12;  //!< [m]
-  double dy_max = 0.12;   //!< [m]
+  double dy_min = -0.12;  //!< [-]
+  double dy_max = 0.12;   //!< [-]
   /// True when f in [f_min, f_max] and dy in [dy_min, dy_max] (NaN is outside).
   bool contains(double f, double dy) const { return f >= f_min && f <= f_max && dy >= dy_min && dy <= dy_max; }
   /// Finite bounds with min < max.

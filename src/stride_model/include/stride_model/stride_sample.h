@@ -23,7 +23,7 @@ struct SampleFilterReport {
 
 /// Training inputs (f, dy) and targets (omega, vx, vy, power) as matrix columns.
 struct TrainingData {
-  Eigen::Matrix2Xd inputs;   //!< rows f [Hz], dy [m]
+  Eigen::Matrix2Xd inputs;   //!< rows f [Hz], dy [-]
   Eigen::Matrix4Xd targets;  //!< rows omega [rad/s], vx [m/s], vy [m/s], power [W]
   std::size_t size() const { return static_cast<std::size_t>(inputs.cols()); }
 };

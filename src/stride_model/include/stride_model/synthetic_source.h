@@ -22,7 +22,7 @@ struct SyntheticRelation {
   double k_v = 1.55 / (0.156 * 4.74);  //!< so that vx = 1.55 m/s straight at 4.74 Hz (Sec. II-B)
   double c_turn = 0.3;                 //!< relative forward-speed drop at the fastest turn
   double f_ref = 4.74;                 //!< [Hz]
-  double dy_ref = 0.12;                //!< [m]
+  double dy_ref = 0.12;                //!< [-]
   double c_drift = 0.05;               //!< outward lateral drift [s]
   double p0 = 400.0;                   //!< standing/support power [W]
   double p_f = 720.0;  //!< frequency-dependent power at f_ref [W]; p0 + p_f + p_turn eps = 1140 W straight at 4.74 Hz

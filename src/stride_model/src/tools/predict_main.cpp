@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   bool as_json = false;
   app.add_option("--model", model_file, "model file (default: the installed default model)");
   app.add_option("F", f, "stride frequency [Hz]")->required();
-  app.add_option("DY", dy, "turn gain [m]")->required();
+  app.add_option("DY", dy, "turn gain DY [-]")->required();
   app.add_flag("--json", as_json, "print a JSON object on stdout");
   const int code = cli::parse(app, argc, argv);
   if (code >= 0) return code;
