@@ -80,27 +80,21 @@ Status readCount(const json& v, const std::string& path, std::uint64_t* out) {
   return Status::success();
 }
 
-#define STRIDE_MODEL_TRY(expr) \
-  do {                         \
-    const Status s_ = (expr);  \
-    if (!s_.ok()) return s_;   \
-  } while (0)
-
 Status readNumberField(const json& obj, const std::string& path, const char* key, double* out) {
   const json* v;
-  STRIDE_MODEL_TRY(fieldOf(obj, path, key, &v));
+  LLAMA_RETURN_IF_ERROR(fieldOf(obj, path, key, &v));
   return readNumber(*v, path + "." + key, out);
 }
 
 Status readCountField(const json& obj, const std::string& path, const char* key, std::uint64_t* out) {
   const json* v;
-  STRIDE_MODEL_TRY(fieldOf(obj, path, key, &v));
+  LLAMA_RETURN_IF_ERROR(fieldOf(obj, path, key, &v));
   return readCount(*v, path + "." + key, out);
 }
 
 Status readStringField(const json& obj, const std::string& path, const char* key, std::string* out) {
   const json* v;
-  STRIDE_MODEL_TRY(fieldOf(obj, path, key, &v));
+  LLAMA_RETURN_IF_ERROR(fieldOf(obj, path, key, &v));
   return readString(*v, path + "." + key, out);
 }
 
@@ -111,7 +105,7 @@ Status readVector(const json& v, const std::string& path, V* out) {
     return Status::failure(path + " has " + std::to_string(v.size()) + " entries, expected " +
                            std::to_string(out->size()));
   for (Eigen::Index i = 0; i < out->size(); ++i)
-    STRIDE_MODEL_TRY(readNumber(v[static_cast<std::size_t>(i)], path + "[" + std::to_string(i) + "]", &(*out)(i)));
+    LLAMA_RETURN_IF_ERROR(readNumber(v[static_cast<std::size_t>(i)], path + "[" + std::to_string(i) + "]", &(*out)(i)));
   return Status::success();
 }
 
@@ -129,7 +123,8 @@ Status readMatrix(const json& v, const std::string& path, M* out) {
       return Status::failure(rp + " has " + std::to_string(row.size()) + " columns, expected " +
                              std::to_string(out->cols()));
     for (Eigen::Index c = 0; c < out->cols(); ++c)
-      STRIDE_MODEL_TRY(readNumber(row[static_cast<std::size_t>(c)], rp + "[" + std::to_string(c) + "]", &(*out)(r, c)));
+      LLAMA_RETURN_IF_ERROR(
+          readNumber(row[static_cast<std::size_t>(c)], rp + "[" + std::to_string(c) + "]", &(*out)(r, c)));
   }
   return Status::success();
 }
@@ -139,9 +134,9 @@ Status readLayer(const json& layers, std::size_t i, W* w, B* b) {
   const std::string path = "weights[" + std::to_string(i) + "]";
   const json* wv;
   const json* bv;
-  STRIDE_MODEL_TRY(fieldOf(layers[i], path, "W", &wv));
-  STRIDE_MODEL_TRY(readMatrix(*wv, path + ".W", w));
-  STRIDE_MODEL_TRY(fieldOf(layers[i], path, "b", &bv));
+  LLAMA_RETURN_IF_ERROR(fieldOf(layers[i], path, "W", &wv));
+  LLAMA_RETURN_IF_ERROR(readMatrix(*wv, path + ".W", w));
+  LLAMA_RETURN_IF_ERROR(fieldOf(layers[i], path, "b", &bv));
   return readVector(*bv, path + ".b", b);
 }
 
@@ -149,11 +144,11 @@ template <int kDim>
 Status readNormalization(const json& root, const char* key, Normalization<kDim>* n) {
   const json* obj;
   const json* v;
-  STRIDE_MODEL_TRY(fieldOf(root, "", key, &obj));
-  STRIDE_MODEL_TRY(fieldOf(*obj, key, "offset", &v));
-  STRIDE_MODEL_TRY(readVector(*v, std::string(key) + ".offset", &n->offset));
-  STRIDE_MODEL_TRY(fieldOf(*obj, key, "scale", &v));
-  STRIDE_MODEL_TRY(readVector(*v, std::string(key) + ".scale", &n->scale));
+  LLAMA_RETURN_IF_ERROR(fieldOf(root, "", key, &obj));
+  LLAMA_RETURN_IF_ERROR(fieldOf(*obj, key, "offset", &v));
+  LLAMA_RETURN_IF_ERROR(readVector(*v, std::string(key) + ".offset", &n->offset));
+  LLAMA_RETURN_IF_ERROR(fieldOf(*obj, key, "scale", &v));
+  LLAMA_RETURN_IF_ERROR(readVector(*v, std::string(key) + ".scale", &n->scale));
   for (int i = 0; i < kDim; ++i)
     if (!(n->scale(i) > 0.0))
       return Status::failure(std::string(key) + ".scale[" + std::to_string(i) + "] must be positive, got " +
@@ -162,51 +157,52 @@ Status readNormalization(const json& root, const char* key, Normalization<kDim>*
 }
 
 Status readR2(const json& obj, const std::string& path, R2Scores* s) {
-  for (int k = 0; k < kNumOutputs; ++k) STRIDE_MODEL_TRY(readNumberField(obj, path, outputName(k), &s->per_output[k]));
+  for (int k = 0; k < kNumOutputs; ++k)
+    LLAMA_RETURN_IF_ERROR(readNumberField(obj, path, outputName(k), &s->per_output[k]));
   return readNumberField(obj, path, "overall", &s->overall);
 }
 
 Status readMetadata(const json& root, ModelMetadata* m) {
   const json* md;
-  STRIDE_MODEL_TRY(fieldOf(root, "", "metadata", &md));
+  LLAMA_RETURN_IF_ERROR(fieldOf(root, "", "metadata", &md));
   const std::string p = "metadata";
   std::uint64_t count = 0;
-  STRIDE_MODEL_TRY(readStringField(*md, p, "source", &m->source));
-  STRIDE_MODEL_TRY(readCountField(*md, p, "samples", &count));
+  LLAMA_RETURN_IF_ERROR(readStringField(*md, p, "source", &m->source));
+  LLAMA_RETURN_IF_ERROR(readCountField(*md, p, "samples", &count));
   m->samples = count;
-  STRIDE_MODEL_TRY(readNumberField(*md, p, "r2_validation", &m->r2_validation));
+  LLAMA_RETURN_IF_ERROR(readNumberField(*md, p, "r2_validation", &m->r2_validation));
   const json* r2;
-  STRIDE_MODEL_TRY(fieldOf(*md, p, "r2", &r2));
+  LLAMA_RETURN_IF_ERROR(fieldOf(*md, p, "r2", &r2));
   const json* split;
-  STRIDE_MODEL_TRY(fieldOf(*r2, p + ".r2", "train", &split));
-  STRIDE_MODEL_TRY(readR2(*split, p + ".r2.train", &m->r2_train));
-  STRIDE_MODEL_TRY(fieldOf(*r2, p + ".r2", "validation", &split));
-  STRIDE_MODEL_TRY(readR2(*split, p + ".r2.validation", &m->r2_val));
-  STRIDE_MODEL_TRY(fieldOf(*r2, p + ".r2", "test", &split));
-  STRIDE_MODEL_TRY(readR2(*split, p + ".r2.test", &m->r2_test));
+  LLAMA_RETURN_IF_ERROR(fieldOf(*r2, p + ".r2", "train", &split));
+  LLAMA_RETURN_IF_ERROR(readR2(*split, p + ".r2.train", &m->r2_train));
+  LLAMA_RETURN_IF_ERROR(fieldOf(*r2, p + ".r2", "validation", &split));
+  LLAMA_RETURN_IF_ERROR(readR2(*split, p + ".r2.validation", &m->r2_val));
+  LLAMA_RETURN_IF_ERROR(fieldOf(*r2, p + ".r2", "test", &split));
+  LLAMA_RETURN_IF_ERROR(readR2(*split, p + ".r2.test", &m->r2_test));
   const json* splits;
-  STRIDE_MODEL_TRY(fieldOf(*md, p, "split_samples", &splits));
-  STRIDE_MODEL_TRY(readCountField(*splits, p + ".split_samples", "train", &count));
+  LLAMA_RETURN_IF_ERROR(fieldOf(*md, p, "split_samples", &splits));
+  LLAMA_RETURN_IF_ERROR(readCountField(*splits, p + ".split_samples", "train", &count));
   m->train_samples = count;
-  STRIDE_MODEL_TRY(readCountField(*splits, p + ".split_samples", "validation", &count));
+  LLAMA_RETURN_IF_ERROR(readCountField(*splits, p + ".split_samples", "validation", &count));
   m->validation_samples = count;
-  STRIDE_MODEL_TRY(readCountField(*splits, p + ".split_samples", "test", &count));
+  LLAMA_RETURN_IF_ERROR(readCountField(*splits, p + ".split_samples", "test", &count));
   m->test_samples = count;
-  STRIDE_MODEL_TRY(readStringField(*md, p, "dataset_hash", &m->dataset_hash));
-  STRIDE_MODEL_TRY(readCountField(*md, p, "seed", &m->seed));
-  STRIDE_MODEL_TRY(readStringField(*md, p, "training_date", &m->training_date));
-  STRIDE_MODEL_TRY(readCountField(*md, p, "epochs", &count));
+  LLAMA_RETURN_IF_ERROR(readStringField(*md, p, "dataset_hash", &m->dataset_hash));
+  LLAMA_RETURN_IF_ERROR(readCountField(*md, p, "seed", &m->seed));
+  LLAMA_RETURN_IF_ERROR(readStringField(*md, p, "training_date", &m->training_date));
+  LLAMA_RETURN_IF_ERROR(readCountField(*md, p, "epochs", &count));
   m->epochs = static_cast<int>(count);
-  STRIDE_MODEL_TRY(readCountField(*md, p, "best_epoch", &count));
+  LLAMA_RETURN_IF_ERROR(readCountField(*md, p, "best_epoch", &count));
   m->best_epoch = static_cast<int>(count);
-  STRIDE_MODEL_TRY(readStringField(*md, p, "stop_reason", &m->stop_reason));
+  LLAMA_RETURN_IF_ERROR(readStringField(*md, p, "stop_reason", &m->stop_reason));
   const json* files;
-  STRIDE_MODEL_TRY(fieldOf(*md, p, "data_files", &files));
+  LLAMA_RETURN_IF_ERROR(fieldOf(*md, p, "data_files", &files));
   if (!files->is_array()) return Status::failure(p + ".data_files must be an array of strings");
   m->data_files.clear();
   for (std::size_t i = 0; i < files->size(); ++i) {
     std::string f;
-    STRIDE_MODEL_TRY(readString((*files)[i], p + ".data_files[" + std::to_string(i) + "]", &f));
+    LLAMA_RETURN_IF_ERROR(readString((*files)[i], p + ".data_files[" + std::to_string(i) + "]", &f));
     m->data_files.push_back(f);
   }
   return Status::success();
@@ -214,7 +210,7 @@ Status readMetadata(const json& root, ModelMetadata* m) {
 
 Status checkStringList(const json& root, const char* key, const std::string* expected, std::size_t n) {
   const json* v;
-  STRIDE_MODEL_TRY(fieldOf(root, "", key, &v));
+  LLAMA_RETURN_IF_ERROR(fieldOf(root, "", key, &v));
   json want = json::array();
   for (std::size_t i = 0; i < n; ++i) want.push_back(expected[i]);
   if (*v != want) return Status::failure(std::string(key) + " must be " + want.dump() + ", got " + v->dump());
@@ -224,54 +220,54 @@ Status checkStringList(const json& root, const char* key, const std::string* exp
 Status parseRoot(const json& root, StrideModel* model) {
   if (!root.is_object()) return Status::failure("top level must be a JSON object");
   std::string format;
-  STRIDE_MODEL_TRY(readStringField(root, "", "format", &format));
+  LLAMA_RETURN_IF_ERROR(readStringField(root, "", "format", &format));
   if (format != kFormat)
     return Status::failure("format must be \"" + std::string(kFormat) + "\", got \"" + format + "\"");
   std::uint64_t version = 0;
-  STRIDE_MODEL_TRY(readCountField(root, "", "format_version", &version));
+  LLAMA_RETURN_IF_ERROR(readCountField(root, "", "format_version", &version));
   if (version != static_cast<std::uint64_t>(kFormatVersion))
     return Status::failure("format_version " + std::to_string(version) + " is not supported (expected " +
                            std::to_string(kFormatVersion) + ")");
 
   const json* layers;
-  STRIDE_MODEL_TRY(fieldOf(root, "", "layers", &layers));
+  LLAMA_RETURN_IF_ERROR(fieldOf(root, "", "layers", &layers));
   json want_layers = json::array();
   for (int s : kLayerSizes) want_layers.push_back(s);
   if (*layers != want_layers)
     return Status::failure("layers must be " + want_layers.dump() + " (inputs, hidden, hidden, outputs), got " +
                            layers->dump());
   const std::string activations[] = {kActivations[0], kActivations[1], kActivations[2]};
-  STRIDE_MODEL_TRY(checkStringList(root, "activations", activations, 3));
+  LLAMA_RETURN_IF_ERROR(checkStringList(root, "activations", activations, 3));
   const std::string inputs[] = {kInputNames[0], kInputNames[1]};
-  STRIDE_MODEL_TRY(checkStringList(root, "inputs", inputs, 2));
+  LLAMA_RETURN_IF_ERROR(checkStringList(root, "inputs", inputs, 2));
   const std::string outputs[] = {outputName(0), outputName(1), outputName(2), outputName(3)};
-  STRIDE_MODEL_TRY(checkStringList(root, "outputs", outputs, kNumOutputs));
+  LLAMA_RETURN_IF_ERROR(checkStringList(root, "outputs", outputs, kNumOutputs));
 
   ControlDomain domain;
   const json* d;
-  STRIDE_MODEL_TRY(fieldOf(root, "", "domain", &d));
-  STRIDE_MODEL_TRY(readNumberField(*d, "domain", "f_min", &domain.f_min));
-  STRIDE_MODEL_TRY(readNumberField(*d, "domain", "f_max", &domain.f_max));
-  STRIDE_MODEL_TRY(readNumberField(*d, "domain", "dy_min", &domain.dy_min));
-  STRIDE_MODEL_TRY(readNumberField(*d, "domain", "dy_max", &domain.dy_max));
-  STRIDE_MODEL_TRY(domain.validate());
+  LLAMA_RETURN_IF_ERROR(fieldOf(root, "", "domain", &d));
+  LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", "f_min", &domain.f_min));
+  LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", "f_max", &domain.f_max));
+  LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", "dy_min", &domain.dy_min));
+  LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", "dy_max", &domain.dy_max));
+  LLAMA_RETURN_IF_ERROR(domain.validate());
 
   Normalization<2> in_norm;
   Normalization<kNumOutputs> out_norm;
-  STRIDE_MODEL_TRY(readNormalization(root, "input_normalization", &in_norm));
-  STRIDE_MODEL_TRY(readNormalization(root, "output_normalization", &out_norm));
+  LLAMA_RETURN_IF_ERROR(readNormalization(root, "input_normalization", &in_norm));
+  LLAMA_RETURN_IF_ERROR(readNormalization(root, "output_normalization", &out_norm));
 
   const json* weights;
-  STRIDE_MODEL_TRY(fieldOf(root, "", "weights", &weights));
+  LLAMA_RETURN_IF_ERROR(fieldOf(root, "", "weights", &weights));
   if (!weights->is_array() || weights->size() != 3)
     return Status::failure("weights must be an array of 3 layers {W, b}");
   StrideMlp net;
-  STRIDE_MODEL_TRY(readLayer(*weights, 0, &net.w1(), &net.b1()));
-  STRIDE_MODEL_TRY(readLayer(*weights, 1, &net.w2(), &net.b2()));
-  STRIDE_MODEL_TRY(readLayer(*weights, 2, &net.w3(), &net.b3()));
+  LLAMA_RETURN_IF_ERROR(readLayer(*weights, 0, &net.w1(), &net.b1()));
+  LLAMA_RETURN_IF_ERROR(readLayer(*weights, 1, &net.w2(), &net.b2()));
+  LLAMA_RETURN_IF_ERROR(readLayer(*weights, 2, &net.w3(), &net.b3()));
 
   ModelMetadata metadata;
-  STRIDE_MODEL_TRY(readMetadata(root, &metadata));
+  LLAMA_RETURN_IF_ERROR(readMetadata(root, &metadata));
   *model = StrideModel(net, in_norm, out_norm, domain, std::move(metadata));
   return Status::success();
 }
