@@ -1,7 +1,5 @@
-# The paper's costs: config/sbmpo.yaml without the cost terms and the turn margin this stack adds
-# to the paper's (Eq. 1 energy, or the distance): no start or transition energies, no turn margin,
-# no keep-clear penalty (the search itself is the shipped one, refinements included). For
-# comparisons with the paper's figures (docs/planner.md "Where the time goes"):
+# The paper's costs: sbmpo.yaml without the cost terms and the turn margin this stack adds (the
+# search itself is the shipped one). For comparisons with the paper (docs/planner.md):
 # rosrun sbmpo_planner bench_planner --params=$(rospack find sbmpo_planner)/config/sbmpo_paper.yaml
 base: sbmpo.yaml
 transition_energy_per_hz: 0  # the paper's steady-stride energy: no transient between strides
