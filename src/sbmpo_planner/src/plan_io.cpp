@@ -2,6 +2,7 @@
 
 #include <fstream>
 
+#include "llama_description/atomic_file.h"
 #include "llama_world/plan_file.h"
 
 namespace sbmpo_planner {
@@ -91,12 +92,12 @@ Status planFromJson(const nlohmann::json& j, Plan* plan) {
   return planFromPlanFile(file, llama_world::Scenario(), plan);
 }
 
+std::string jsonText(const nlohmann::json& json) {
+  return json.dump(1, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
 Status writeJsonFile(const std::string& file, const nlohmann::json& json) {
-  std::ofstream out(file);
-  if (!out) return Status::failure(file + ": cannot open for writing");
-  out << json.dump(1) << "\n";
-  if (!out) return Status::failure(file + ": write failed");
-  return Status::success();
+  return llama_description::writeFileAtomically(file, jsonText(json));
 }
 
 Status loadPlanFile(const std::string& file, Plan* plan) {

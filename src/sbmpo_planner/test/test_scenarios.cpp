@@ -1,5 +1,6 @@
 // Both bundled scenarios with the installed stride model.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -294,6 +295,45 @@ TEST(SbmpoPlanTool, ExitsNonZeroWhenNoPlanExists) {
   EXPECT_EQ(r.code, 3) << r.err;
   EXPECT_EQ(lines(r.err), 1) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["status"], "no_path");
+}
+
+// A scenario name that is not UTF-8 is written with replacement characters, not thrown on.
+TEST(SbmpoPlanTool, WritesAPlanForANameThatIsNotUtf8) {
+  std::ifstream in(scenariosDir() + "/gap.yaml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string yaml = text.str();
+  const std::size_t at = yaml.find("name: gap");
+  ASSERT_NE(at, std::string::npos);
+  yaml.replace(at, 9, "name: \"gap \xff\xfe\"");
+  const std::string file = ::testing::TempDir() + "/not_utf8.yaml", out = ::testing::TempDir() + "/not_utf8.json";
+  std::ofstream(file) << yaml;
+  const ToolRun r = runTool("--scenario " + file + " --cost energy --json --out " + out);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(nlohmann::json::parse(r.out)["scenario"].get<std::string>().find("\xef\xbf\xbd"), std::string::npos);
+  Plan plan;
+  EXPECT_TRUE(loadPlanFile(out, &plan).ok());
+}
+
+// A run that ends without a plan, or cannot write, leaves what --out names as it was.
+TEST(SbmpoPlanTool, AFailedRunLeavesTheOutputAsItWas) {
+  const std::string out = ::testing::TempDir() + "/sbmpo_plan_kept.json";
+  std::ofstream(out) << "{\"kept\": true}\n";
+  const ToolRun r =
+      runTool("--scenario " + std::string(SBMPO_TEST_DATA) + "/unreachable.yaml --cost energy --out " + out);
+  EXPECT_EQ(r.code, 3) << r.err;
+  std::ifstream in(out);
+  std::stringstream kept;
+  kept << in.rdbuf();
+  EXPECT_EQ(kept.str(), "{\"kept\": true}\n");
+  const std::string dir = ::testing::TempDir() + "/sbmpo_plan_out_dir";
+  ::mkdir(dir.c_str(), 0755);
+  const ToolRun d = runTool("--scenario " + scenariosDir() + "/gap.yaml --cost energy --out " + dir);
+  EXPECT_NE(d.code, 0);
+  EXPECT_EQ(lines(d.err), 1) << d.err;
+  EXPECT_NE(d.err.find("not a regular file"), std::string::npos) << d.err;
+  struct stat st;
+  EXPECT_TRUE(::stat(dir.c_str(), &st) == 0 && S_ISDIR(st.st_mode));
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "stride_model/stride_model.h"
 
+#include "llama_description/atomic_file.h"
 #include "stride_model/json_io.h"
 
 #include <cmath>
@@ -419,19 +420,7 @@ std::string StrideModel::toJson() const {
 
 Status StrideModel::save(const std::string& file) const {
   if (!allFinite(*this)) return Status::failure("refusing to save " + file + ": the model has non-finite numbers");
-  const std::string tmp = file + ".tmp";
-  {
-    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    if (!os) return Status::failure("cannot write " + tmp);
-    os << toJson();
-    os.flush();
-    if (!os) return Status::failure("error writing " + tmp);
-  }
-  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    return Status::failure("cannot rename " + tmp + " to " + file);
-  }
-  return Status::success();
+  return llama_description::writeFileAtomically(file, toJson());
 }
 
 Status StrideModel::parse(const std::string& json_text, const std::string& origin, StrideModel* model) {

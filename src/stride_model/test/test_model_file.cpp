@@ -1,4 +1,5 @@
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
 #include <cstring>
@@ -125,6 +126,17 @@ TEST(ModelFile, SaveRefusesNonFiniteNumbers) {
   EXPECT_NE(bad.save(file).error.find("non-finite"), std::string::npos);
   std::ifstream is(file);
   EXPECT_FALSE(is.good());
+}
+
+// train --out onto a device or a pipe must not replace it with a regular file.
+TEST(ModelFile, SaveRefusesToReplaceWhatIsNotARegularFile) {
+  const std::string fifo = test::tempPath("model_pipe");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const Status s = test::randomModel(5).save(fifo);
+  EXPECT_NE(s.error.find("not a regular file"), std::string::npos) << s.error;
+  struct stat st;
+  EXPECT_TRUE(::stat(fifo.c_str(), &st) == 0 && S_ISFIFO(st.st_mode));
+  std::remove(fifo.c_str());
 }
 
 TEST(ModelFile, InstalledDefaultModelLoadsAndIsLabelled) {

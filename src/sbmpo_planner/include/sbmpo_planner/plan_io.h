@@ -39,7 +39,11 @@ Status planFromJson(const nlohmann::json& json, Plan* plan);
 /// from the file, or from @p scenario when the file has none. Per-stride predictions stay empty.
 Status planFromPlanFile(const llama_world::PlanFile& file, const llama_world::Scenario& scenario, Plan* plan);
 
-/// Writes @p json to @p file (pretty-printed); the error names the file.
+/// @p json pretty-printed, one line per value; text that is not valid UTF-8 (a scenario name, say)
+/// is written with replacement characters rather than thrown on.
+std::string jsonText(const nlohmann::json& json);
+/// Writes jsonText(@p json) to @p file with llama_description::writeFileAtomically(): an existing
+/// file survives any failure; the error names the file.
 Status writeJsonFile(const std::string& file, const nlohmann::json& json);
 /// Reads a plan file written by writeJsonFile(planToJson(...)).
 Status loadPlanFile(const std::string& file, Plan* plan);

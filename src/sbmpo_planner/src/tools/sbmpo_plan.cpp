@@ -81,12 +81,13 @@ Status run(const Options& o, Result* out) {
 /// Writes and prints the result; returns the exit code.
 int write(const Options& o, const Result& r) {
   const Plan& plan = r.plan;
-  if (!o.out_file.empty()) {
+  // A plan file holds a path: a failed search leaves an existing file as it was.
+  if (!o.out_file.empty() && plan.found()) {
     const Status s = writeJsonFile(o.out_file, r.json);
     if (!s.ok()) return fail(kBadInput, s.error);
   }
   if (o.json) {
-    std::cout << r.json.dump(1) << std::endl;
+    std::cout << jsonText(r.json) << std::flush;
   } else {
     std::printf("%s %s: %s, %zu strides, %.2f m, %.1f J, %.2f s, %zu expansions, %.3f ms\n", r.scenario_name.c_str(),
                 o.cost.c_str(), toString(plan.status), plan.strides.size(), plan.distance, plan.energy, plan.duration,
