@@ -13,12 +13,14 @@ set +e
 mapfile -t cxx_files < <(find src test -name '*.cpp' -o -name '*.h' | sort)
 clang-format --dry-run -Werror "${cxx_files[@]}" > "$WS/log/format.txt" 2>&1
 format_rc=$?
-set -e
-unformatted=$(grep -oE '^[^:]+\.(cpp|h):' "$WS/log/format.txt" | sort -u | wc -l)
 if [ "$format_rc" -ne 0 ]; then
   head -n 40 "$WS/log/format.txt"
+  unformatted=$(grep -oE '^[^:]+\.(cpp|h):' "$WS/log/format.txt" | sort -u | wc -l)
   echo "test: $unformatted of ${#cxx_files[@]} C++ files differ from .clang-format (clang-format -i FILE)"
+else
+  echo "test: all ${#cxx_files[@]} C++ files match .clang-format"
 fi
+set -e
 echo "test: running colcon test"
 # One package at a time: rostest suites each start their own master.
 colcon test --parallel-workers 1 --event-handlers console_direct+ \
