@@ -20,7 +20,7 @@ catkin_package(
 )
 
 # ROS-free core: parameter structs, the YAML field reader and the URDF reader.
-add_library(llama_description_core src/params.cpp src/robot_description.cpp src/yaml_reader.cpp src/atomic_file.cpp)
+add_library(llama_description_core src/params.cpp src/robot_description.cpp src/yaml_reader.cpp src/files.cpp)
 target_include_directories(llama_description_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
 target_link_libraries(llama_description_core PUBLIC ${urdfdom_LIBRARIES} yaml-cpp)
@@ -50,7 +50,7 @@ if(CATKIN_ENABLE_TESTING)
   # Core tests link only the core library. They read the installed data files,
   # so run after install (colcon builds and installs before it tests).
   catkin_add_gtest(test_llama_description test/test_urdf.cpp test/test_params.cpp test/test_yaml_reader.cpp
-    test/test_atomic_file.cpp)
+    test/test_files.cpp)
   target_link_libraries(test_llama_description llama_description_core gtest_main)
   target_compile_definitions(test_llama_description PRIVATE
     LLAMA_DESCRIPTION_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

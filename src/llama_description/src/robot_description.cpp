@@ -9,6 +9,8 @@
 #include <limits>
 #include <sstream>
 
+#include "llama_description/files.h"
+
 #ifndef LLAMA_DESCRIPTION_SHARE_DIR
 #error "LLAMA_DESCRIPTION_SHARE_DIR must be defined by the build"
 #endif
@@ -54,6 +56,7 @@ JointVector standingPose(const RobotDescription& description, double leg_length)
 }
 
 Status loadRobotDescription(const std::string& urdf_file, RobotDescription* description) {
+  LLAMA_RETURN_IF_ERROR(refuseNonRegularFile(urdf_file));
   std::ifstream in(urdf_file);
   if (!in) return Status::failure(urdf_file + ": cannot open URDF file");
   std::stringstream buffer;

@@ -2,9 +2,12 @@
 
 #include <cmath>
 
+#include "llama_description/files.h"
+
 namespace llama_description {
 
 Status YamlReader::open(const std::string& file, YamlReader* out, const std::string& what) {
+  LLAMA_RETURN_IF_ERROR(refuseNonRegularFile(file));
   YAML::Node root;
   try {
     root = YAML::LoadFile(file);

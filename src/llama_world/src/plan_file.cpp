@@ -4,6 +4,8 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "llama_description/files.h"
+
 namespace llama_world {
 namespace {
 
@@ -103,6 +105,7 @@ Status parsePlanJson(const json& j, PlanFile* plan) {
 }
 
 Status readPlanFile(const std::string& file, PlanFile* plan) {
+  LLAMA_RETURN_IF_ERROR(llama_description::refuseNonRegularFile(file));
   std::ifstream in(file);
   if (!in) return Status::failure(file + ": cannot open plan file");
   json j;

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "llama_description/files.h"
 #include "llama_description/yaml_reader.h"
 
 namespace llama_world {
@@ -42,6 +43,7 @@ Status readObstacle(const YAML::Node& node, const std::string& context, Obstacle
 }
 
 Status readPgm(const std::string& file, int* width, int* height, std::vector<int>* pixels, int* max_value) {
+  LLAMA_RETURN_IF_ERROR(llama_description::refuseNonRegularFile(file));
   std::ifstream in(file, std::ios::binary);
   if (!in) return Status::failure(file + ": cannot open map image");
   std::string magic;
@@ -140,6 +142,7 @@ Status loadMap(const std::string& yaml_file, OccupancyGrid* grid) {
 }
 
 Status loadScenario(const std::string& file, Scenario* scenario) {
+  LLAMA_RETURN_IF_ERROR(llama_description::refuseNonRegularFile(file));
   if (!std::ifstream(file)) return Status::failure(file + ": cannot open scenario file");
   YamlReader r;
   LLAMA_RETURN_IF_ERROR(YamlReader::open(file, &r, "a scenario map"));

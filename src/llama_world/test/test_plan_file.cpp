@@ -60,6 +60,12 @@ TEST(PlanFile, ErrorsNameTheField) {
   EXPECT_NE(s.error.find("broken_plan.json: not JSON"), std::string::npos) << s.error;
 }
 
+TEST(PlanFile, ADirectoryIsRefusedByName) {
+  PlanFile p;
+  const std::string dir = testing::TempDir();
+  EXPECT_EQ(readPlanFile(dir, &p).error, dir + ": not a regular file");
+}
+
 TEST(PlanFile, WritesWhatItReads) {
   nlohmann::json j = straightPlan(3, 4.0);
   j["message"] = "";

@@ -78,6 +78,14 @@ TEST(Scenario, UnknownTypeNaNAndUnknownKeysAreRejected) {
   EXPECT_TRUE(s.name.empty()) << "unchanged on failure";
 }
 
+TEST(Scenario, ADirectoryIsRefusedByName) {
+  Scenario s;
+  const std::string dir = testing::TempDir();
+  EXPECT_EQ(loadScenario(dir, &s).error, dir + ": not a regular file");
+  OccupancyGrid g;
+  EXPECT_EQ(loadMap(dir, &g).error, dir + ": not a regular file");
+}
+
 TEST(Scenario, LoadsMapServerMaps) {
   Scenario s;
   Status st = loadScenario(kData + "/map_scenario.yaml", &s);

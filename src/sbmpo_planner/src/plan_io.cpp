@@ -2,7 +2,7 @@
 
 #include <fstream>
 
-#include "llama_description/atomic_file.h"
+#include "llama_description/files.h"
 #include "llama_world/plan_file.h"
 
 namespace sbmpo_planner {

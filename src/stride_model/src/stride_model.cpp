@@ -1,6 +1,6 @@
 #include "stride_model/stride_model.h"
 
-#include "llama_description/atomic_file.h"
+#include "llama_description/files.h"
 #include "stride_model/json_io.h"
 
 #include <cmath>
@@ -438,6 +438,7 @@ Status StrideModel::parse(const std::string& json_text, const std::string& origi
 }
 
 Status StrideModel::load(const std::string& file, StrideModel* model) {
+  LLAMA_RETURN_IF_ERROR(llama_description::refuseNonRegularFile(file));
   std::ifstream is(file, std::ios::binary);
   if (!is) return Status::failure("cannot open model file " + file);
   std::stringstream buffer;

@@ -139,6 +139,12 @@ TEST(ModelFile, SaveRefusesToReplaceWhatIsNotARegularFile) {
   std::remove(fifo.c_str());
 }
 
+TEST(ModelFile, ADirectoryIsRefusedByName) {
+  StrideModel m;
+  const std::string dir = ::testing::TempDir();
+  EXPECT_EQ(StrideModel::load(dir, &m).error, dir + ": not a regular file");
+}
+
 TEST(ModelFile, InstalledDefaultModelLoadsAndIsLabelled) {
   StrideModel m;
   const Status s = StrideModel::load(defaultModelFile(), &m);

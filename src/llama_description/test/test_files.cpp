@@ -1,4 +1,5 @@
-// Outputs written so that a failed run loses nothing: complete or not at all, never over a non-file.
+// Files the stack reads and writes: a directory or device is refused by name, an output is written
+// complete or not at all, never over a non-file.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -7,7 +8,10 @@
 #include <fstream>
 #include <sstream>
 
-#include "llama_description/atomic_file.h"
+#include "llama_description/files.h"
+#include "llama_description/params.h"
+#include "llama_description/robot_description.h"
+#include "llama_description/yaml_reader.h"
 
 namespace llama_description {
 namespace {
@@ -24,7 +28,7 @@ std::string slurp(const std::string& file) {
 class AtomicFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) / ("atomic_file_" + std::to_string(::getpid()));
+    dir_ = fs::path(::testing::TempDir()) / ("files_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -61,6 +65,18 @@ TEST_F(AtomicFile, RefusesADirectoryAndAFifoAndLeavesThemAsTheyWere) {
   s = writeFileAtomically(fifo.string(), "x");
   EXPECT_FALSE(s.ok());
   EXPECT_TRUE(fs::is_fifo(fifo));
+}
+
+// A directory named as an input threw from inside the readers (std::ios_base::failure).
+TEST_F(AtomicFile, ReadersRefuseADirectoryByName) {
+  EXPECT_EQ(refuseNonRegularFile(dir_.string()).error, dir_.string() + ": not a regular file");
+  EXPECT_TRUE(refuseNonRegularFile((dir_ / "missing.yaml").string()).ok());  // the caller's own message
+  YamlReader r;
+  EXPECT_EQ(YamlReader::open(dir_.string(), &r).error, dir_.string() + ": not a regular file");
+  RobotDescription d;
+  EXPECT_EQ(loadRobotDescription(dir_.string(), &d).error, dir_.string() + ": not a regular file");
+  MotorParams m;
+  EXPECT_EQ(loadMotorParams(dir_.string(), &m).error, dir_.string() + ": not a regular file");
 }
 
 TEST_F(AtomicFile, AFailedWriteNamesThePathAndCreatesNothing) {

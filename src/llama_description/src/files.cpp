@@ -1,4 +1,4 @@
-#include "llama_description/atomic_file.h"
+#include "llama_description/files.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -17,6 +17,12 @@ Status failed(const std::string& path, const std::string& what, int error) {
 }
 
 }  // namespace
+
+Status refuseNonRegularFile(const std::string& path) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return Status::failure(path + ": not a regular file");
+  return Status::success();
+}
 
 Status writeFileAtomically(const std::string& path, const std::string& content) {
   struct stat st;
