@@ -36,7 +36,7 @@ Status PlanRunOptions::validate() const {
   if (!(std::isfinite(stand_before_start) && stand_before_start >= 0.0)) {
     return Status::failure("stand_before_start must be >= 0 s");
   }
-  if (!(std::isfinite(time_limit) && time_limit >= 0.0)) return Status::failure("time_limit must be >= 0 s");
+  if (!(time_limit >= 0.0 && time_limit <= 86400.0)) return Status::failure("time_limit must be in [0, 86400] s");
   return config.validate();
 }
 

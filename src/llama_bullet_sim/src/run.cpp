@@ -53,8 +53,8 @@ RunSummary RunMonitor::summary(const Simulator& sim) const {
 }
 
 Status GaitRunOptions::validate() const {
-  if (!(std::isfinite(duration) && duration > 0.0))
-    return Status::failure("duration must be a positive number of seconds");
+  // More than a simulated day overflowed the step count (the run then lasted 0 s).
+  if (!(duration > 0.0 && duration <= 86400.0)) return Status::failure("duration must be in (0, 86400] s");
   if (!std::isfinite(gait.f) || !std::isfinite(gait.dy)) return Status::failure("gait must be two finite numbers F,DY");
   return config.validate();
 }

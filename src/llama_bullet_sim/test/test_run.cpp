@@ -71,6 +71,8 @@ TEST(RunGait, RejectsBadOptions) {
   GaitRunOptions o = options(ControllerType::kTrot, -1.0);
   RunSummary s;
   EXPECT_NE(runGait(o, nullptr, &s).error.find("duration"), std::string::npos);
+  o = options(ControllerType::kTrot, 1e308);  // overflowed the step count: a run of 0 s
+  EXPECT_EQ(runGait(o, nullptr, &s).error, "duration must be in (0, 86400] s");
   o = options(ControllerType::kTrot, 1.0);
   o.controller.gait_file = "/nonexistent/gait.yaml";
   EXPECT_FALSE(runGait(o, nullptr, &s).ok());

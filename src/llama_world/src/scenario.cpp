@@ -60,6 +60,12 @@ Status readPgm(const std::string& file, int* width, int* height, std::vector<int
       *max_value > 255) {
     return Status::failure(file + ": bad PGM header");
   }
+  if (static_cast<double>(*width) * *height > kMaxGridCells) {
+    std::ostringstream os;
+    os << file << ": map image of " << *width << " x " << *height << " pixels, more than the limit of " << kMaxGridCells
+       << " cells";
+    return Status::failure(os.str());
+  }
   pixels->resize(static_cast<size_t>(*width) * *height);
   if (magic == "P5") {
     in.get();  // the single whitespace after the header
@@ -70,6 +76,10 @@ Status readPgm(const std::string& file, int* width, int* height, std::vector<int
   } else {
     for (int& p : *pixels) {
       if (!next_int(&p)) return Status::failure(file + ": truncated PGM");
+      if (p < 0 || p > *max_value) {
+        return Status::failure(file + ": pixel value " + std::to_string(p) + " outside [0, " +
+                               std::to_string(*max_value) + "]");
+      }
     }
   }
   return Status::success();
@@ -184,6 +194,13 @@ Status loadScenario(const std::string& file, Scenario* scenario) {
     }
     LLAMA_RETURN_IF_ERROR(r.required("resolution", &s.resolution));
     LLAMA_RETURN_IF_ERROR(positive(r, "resolution", s.resolution));
+    const double cells = std::ceil((s.bounds.x_max - s.bounds.x_min) / s.resolution) *
+                         std::ceil((s.bounds.y_max - s.bounds.y_min) / s.resolution);
+    if (!(cells <= kMaxGridCells)) {
+      std::ostringstream os;
+      os << "bounds and resolution make a grid of " << cells << " cells, more than the limit of " << kMaxGridCells;
+      return r.fail(os.str());
+    }
   }
   YamlReader st;
   LLAMA_RETURN_IF_ERROR(sub("start", &st));

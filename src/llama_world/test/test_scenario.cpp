@@ -78,6 +78,42 @@ TEST(Scenario, UnknownTypeNaNAndUnknownKeysAreRejected) {
   EXPECT_TRUE(s.name.empty()) << "unchanged on failure";
 }
 
+// Sizes are checked before anything is allocated (these aborted with std::bad_alloc or ran for minutes).
+TEST(Scenario, GridsLargerThanTheLimitAreRefusedNamingTheSize) {
+  Scenario s;
+  std::string text = kGood;
+  text.replace(text.find("resolution: 0.05"), 16, "resolution: 1e-9");
+  Status st = loadScenario(writeTemp("fine.yaml", text), &s);
+  EXPECT_NE(st.error.find("bounds and resolution make a grid of 3.52e+20 cells, more than the limit of 1e+08"),
+            std::string::npos)
+      << st.error;
+  text = kGood;
+  text.replace(text.find("x_min: -2.0"), 11, "x_min: -1e308");
+  st = loadScenario(writeTemp("wide.yaml", text), &s);
+  EXPECT_NE(st.error.find("more than the limit of 1e+08"), std::string::npos) << st.error;
+  const std::string dir = testing::TempDir();
+  writeTemp("huge.pgm", "P5\n100000 100000\n255\n" + std::string(1000, '\0'));
+  writeTemp("huge.yaml", "image: huge.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n");
+  OccupancyGrid g;
+  st = loadMap(dir + "/huge.yaml", &g);
+  EXPECT_NE(st.error.find("huge.pgm: map image of 100000 x 100000 pixels, more than the limit of 1e+08 cells"),
+            std::string::npos)
+      << st.error;
+}
+
+// P2 pixels outside [0, maxval] were read as they were.
+TEST(Scenario, PgmPixelsOutsideTheRangeAreRefused) {
+  const std::string dir = testing::TempDir();
+  writeTemp("bad_pixels.yaml", "image: bad_pixels.pgm\nresolution: 0.5\norigin: [0, 0, 0]\n");
+  OccupancyGrid g;
+  for (const std::string value : {"-5", "99999"}) {
+    writeTemp("bad_pixels.pgm", "P2\n2 1\n255\n0 " + value + "\n");
+    const Status st = loadMap(dir + "/bad_pixels.yaml", &g);
+    EXPECT_NE(st.error.find("bad_pixels.pgm: pixel value " + value + " outside [0, 255]"), std::string::npos)
+        << st.error;
+  }
+}
+
 TEST(Scenario, ADirectoryIsRefusedByName) {
   Scenario s;
   const std::string dir = testing::TempDir();

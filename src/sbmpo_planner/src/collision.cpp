@@ -53,9 +53,10 @@ void distanceTransform1d(const float* f, int n, float* d, int* v, float* z) {
 }  // namespace
 
 Status FootprintParams::validate() const {
-  if (!(std::isfinite(length) && length > 0.0)) return Status::failure("footprint: length must be positive");
-  if (!(std::isfinite(width) && width > 0.0)) return Status::failure("footprint: width must be positive");
-  if (!(std::isfinite(inflation) && inflation >= 0.0)) return Status::failure("footprint: inflation must be >= 0");
+  // Bounded so that the footprint's cell offsets stay small integers (LLAMA is about 1 m long).
+  if (!(length > 0.0 && length <= 50.0)) return Status::failure("footprint: length must be in (0, 50] m");
+  if (!(width > 0.0 && width <= 50.0)) return Status::failure("footprint: width must be in (0, 50] m");
+  if (!(inflation >= 0.0 && inflation <= 10.0)) return Status::failure("footprint: inflation must be in [0, 10] m");
   return Status::success();
 }
 

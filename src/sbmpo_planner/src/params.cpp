@@ -31,7 +31,8 @@ Status PlannerParams::validate() const {
   if (max_walls < 0 || max_walls > 64) return Status::failure("max_walls must be in [0, 64]");  // 256 corners at most
   LLAMA_RETURN_IF_ERROR(footprint.validate());
   if (max_expansions < 1) return Status::failure("max_expansions must be at least 1");
-  if (!(std::isfinite(time_limit) && time_limit > 0.0)) return Status::failure("time_limit must be positive");
+  // A longer deadline overflows the clock it is added to (it then timed out at once).
+  if (!(time_limit > 0.0 && time_limit <= 3600.0)) return Status::failure("time_limit must be in (0, 3600] s");
   if (!(std::isfinite(goal_tolerance) && goal_tolerance > 0.0))
     return Status::failure("goal_tolerance must be positive");
   if (!(std::isfinite(transition_energy_per_hz) && transition_energy_per_hz >= 0.0)) {

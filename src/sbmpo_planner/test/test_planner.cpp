@@ -967,6 +967,12 @@ TEST(PlannerParams, ValidateNamesTheBadField) {
   PlannerParams p;
   EXPECT_NE(parseCostKind("time", &p.cost).error.find("cost must be 'energy' or 'distance'"), std::string::npos);
   p = PlannerParams();
+  p.time_limit = 1e308;  // overflowed the deadline's clock: a time-out at once
+  EXPECT_EQ(p.validate().error, "time_limit must be in (0, 3600] s");
+  p = PlannerParams();
+  p.footprint.length = 1e308;  // planned, with cell offsets past int
+  EXPECT_EQ(p.validate().error, "footprint: length must be in (0, 50] m");
+  p = PlannerParams();
   p.xy_resolution = 0.0;
   EXPECT_NE(p.validate().error.find("xy_resolution"), std::string::npos);
   p = PlannerParams();

@@ -66,6 +66,10 @@ struct Scenario {
   std::optional<OccupancyGrid> map;  //!< set when the scenario names a map_server map
 };
 
+/// The most cells a scenario's raster or a map image may have (10^8: 100 MB as an occupancy grid),
+/// checked before anything is allocated.
+constexpr double kMaxGridCells = 1e8;
+
 /// Loads and validates a scenario file. Unknown keys, missing keys, bad values
 /// and bad obstacles are errors naming the key or the entry ("obstacles[2]: ...").
 /// @p scenario is unchanged on failure.
