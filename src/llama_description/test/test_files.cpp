@@ -25,7 +25,7 @@ std::string slurp(const std::string& file) {
   return ss.str();
 }
 
-class AtomicFile : public ::testing::Test {
+class Files : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) / ("files_" + std::to_string(::getpid()));
@@ -42,7 +42,7 @@ class AtomicFile : public ::testing::Test {
   fs::path dir_;
 };
 
-TEST_F(AtomicFile, WritesANewFileAndReplacesAnOldOne) {
+TEST_F(Files, WritesANewFileAndReplacesAnOldOne) {
   const std::string file = (dir_ / "plan.json").string();
   ASSERT_TRUE(writeFileAtomically(file, "first\n").ok());
   EXPECT_EQ(slurp(file), "first\n");
@@ -54,7 +54,7 @@ TEST_F(AtomicFile, WritesANewFileAndReplacesAnOldOne) {
   EXPECT_EQ(strays("plan.json"), 0);
 }
 
-TEST_F(AtomicFile, RefusesADirectoryAndAFifoAndLeavesThemAsTheyWere) {
+TEST_F(Files, RefusesADirectoryAndAFifoAndLeavesThemAsTheyWere) {
   const fs::path sub = dir_ / "results";
   fs::create_directory(sub);
   Status s = writeFileAtomically(sub.string(), "x");
@@ -68,7 +68,7 @@ TEST_F(AtomicFile, RefusesADirectoryAndAFifoAndLeavesThemAsTheyWere) {
 }
 
 // A directory named as an input threw from inside the readers (std::ios_base::failure).
-TEST_F(AtomicFile, ReadersRefuseADirectoryByName) {
+TEST_F(Files, ReadersRefuseADirectoryByName) {
   EXPECT_EQ(refuseNonRegularFile(dir_.string()).error, dir_.string() + ": not a regular file");
   EXPECT_TRUE(refuseNonRegularFile((dir_ / "missing.yaml").string()).ok());  // the caller's own message
   YamlReader r;
@@ -79,7 +79,7 @@ TEST_F(AtomicFile, ReadersRefuseADirectoryByName) {
   EXPECT_EQ(loadMotorParams(dir_.string(), &m).error, dir_.string() + ": not a regular file");
 }
 
-TEST_F(AtomicFile, AFailedWriteNamesThePathAndCreatesNothing) {
+TEST_F(Files, AFailedWriteNamesThePathAndCreatesNothing) {
   const std::string file = (dir_ / "missing_dir" / "model.json").string();
   const Status s = writeFileAtomically(file, "x");
   ASSERT_FALSE(s.ok());

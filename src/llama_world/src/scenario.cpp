@@ -152,7 +152,6 @@ Status loadMap(const std::string& yaml_file, OccupancyGrid* grid) {
 }
 
 Status loadScenario(const std::string& file, Scenario* scenario) {
-  LLAMA_RETURN_IF_ERROR(llama_description::refuseNonRegularFile(file));
   if (!std::ifstream(file)) return Status::failure(file + ": cannot open scenario file");
   YamlReader r;
   LLAMA_RETURN_IF_ERROR(YamlReader::open(file, &r, "a scenario map"));

@@ -16,19 +16,6 @@ Status ControlDomain::validate() const {
   return Status::success();
 }
 
-Status parsePropagation(const std::string& text, Propagation* out) {
-  if (text == "paper") {
-    *out = Propagation::kPaper;
-  } else if (text == "arc") {
-    *out = Propagation::kArc;
-  } else {
-    return Status::failure("propagation must be 'paper' or 'arc', got '" + text + "'");
-  }
-  return Status::success();
-}
-
-const char* toString(Propagation p) { return p == Propagation::kPaper ? "paper" : "arc"; }
-
 Eigen::Vector3d strideOffset(const Prediction& p, double duration, double s, Propagation mode) {
   const double t = s * duration;
   if (mode == Propagation::kPaper) {

@@ -31,6 +31,7 @@ const char* nameOf(const Names<E, N>& names, E value) {
   return "?";
 }
 
+constexpr Names<Propagation, 2> kPropagations{{{Propagation::kPaper, "paper"}, {Propagation::kArc, "arc"}}};
 constexpr Names<CostKind, 2> kCosts{{{CostKind::kEnergy, "energy"}, {CostKind::kDistance, "distance"}}};
 constexpr Names<SamplerKind, 4> kSamplers{{{SamplerKind::kHalton, "halton"},
                                            {SamplerKind::kGrid, "grid"},
@@ -42,6 +43,11 @@ constexpr Names<WallSelection, 2> kWallSelections{
     {{WallSelection::kOnTheWay, "on_the_way"}, {WallSelection::kAll, "all"}}};
 
 }  // namespace
+
+Status parsePropagation(const std::string& text, Propagation* out) {
+  return parseName(kPropagations, "propagation", text, out);
+}
+const char* toString(Propagation p) { return nameOf(kPropagations, p); }
 
 Status parseCostKind(const std::string& text, CostKind* out) { return parseName(kCosts, "cost", text, out); }
 const char* toString(CostKind kind) { return nameOf(kCosts, kind); }

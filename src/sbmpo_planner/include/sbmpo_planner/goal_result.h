@@ -9,7 +9,7 @@
 
 namespace sbmpo_planner {
 
-/// Running totals of the simulation at one instant (llama_msgs/SimStatus without ROS).
+/// The simulation's running totals at one instant (the energy and distance of llama_msgs/SimStatus).
 struct TotalsSample {
   double time = 0.0;      //!< [s] of sim time
   double energy = 0.0;    //!< [J] since the simulation started

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "sbmpo_planner/options.h"
 #include "sbmpo_planner/types.h"
 
 namespace sbmpo_planner {
@@ -16,21 +17,6 @@ struct Prediction {
   /// Ground speed |(vx, vy)| [m/s].
   double speed() const { return std::hypot(vx, vy); }
 };
-
-/// How a stride's body-frame velocities become a pose change.
-enum class Propagation {
-  /// Eq. 6-8 as printed: theta' = theta + omega t, then the body velocity is rotated by the NEW
-  /// heading: x' = x + (vx cos theta' - vy sin theta') t, y' = y + (vx sin theta' + vy cos theta') t.
-  /// Inside the stride the trunk moves on the straight chord while its heading turns linearly.
-  kPaper,
-  /// Exact integration of a constant body twist (vx, vy, omega) over t: the trunk moves on a
-  /// circular arc. Same end heading as kPaper; the end position differs by O(|omega| t) v t.
-  kArc,
-};
-
-/// Parses "paper" / "arc".
-Status parsePropagation(const std::string& text, Propagation* out);
-const char* toString(Propagation p);
 
 /// One propagated stride: the end pose and the quantities the costs need.
 struct Stride {

@@ -9,6 +9,20 @@ namespace sbmpo_planner {
 // The planner's choices, parsed once where a YAML file, a ROS parameter, a command line or a
 // service request names them; each parse error names the allowed values.
 
+/// How a stride's body-frame velocities become a pose change.
+enum class Propagation {
+  /// Eq. 6-8 as printed: theta' = theta + omega t, then the body velocity is rotated by the NEW
+  /// heading: x' = x + (vx cos theta' - vy sin theta') t, y' = y + (vx sin theta' + vy cos theta') t.
+  /// Inside the stride the trunk moves on the straight chord while its heading turns linearly.
+  kPaper,
+  /// Exact integration of a constant body twist (vx, vy, omega) over t: the trunk moves on a
+  /// circular arc. Same end heading as kPaper; the end position differs by O(|omega| t) v t.
+  kArc,
+};
+
+Status parsePropagation(const std::string& text, Propagation* out);
+const char* toString(Propagation p);
+
 /// What a plan minimises (Section II-B-1).
 enum class CostKind {
   kEnergy,    //!< "energy": Eq. 1, the predicted electrical energy

@@ -48,9 +48,10 @@ Plan SbmpoGlobalPlanner::plan(const Pose2D& start, const GoalRegion& goal, const
   Plan out;
   out.start = start;
   out.goal = goal;
-  const bool known = cost.empty() || parseCostKind(cost, &last_cost_).ok();
-  if (cost.empty()) last_cost_ = params_.planner.cost;
-  Slot* s = known ? slot(last_cost_) : nullptr;
+  CostKind kind = params_.planner.cost;
+  const bool known = cost.empty() || parseCostKind(cost, &kind).ok();
+  if (known) last_cost_ = kind;
+  Slot* s = known ? slot(kind) : nullptr;
   if (!initialized()) {
     out.status = PlanStatus::kInvalidStart;
     out.message = "planner not initialised";
