@@ -23,7 +23,7 @@ llama_core_libraries(CORE_DEPS llama_world llama_description stride_model)
 set(CORE_SOURCES
   src/model.cpp src/options.cpp src/sampler.cpp src/collision.cpp src/cost.cpp src/params.cpp src/planner.cpp src/primitives.cpp
   src/planner_heuristic.cpp src/request_checks.cpp src/plan_extraction.cpp src/planner_invariants.cpp src/planner_sampler.cpp
-  src/heuristic.cpp src/plan_io.cpp src/stride_model_adapter.cpp src/sbmpc_tracker.cpp
+  src/heuristic.cpp src/distance_field.cpp src/plan_io.cpp src/stride_model_adapter.cpp src/sbmpc_tracker.cpp
   src/goal_result.cpp src/goal_recorder.cpp)
 # What the core library and the profiling copy of it (pgo/) are built with.
 macro(sbmpo_core_settings target)
@@ -106,7 +106,8 @@ install(FILES sbmpo_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTI
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sbmpo_core
-    test/test_sampler.cpp test/test_model.cpp test/test_collision.cpp test/test_planner.cpp test/test_goal_recorder.cpp)
+    test/test_sampler.cpp test/test_model.cpp test/test_collision.cpp test/test_planner.cpp test/test_goal_recorder.cpp
+    test/test_distance_field.cpp)
   target_link_libraries(test_sbmpo_core sbmpo_planner_core gtest_main)
   # Scenarios with the installed stride model, plan files and the command-line tool.
   catkin_add_gtest(test_sbmpo_scenarios test/test_scenarios.cpp)

@@ -10,11 +10,13 @@
 #include <cstdio>
 #include <map>
 #include <memory>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "sbmpo_planner/distance_field.h"
 #include "sbmpo_planner/plan_io.h"
 #include "sbmpo_planner/planner.h"
 #include "sbmpo_planner/stride_model_adapter.h"
@@ -121,6 +123,48 @@ void BM_SetMap(benchmark::State& state, const std::string& scenario) {
   for (auto _ : state) benchmark::DoNotOptimize(planner->setMap(pr.grid).ok());
 }
 
+/// A 50 m x 50 m map at 0.05 m (10^6 cells) with 200 seeded cylinders of 0.3-1.0 m.
+const OccupancyGrid& largeField() {
+  static const OccupancyGrid grid = [] {
+    llama_world::Scenario s;
+    s.bounds = {0.0, 50.0, 0.0, 50.0};
+    s.resolution = 0.05;
+    std::mt19937 rng(1);
+    std::uniform_real_distribution<double> u(1.0, 49.0), r(0.3, 1.0);
+    for (int i = 0; i < 200; ++i) {
+      llama_world::Obstacle o;
+      o.type = llama_world::ObstacleType::kCylinder;
+      o.x = u(rng);
+      o.y = u(rng);
+      o.radius = r(rng);
+      s.obstacles.push_back(o);
+    }
+    return llama_world::rasterize(s);
+  }();
+  return grid;
+}
+
+/// The obstacle heuristic's set-up (DistanceField): its cells, once per map (@p per_goal false),
+/// and its wavefront, once per goal (true), on @p grid (nullptr: the large field above).
+void BM_Heuristic(benchmark::State& state, const std::string& scenario, bool per_goal) {
+  const OccupancyGrid& grid = scenario.empty() ? largeField() : problem(scenario).grid;
+  const PlannerParams p = defaults("energy");
+  CollisionChecker checker(p.footprint);
+  if (!checker.setMap(grid).ok()) throw std::runtime_error("bad map");
+  DistanceField field;
+  field.setMap(checker, p.heuristic_resolution);
+  const GoalRegion goal = scenario.empty() ? GoalRegion{48.0, 48.0, 0.5} : problem(scenario).goal;
+  for (auto _ : state) {
+    if (per_goal) {
+      field.compute(goal);
+    } else {
+      field.setMap(checker, p.heuristic_resolution);
+    }
+    benchmark::DoNotOptimize(field.reached());
+  }
+  state.counters["cells"] = static_cast<double>(field.width()) * field.height();
+}
+
 /// A 1.0 m x 0.3 m box across the plan 2/3 of the way, then replan() vs a fresh solve().
 void BM_Replan(benchmark::State& state, const std::string& scenario, const std::string& cost, bool incremental) {
   const PlanningProblem& pr = problem(scenario);
@@ -186,6 +230,10 @@ void registerAll() {
           ->ReportAggregatesOnly(true);
     }
     benchmark::RegisterBenchmark(("BM_SetMap/" + scenario).c_str(), BM_SetMap, scenario)->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Heuristic/" + scenario + "/cells").c_str(), BM_Heuristic, scenario, false)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_Heuristic/" + scenario + "/wavefront").c_str(), BM_Heuristic, scenario, true)
+        ->Unit(benchmark::kMillisecond);
     for (const std::string cost : {"energy", "distance"}) {
       benchmark::RegisterBenchmark(("BM_Replan/" + scenario + "/" + cost + "/incremental").c_str(), BM_Replan, scenario,
                                    cost, true)
@@ -195,6 +243,10 @@ void registerAll() {
           ->Unit(benchmark::kMillisecond);
     }
   }
+  benchmark::RegisterBenchmark("BM_Heuristic/field_50m/cells", BM_Heuristic, std::string(), false)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Heuristic/field_50m/wavefront", BM_Heuristic, std::string(), true)
+      ->Unit(benchmark::kMillisecond);
   for (const auto& file : scenarioFiles()) {
     const std::string& scenario = file.first;
     for (const std::string cost : {"energy", "distance"}) {

@@ -12,8 +12,10 @@ fine_xy_factor: 1           # x/y cells this many times smaller near obstacles (
                             # 4 runs; sbmpo_fine.yaml turns it on (docs/planner.md)
 fine_clearance: 0.1         # [m] "near": clearance below the footprint's reach plus this
 propagation: paper          # paper (Eq. 6-8) or arc (exact constant-twist integration)
-heuristic: geodesic         # geodesic (around large walls), euclidean (straight line) or none;
-                            # both distances are to the goal region, times the cost-per-metre bound
+heuristic: obstacle         # obstacle (geodesic, raised by a wavefront around every obstacle), geodesic (around
+                            # large walls), euclidean (straight line) or none; every distance is to the goal
+                            # region, times the cost-per-metre bound (docs/planner.md)
+heuristic_resolution: 0.2   # [m] the obstacle heuristic's wavefront cells
 wall_min_length: 2.0        # [m] shortest wall the geodesic heuristic goes around
 max_walls: 4                # walls the geodesic heuristic uses at most
 wall_selection: on_the_way   # on_the_way: the walls the start's shortest path to the goal runs into (first the

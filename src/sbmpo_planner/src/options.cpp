@@ -37,8 +37,10 @@ constexpr Names<SamplerKind, 4> kSamplers{{{SamplerKind::kHalton, "halton"},
                                            {SamplerKind::kGrid, "grid"},
                                            {SamplerKind::kRandom, "random"},
                                            {SamplerKind::kTurns, "turns"}}};
-constexpr Names<HeuristicKind, 3> kHeuristics{
-    {{HeuristicKind::kGeodesic, "geodesic"}, {HeuristicKind::kEuclidean, "euclidean"}, {HeuristicKind::kNone, "none"}}};
+constexpr Names<HeuristicKind, 4> kHeuristics{{{HeuristicKind::kObstacle, "obstacle"},
+                                               {HeuristicKind::kGeodesic, "geodesic"},
+                                               {HeuristicKind::kEuclidean, "euclidean"},
+                                               {HeuristicKind::kNone, "none"}}};
 constexpr Names<WallSelection, 2> kWallSelections{
     {{WallSelection::kOnTheWay, "on_the_way"}, {WallSelection::kAll, "all"}}};
 

@@ -84,6 +84,8 @@ Status Planner::setMap(const OccupancyGrid& grid) {
   impl_->has_map = s.ok();
   impl_->resetSearch();
   if (s.ok()) impl_->updateWalls();
+  impl_->field_current = false;
+  if (s.ok()) impl_->updateField(false);
   return s;
 }
 
@@ -100,6 +102,7 @@ Status Planner::updateMap(const OccupancyGrid& grid) {
   }
   impl_->pending.extend(changed);
   impl_->updateWalls();
+  impl_->updateField(true);
   impl_->pending_fine.extend(impl_->fineRegionChange(changed));
   return Status::success();
 }
@@ -163,6 +166,14 @@ Plan Planner::startSearch(const Pose2D& start_in, const GoalRegion& goal, Clock:
   m.goal = goal;
   stats_.heuristic_cost_per_metre = params_.heuristic == HeuristicKind::kNone ? 0.0 : m.costPerMetre();
   m.makeHeuristic(stats_.heuristic_cost_per_metre);
+  if (params_.heuristic == HeuristicKind::kObstacle &&
+      m.field.lowerBound(start.x, start.y) >= DistanceField::kUnreachable) {
+    // The wavefront's free space holds every trunk centre's: no search can get there either.
+    plan.status = PlanStatus::kNoPath;
+    plan.message = "goal unreachable: the obstacles enclose the start or the goal (obstacle heuristic's wavefront)";
+    plan.planning_time_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    return plan;
+  }
   m.findOrCreate(kGoalKey);          // node kGoalNode
   m.findOrCreate(m.cellKey(start));  // node kStartNode
   m.nodes[kStartNode].rhs = 0.0;
@@ -201,6 +212,8 @@ Plan Planner::replan(Clock::time_point deadline) {
   // The geodesic heuristic's walls changed with the map: every reduced cost and with them the
   // merging change.
   if (!m.searchWallsCurrent()) return from_scratch("the heuristic's walls changed");
+  if (params_.heuristic == HeuristicKind::kObstacle && !m.field_current)
+    return from_scratch("the map freed cells of the obstacle heuristic's wavefront");
   // The last solve() ended on other cells than the params' (after an exhausted search): a fresh
   // solve() on the new map starts on the params' cells again, so the repair would answer for
   // another graph.

@@ -1,4 +1,6 @@
-// The search's heuristic and the walls the geodesic one goes around.
+// The search's heuristic: the walls the geodesic one goes around, the obstacle one's wavefront.
+#include <chrono>
+
 #include "planner_impl.h"
 
 namespace sbmpo_planner {
@@ -6,19 +8,36 @@ namespace sbmpo_planner {
 void Planner::Impl::makeHeuristic(double cost_per_metre) {
   search_candidates = walls;
   self.stats_.heuristic_walls = 0;
-  euclid =
-      std::make_unique<GoalRegionHeuristic>(goal, params().heuristic == HeuristicKind::kNone ? 0.0 : cost_per_metre);
-  if (params().heuristic == HeuristicKind::kNone) {
+  const HeuristicKind kind = params().heuristic;
+  euclid = std::make_unique<GoalRegionHeuristic>(goal, kind == HeuristicKind::kNone ? 0.0 : cost_per_metre);
+  if (kind == HeuristicKind::kNone) {
     heuristic = std::make_unique<ZeroHeuristic>();
-  } else if (params().heuristic == HeuristicKind::kGeodesic) {
-    const std::vector<Box2> around =
-        params().wall_selection == WallSelection::kAll ? walls : wallsOnTheWay(goal, start.x, start.y, walls);
-    auto geodesic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, around, gridBounds(checker.grid()));
-    self.stats_.heuristic_walls = geodesic->walls().size();
-    heuristic = std::move(geodesic);
-  } else {
-    heuristic = std::make_unique<GoalRegionHeuristic>(goal, cost_per_metre);
+    return;
   }
+  if (kind == HeuristicKind::kEuclidean) {
+    heuristic = std::make_unique<GoalRegionHeuristic>(goal, cost_per_metre);
+    return;
+  }
+  const std::vector<Box2> around =
+      params().wall_selection == WallSelection::kAll ? walls : wallsOnTheWay(goal, start.x, start.y, walls);
+  self.stats_.heuristic_walls = around.size();
+  auto geodesic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, around, gridBounds(checker.grid()));
+  if (kind == HeuristicKind::kGeodesic) {
+    heuristic = std::move(geodesic);
+    return;
+  }
+  const bool same_goal = field_goal.x == goal.x && field_goal.y == goal.y && field_goal.tolerance == goal.tolerance;
+  if (!field_current || !same_goal) {
+    if (next_pending) field = std::move(next_field);
+    next_pending = false;
+    const Clock::time_point t0 = Clock::now();
+    field.compute(goal);
+    field_current = true;
+    field_goal = goal;
+    self.stats_.heuristic_setup_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  }
+  if (around.empty()) geodesic.reset();  // the straight distance is the same, and cheaper
+  heuristic = std::make_unique<ObstacleHeuristic>(goal, cost_per_metre, &field, std::move(geodesic));
 }
 
 /// The map's walls are the ones the search's heuristic chose its walls from (the choice depends
@@ -35,7 +54,7 @@ bool Planner::Impl::searchWallsCurrent() const {
 
 void Planner::Impl::updateWalls() {
   walls.clear();
-  if (params().heuristic == HeuristicKind::kGeodesic)
+  if (params().heuristic == HeuristicKind::kGeodesic || params().heuristic == HeuristicKind::kObstacle)
     walls = extractWalls(checker, params().wall_min_length, params().max_walls);
 }
 

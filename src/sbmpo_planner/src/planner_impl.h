@@ -18,6 +18,7 @@
 #include "cell_index.h"
 #include "huge_page_allocator.h"
 #include "primitive.h"
+#include "sbmpo_planner/distance_field.h"
 #include "sbmpo_planner/heuristic.h"
 #include "sbmpo_planner/planner.h"
 #include "search_graph.h"
@@ -80,6 +81,29 @@ struct Planner::Impl {
   // bounds reduced costs from below so that most strides into cells that already hold a better
   // state are discarded without the (costlier) geodesic query.
   std::unique_ptr<GoalRegionHeuristic> euclid;
+  // The obstacle heuristic's wavefront, from field_goal. It is computed for a new goal or map and
+  // kept while updateMap() only adds obstacles (it stays a lower bound, and replan() can repair the
+  // search it guided); the map's own cells then wait in next_field for the next goal.
+  DistanceField field;
+  DistanceField next_field;
+  bool next_pending = false;
+  bool field_current = false;  //!< field holds a wavefront from field_goal valid on the current map
+  GoalRegion field_goal;
+  /// The current map's cells (kObstacle); @p keep_if_only_added: keep the wavefront when the map
+  /// only gained obstacles.
+  void updateField(bool keep_if_only_added) {
+    if (params().heuristic != HeuristicKind::kObstacle) return;
+    DistanceField next;
+    next.setMap(checker, params().heuristic_resolution);
+    if (field_current && keep_if_only_added && next.blocksAllOf(field)) {
+      next_pending = !next.sameCells(field);
+      if (next_pending) next_field = std::move(next);
+      return;
+    }
+    field = std::move(next);
+    next_pending = false;
+    field_current = false;
+  }
   std::vector<Box2> walls;              // for the geodesic heuristic, of the current map
   std::vector<Box2> search_candidates;  // the map's walls the current search's heuristic chose from
   std::int32_t best_partial = -1;

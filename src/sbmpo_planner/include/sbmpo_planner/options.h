@@ -43,6 +43,7 @@ const char* toString(SamplerKind kind);
 
 /// The search's cost-to-go bound (heuristic.h).
 enum class HeuristicKind {
+  kObstacle,   //!< "obstacle": a wavefront from the goal around every obstacle (distance_field.h)
   kGeodesic,   //!< "geodesic": around the large walls
   kEuclidean,  //!< "euclidean": the straight distance to the goal region
   kNone,       //!< "none": 0 (Dijkstra)

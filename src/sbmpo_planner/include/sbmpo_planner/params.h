@@ -27,7 +27,10 @@ struct PlannerParams {
   int fine_xy_factor = 1;
   double fine_clearance = 0.1;                    //!< [m] see fine_xy_factor
   Propagation propagation = Propagation::kPaper;  //!< the model's propagation (checked by Planner::create())
-  HeuristicKind heuristic = HeuristicKind::kGeodesic;
+  HeuristicKind heuristic = HeuristicKind::kObstacle;
+  /// [m] the obstacle heuristic's wavefront cells (a whole number of map cells): finer ones see
+  /// narrower ways between obstacles and cost more to set up per goal (docs/planner.md).
+  double heuristic_resolution = 0.2;
   double wall_min_length = 2.0;                             //!< [m] shortest wall the geodesic heuristic goes around
   int max_walls = 4;                                        //!< walls the geodesic heuristic uses at most
   WallSelection wall_selection = WallSelection::kOnTheWay;  //!< walls a search goes around (wallsOnTheWay())

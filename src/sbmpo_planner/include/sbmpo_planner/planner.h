@@ -71,9 +71,10 @@ struct SearchStats {
   std::size_t dropped_controls = 0;       //!< sampled controls refused (non-positive cost or speed)
   double heuristic_cost_per_metre = 0.0;  //!< the heuristic's multiplier
   std::size_t heuristic_walls =
-      0;                 //!< walls the geodesic heuristic goes around, last solve() (PlannerParams::wall_selection)
-  int refinements = 0;   //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
-  bool shifted = false;  //!< the last solve() searched on shifted cells (shift_on_exhaustion)
+      0;  //!< walls the geodesic heuristic goes around, last solve() (PlannerParams::wall_selection)
+  double heuristic_setup_ms = 0.0;  //!< [ms] the obstacle heuristic's wavefront, last solve() (0: reused)
+  int refinements = 0;              //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
+  bool shifted = false;             //!< the last solve() searched on shifted cells (shift_on_exhaustion)
 };
 
 /// One branch of the search tree (Fig. 1): a propagated stride.
