@@ -107,7 +107,7 @@ install(FILES sbmpo_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTI
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_sbmpo_core
     test/test_sampler.cpp test/test_model.cpp test/test_collision.cpp test/test_planner.cpp test/test_goal_recorder.cpp
-    test/test_distance_field.cpp)
+    test/test_distance_field.cpp test/test_turn_bound.cpp)
   target_link_libraries(test_sbmpo_core sbmpo_planner_core gtest_main)
   # Scenarios with the installed stride model, plan files and the command-line tool.
   catkin_add_gtest(test_sbmpo_scenarios test/test_scenarios.cpp)

@@ -26,6 +26,8 @@ Status PlannerParams::validate() const {
   if (fine_xy_factor < 1 || fine_xy_factor > 16) return Status::failure("fine_xy_factor must be in [1, 16]");
   if (!(std::isfinite(fine_clearance) && fine_clearance >= 0.0))
     return Status::failure("fine_clearance must be a non-negative number");
+  if (!(turn_bound_bearing >= 0.0 && turn_bound_bearing <= 4.0))
+    return Status::failure("turn_bound_bearing must be in [0, 4] rad (above pi: never)");
   if (!(std::isfinite(heuristic_resolution) && heuristic_resolution > 0.0 && heuristic_resolution <= 10.0))
     return Status::failure("heuristic_resolution must be in (0, 10] m");
   if (!(std::isfinite(wall_min_length) && wall_min_length > 0.0))
@@ -92,6 +94,7 @@ Status readPlannerParams(const std::string& file, std::vector<std::string>* chai
   LLAMA_RETURN_IF_ERROR(r.optional("propagation", &p->propagation, parsePropagation));
   LLAMA_RETURN_IF_ERROR(r.optional("heuristic", &p->heuristic, parseHeuristicKind));
   LLAMA_RETURN_IF_ERROR(r.optional("heuristic_resolution", &p->heuristic_resolution));
+  LLAMA_RETURN_IF_ERROR(r.optional("turn_bound_bearing", &p->turn_bound_bearing));
   LLAMA_RETURN_IF_ERROR(r.optional("wall_min_length", &p->wall_min_length));
   LLAMA_RETURN_IF_ERROR(r.optional("max_walls", &p->max_walls));
   LLAMA_RETURN_IF_ERROR(r.optional("wall_selection", &p->wall_selection, parseWallSelection));

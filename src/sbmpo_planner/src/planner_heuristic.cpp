@@ -37,7 +37,10 @@ void Planner::Impl::makeHeuristic(double cost_per_metre) {
     self.stats_.heuristic_setup_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   }
   if (around.empty()) geodesic.reset();  // the straight distance is the same, and cheaper
-  heuristic = std::make_unique<ObstacleHeuristic>(goal, cost_per_metre, &field, std::move(geodesic));
+  const double bearing = std::abs(wrapAngle(std::atan2(goal.y - start.y, goal.x - start.x) - start.yaw));
+  if (bearing >= params().turn_bound_bearing) self.stats_.turn_bound = turnBound();
+  heuristic =
+      std::make_unique<ObstacleHeuristic>(goal, cost_per_metre, &field, std::move(geodesic), self.stats_.turn_bound);
 }
 
 /// The map's walls are the ones the search's heuristic chose its walls from (the choice depends

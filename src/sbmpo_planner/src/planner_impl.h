@@ -21,6 +21,7 @@
 #include "sbmpo_planner/distance_field.h"
 #include "sbmpo_planner/heuristic.h"
 #include "sbmpo_planner/planner.h"
+#include "sbmpo_planner/turn_bound.h"
 #include "search_graph.h"
 #include "search_queue.h"
 #include "zone_masks.h"
@@ -282,6 +283,8 @@ struct Planner::Impl {
   }
 
   double costPerMetre();
+  /// How sharply the control set turns (TurnBound); no bound for a set drawn anew per expansion.
+  TurnBound turnBound() const;
 
   // ---- heap (indexed binary heap over nodes) ----
   Key calcKey(std::int32_t n) const {
@@ -434,13 +437,13 @@ struct Planner::Impl {
   /// stay fixed while the stride lives (a node whose state moves gets new strides).
   double edgeCost(std::int32_t e) {
     Edge& ed = edges[static_cast<size_t>(e)];
-    if (std::isnan(ed.h_end)) ed.h_end = pot(ed.end);
+    if (std::isnan(ed.h_end)) ed.h_end = potAtEnd(ed);
     return edgeCostNow(ed);
   }
   /// The same without caching the heuristic (for const checks).
   double edgeCostNow(const Edge& ed) const {
     const double step = ed.prim < 0 ? 0.0 : strideCost(ed);  // the goal stride: 0, and h vanishes
-    return reducedCost(step, nodes[ed.from].h_state, std::isnan(ed.h_end) ? pot(ed.end) : ed.h_end);
+    return reducedCost(step, nodes[ed.from].h_state, std::isnan(ed.h_end) ? potAtEnd(ed) : ed.h_end);
   }
   /// A lower bound of edgeCost() that needs no geodesic query (transitions only add).
   double edgeCostLowerBound(const Edge& ed) const {
@@ -715,6 +718,14 @@ struct Planner::Impl {
   }
 
   double pot(const Pose2D& s) const { return heuristic->costToGo(s); }
+  /// pot() at the end of stride @p ed, its heading turned from its node's (no sine or cosine).
+  double potAtEnd(const Edge& ed) const {
+    if (ed.prim < 0) return pot(ed.end);  // the goal stride
+    const Primitive& p = prims[static_cast<size_t>(ed.prim)];
+    const std::array<double, 2>& f = heading_cs[static_cast<size_t>(ed.from)];
+    return heuristic->costToGo(ed.end, f[0] * p.cos_dtheta - f[1] * p.sin_dtheta,
+                               f[1] * p.cos_dtheta + f[0] * p.sin_dtheta);
+  }
   static double reducedCost(double cost, double h_from, double h_to) {
     return std::max(0.0, cost + h_to - h_from);  // >= 0 up to rounding: h is consistent
   }

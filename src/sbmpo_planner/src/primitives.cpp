@@ -65,6 +65,20 @@ std::size_t Planner::Impl::fixedSampleCount() const {
              : static_cast<std::size_t>(prims[fixed_count - 1].samples_begin + prims[fixed_count - 1].samples_count);
 }
 
+TurnBound Planner::Impl::turnBound() const {
+  TurnBound b;
+  if (!self.sampler_->fixedSet()) return b;
+  b.offset = 0.0;
+  for (std::size_t i = 0; i < fixed_count; ++i) {
+    const Primitive& p = prims[i];
+    const double chord = std::hypot(p.ex, p.ey);
+    if (!p.valid || !(chord > 0.0)) continue;
+    b.curvature = std::max(b.curvature, std::abs(p.dtheta) / chord);
+    b.offset = std::max(b.offset, std::abs(std::atan2(p.ey, p.ex)));
+  }
+  return b;
+}
+
 double Planner::Impl::costPerMetre() {
   if (self.sampler_->fixedSet()) {
     // Exact for the search graph: every stride it contains is one of these.

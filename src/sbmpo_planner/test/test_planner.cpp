@@ -331,6 +331,7 @@ TEST(PlannerParams, TurnMarginKeepsThePlansTurnGainsInsideTheModelsRange) {
       PlannerParams p;
       p.cost = test::parsed(cost, parseCostKind);
       p.turn_margin = margin;
+      p.turn_bound_bearing = 4.0;  // with it the field's plans turn less, and the margin changes nothing
       auto planner = makePlanner(p);
       planner->setMap(fieldGrid());
       const Plan plan = planner->solve(kStart, kGoal);
@@ -409,10 +410,12 @@ TEST(PlannerParams, SoftZonePenaltyIsPaidForEveryStrideInsideIt) {
 
 TEST(PlannerParams, RefineOnExhaustionSearchesFinerCellsWhenMergingLostTheWay) {
   // With the turn margin of 0.04 the energy search on the field runs out of graph (the merged
-  // states cannot turn past the obstacles); on finer cells it finds a collision-free plan.
+  // states cannot turn past the obstacles); on finer cells it finds a collision-free plan. (With the
+  // turn bound the coarse search keeps the turning states and finds it at once.)
   PlannerParams p;
   p.cost = CostKind::kEnergy;
   p.turn_margin = 0.04;
+  p.turn_bound_bearing = 4.0;
   auto coarse = makePlanner(p);
   coarse->setMap(fieldGrid());
   const Plan lost = coarse->solve(kStart, kGoal);
@@ -446,10 +449,11 @@ TEST(PlannerParams, ShiftOnExhaustionFindsTheWayOnHalfShiftedCells) {
   // starts a centimetre apart the field's energy search (turn margin 0.03) runs out of graph or
   // not (17 of 30 here). With shift_on_exhaustion the exhausted ones search again on cells shifted
   // by half a cell, at the coarse cells' cost, and most find an exact plan (11 of the 17); a
-  // search that does not exhaust is not repeated.
+  // search that does not exhaust is not repeated. (With the turn bound none of the 30 exhausts.)
   PlannerParams p;
   p.cost = CostKind::kEnergy;
   p.turn_margin = 0.03;
+  p.turn_bound_bearing = 4.0;
   auto plain = makePlanner(p);
   p.shift_on_exhaustion = true;
   auto shifted = makePlanner(p);

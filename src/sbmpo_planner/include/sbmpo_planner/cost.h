@@ -48,6 +48,8 @@ class Heuristic {
  public:
   virtual ~Heuristic() = default;
   virtual double costToGo(const Pose2D& s) const = 0;
+  /// The same, given the cosine and sine of s.yaw (the planner turns them stride by stride).
+  virtual double costToGo(const Pose2D& s, double /*cos_yaw*/, double /*sin_yaw*/) const { return costToGo(s); }
 };
 
 /// (Euclidean distance to the goal disc) x (a lower bound of cost per metre): the idea of Eq. 2

@@ -9,6 +9,7 @@
 #include "sbmpo_planner/collision.h"
 #include "sbmpo_planner/cost.h"
 #include "sbmpo_planner/heuristic.h"
+#include "sbmpo_planner/turn_bound.h"
 
 namespace sbmpo_planner {
 
@@ -66,6 +67,17 @@ class DistanceField {
     return b > 0.0 ? b : 0.0;
   }
 
+  /// max(@p floor, lowerBound(x, y)), without the square roots where the cell's corners cannot
+  /// exceed @p floor (in open space, where the straight line is the better bound).
+  double atLeast(double x, double y, double floor) const {
+    const double fx = (x - x0_) * inv_cell_, fy = (y - y0_) * inv_cell_;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return floor;
+    const std::size_t v = static_cast<std::size_t>(static_cast<int>(fy)) * (nx_ + 1) + static_cast<int>(fx);
+    const std::size_t up = v + static_cast<std::size_t>(nx_ + 1);
+    if (std::max(std::max(bound_[v], bound_[v + 1]), std::max(bound_[up], bound_[up + 1])) <= floor) return floor;
+    return std::max(floor, lowerBound(x, y));
+  }
+
   double cellSize() const { return cell_; }
   int width() const { return nx_; }
   int height() const { return ny_; }
@@ -101,13 +113,14 @@ class DistanceField {
 class ObstacleHeuristic : public Heuristic {
  public:
   ObstacleHeuristic(const GoalRegion& goal, double cost_per_metre, const DistanceField* field,
-                    std::unique_ptr<GeodesicHeuristic> geodesic = nullptr)
-      : goal_(goal), w_(cost_per_metre), field_(field), geodesic_(std::move(geodesic)) {}
-  double costToGo(const Pose2D& s) const override {
-    const double d =
-        (geodesic_ ? geodesic_->distanceToGoal(s.x, s.y) : std::hypot(s.x - goal_.x, s.y - goal_.y)) - goal_.tolerance;
-    const double b = field_->lowerBound(s.x, s.y);
-    return w_ * (b > d ? b : (d > 0.0 ? d : 0.0));
+                    std::unique_ptr<GeodesicHeuristic> geodesic = nullptr, const TurnBound& turn = TurnBound())
+      : goal_(goal), w_(cost_per_metre), field_(field), geodesic_(std::move(geodesic)), turn_(turn) {}
+  double costToGo(const Pose2D& s) const override { return costToGo(s, std::cos(s.yaw), std::sin(s.yaw)); }
+  double costToGo(const Pose2D& s, double cos_yaw, double sin_yaw) const override {
+    const double dx = goal_.x - s.x, dy = goal_.y - s.y;
+    const double d = (geodesic_ ? geodesic_->distanceToGoal(s.x, s.y) : std::sqrt(dx * dx + dy * dy)) - goal_.tolerance;
+    const double b = std::max(field_->atLeast(s.x, s.y, d), turn_.length(dx, dy, cos_yaw, sin_yaw, goal_.tolerance));
+    return b > 0.0 ? w_ * b : 0.0;
   }
 
  private:
@@ -115,6 +128,7 @@ class ObstacleHeuristic : public Heuristic {
   double w_;
   const DistanceField* field_;
   std::unique_ptr<GeodesicHeuristic> geodesic_;
+  TurnBound turn_;
 };
 
 }  // namespace sbmpo_planner

@@ -31,6 +31,12 @@ struct PlannerParams {
   /// [m] the obstacle heuristic's wavefront cells (a whole number of map cells): finer ones see
   /// narrower ways between obstacles and cost more to set up per goal (docs/planner.md).
   double heuristic_resolution = 0.2;
+  /// [rad] the obstacle heuristic also bounds the way a state must turn before it heads for the goal
+  /// (TurnBound, from the control set's sharpest turn; fixed control sets only) when the start's
+  /// bearing to the goal is at least this: 0 (the default) always, above pi never. States that
+  /// swerve round an obstacle face away from the goal too, so the bound helps from any start
+  /// (docs/planner.md); it costs a few tens of nanoseconds a state.
+  double turn_bound_bearing = 0.0;
   double wall_min_length = 2.0;                             //!< [m] shortest wall the geodesic heuristic goes around
   int max_walls = 4;                                        //!< walls the geodesic heuristic uses at most
   WallSelection wall_selection = WallSelection::kOnTheWay;  //!< walls a search goes around (wallsOnTheWay())

@@ -11,6 +11,7 @@
 #include "sbmpo_planner/model.h"
 #include "sbmpo_planner/params.h"
 #include "sbmpo_planner/sampler.h"
+#include "sbmpo_planner/turn_bound.h"
 #include "sbmpo_planner/types.h"
 
 namespace sbmpo_planner {
@@ -73,6 +74,7 @@ struct SearchStats {
   std::size_t heuristic_walls =
       0;  //!< walls the geodesic heuristic goes around, last solve() (PlannerParams::wall_selection)
   double heuristic_setup_ms = 0.0;  //!< [ms] the obstacle heuristic's wavefront, last solve() (0: reused)
+  TurnBound turn_bound;             //!< the obstacle heuristic's (no bound: curvature 0), last solve()
   int refinements = 0;              //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
   bool shifted = false;             //!< the last solve() searched on shifted cells (shift_on_exhaustion)
 };

@@ -41,6 +41,7 @@ Status loadParams(const ros::NodeHandle& nh, PlannerRosParams* params) {
   LLAMA_RETURN_IF_ERROR(readOption(nh, "propagation", &q.propagation, parsePropagation));
   LLAMA_RETURN_IF_ERROR(readOption(nh, "heuristic", &q.heuristic, parseHeuristicKind));
   nh.param("heuristic_resolution", q.heuristic_resolution, q.heuristic_resolution);
+  nh.param("turn_bound_bearing", q.turn_bound_bearing, q.turn_bound_bearing);
   nh.param("wall_min_length", q.wall_min_length, q.wall_min_length);
   nh.param("max_walls", q.max_walls, q.max_walls);
   LLAMA_RETURN_IF_ERROR(readOption(nh, "wall_selection", &q.wall_selection, parseWallSelection));
