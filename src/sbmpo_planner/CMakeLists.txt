@@ -100,8 +100,8 @@ install(TARGETS sbmpo_planner_core sbmpo_plan sbmpo_planner_ros sbmpo_planner_pl
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/sbmpo_planner/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
-install(DIRECTORY config launch scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(PROGRAMS scripts/planner_quality.py scripts/planner_targets.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config launch maps scenarios DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(PROGRAMS scripts/benchmark_set.py scripts/planner_quality.py scripts/planner_targets.py scripts/random_starts.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(FILES sbmpo_planner_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
@@ -129,4 +129,6 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_plugin sbmpo_planner_plugin)
   # planner_targets.py on saved bench_planner runs and one short real run.
   add_rostest(test/ros/planner_targets.test DEPENDENCIES bench_planner)
+  # benchmark_set.py's problems: the same on every run, each a valid scenario.
+  add_rostest(test/ros/benchmark_set.test DEPENDENCIES sbmpo_plan)
 endif()

@@ -11,9 +11,11 @@ so that a shared machine's slow phases move it as little as they can:
 
   rosrun sbmpo_planner planner_targets.py [--params A.yaml[,B.yaml]] [--runs N] [--cpu K]
                                           [--target MS] [--filter REGEX] [--out FILE.md]
+                                          [--set bundled|held_out|all]
   rosrun sbmpo_planner planner_targets.py --from-json RUN.json [RUN.json ...]
 
-A run takes about 30 s (ten repetitions of at least 0.5 s for each of the four bundled problems).
+A run takes about 30 s on the bundled problems (ten repetitions of at least 0.5 s for each of the
+four); --set takes benchmark_set.py's other sets (all: about 2 minutes a run).
 Prints a Markdown table (and writes it to --out): per problem, each run's median, the median of the
 runs, and how many runs were at or below the target. With --json-dir each run's bench_planner JSON
 is kept. Timings are measurements of this machine, not tests: the exit status is 0 whether or not
@@ -25,6 +27,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 
 
 def share_dir():
@@ -79,9 +82,11 @@ def table(label, runs, target):
     return lines
 
 
-def run_bench(bench, params, cpu, filt, min_time):
+def run_bench(bench, params, cpu, filt, min_time, scenarios=None):
     cmd = [bench, '--params=' + params, '--benchmark_filter=' + filt,
            '--benchmark_enable_random_interleaving=true', '--benchmark_format=json']
+    if scenarios:
+        cmd.append('--scenarios=' + ','.join(scenarios))
     if min_time:
         cmd.append('--benchmark_min_time=%g' % min_time)
     pin = None
@@ -106,6 +111,7 @@ def main():
     ap.add_argument('--json-dir', help='keep each run\'s bench_planner JSON here')
     ap.add_argument('--out', help='also write the table to this Markdown file')
     ap.add_argument('--from-json', nargs='+', metavar='RUN.json', help='summarise saved runs instead of running')
+    ap.add_argument('--set', default='bundled', help='benchmark_set.py\'s problems: bundled (default), held_out or all')
     a = ap.parse_args()
     if a.runs < 1:
         sys.exit('planner_targets.py: --runs must be at least 1, not %d' % a.runs)
@@ -122,6 +128,12 @@ def main():
     else:
         share = share_dir()
         bench = bench_binary(share)
+        import benchmark_set  # (the script beside this one)
+        if a.set not in benchmark_set.SETS:
+            sys.exit('planner_targets.py: --set must be one of %s, not %s' % (', '.join(benchmark_set.SETS), a.set))
+        scenarios = None
+        if a.set != 'bundled':
+            scenarios = benchmark_set.problems(a.set, tempfile.mkdtemp(prefix='planner_targets_'), share)
         configs = a.params.split(',') if a.params else [os.path.join(share, 'config', 'sbmpo_fast.yaml')]
         for c in configs:
             if not os.path.isfile(c):
@@ -136,7 +148,7 @@ def main():
             runs = []
             for i in range(a.runs):
                 print('planner_targets.py: %s, run %d of %d' % (os.path.basename(c), i + 1, a.runs), file=sys.stderr)
-                report = run_bench(bench, c, cpu, a.filter, a.min_time)
+                report = run_bench(bench, c, cpu, a.filter, a.min_time, scenarios)
                 if a.json_dir:
                     with open(os.path.join(a.json_dir, '%s_%d.json' % (os.path.splitext(os.path.basename(c))[0], i + 1)), 'w') as f:
                         json.dump(report, f)

@@ -52,7 +52,8 @@ class PlannerTargets(unittest.TestCase):
         cases = [(['--from-json'] + saved('bench_plan_old.json'), 'solve_median_ms'),
                  (['--from-json', os.path.join(self.tmp, 'missing.json')], 'missing.json'),
                  (['--runs', '0'], '--runs'),
-                 (['--params', os.path.join(self.tmp, 'none.yaml')], 'none.yaml')]
+                 (['--params', os.path.join(self.tmp, 'none.yaml')], 'none.yaml'),
+                 (['--set', 'everything'], '--set')]
         not_bench = os.path.join(self.tmp, 'other.json')
         with open(not_bench, 'w') as f:
             json.dump({'benchmarks': [{'name': 'BM_SetMap/gap', 'run_type': 'iteration'}]}, f)
@@ -82,6 +83,13 @@ class PlannerTargets(unittest.TestCase):
         self.assertEqual(medians[0]['exact'], 1.0)
         value = float(re.search(r'\| gap / energy \| ([0-9.]+) \|', out).group(1))
         self.assertAlmostEqual(value, medians[0]['solve_median_ms'], delta=0.005)
+
+    def test_another_set_of_problems(self):
+        fast = os.path.join(rospkg.RosPack().get_path(PKG), 'config', 'sbmpo_fast.yaml')
+        rc, out, err = run('--params', fast, '--set', 'held_out', '--filter', 'BM_Plan/wall_21/distance/', '--runs', '1',
+                           '--min-time', '0.01', '--cpu', '-1')
+        self.assertEqual(rc, 0, err)
+        self.assertRegex(out, r'\| wall_21 / distance \| [0-9]+\.[0-9]{2} \| [0-9]+\.[0-9]{2} \| [01] of 1 \|')
 
 
 if __name__ == '__main__':
