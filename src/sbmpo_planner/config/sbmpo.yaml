@@ -16,8 +16,8 @@ heuristic: obstacle         # obstacle (geodesic, raised by a wavefront around e
                             # large walls), euclidean (straight line) or none; every distance is to the goal
                             # region, times the cost-per-metre bound (docs/planner.md)
 heuristic_resolution: 0.2   # [m] the obstacle heuristic's wavefront cells
-turn_bound_bearing: 0       # [rad] from a start whose goal lies this far off its heading (0: every start; 4: none),
-                            # the obstacle heuristic also bounds the turn a state needs before it heads for the goal
+turn_bound_bearing: 0       # [rad] the obstacle heuristic also bounds the turn a state needs before it heads for the
+                            # goal, beyond this bearing (0: the whole turn; 4: no turn bound)
 wall_min_length: 2.0        # [m] shortest wall the geodesic heuristic goes around
 max_walls: 4                # walls the geodesic heuristic uses at most
 wall_selection: on_the_way   # on_the_way: the walls the start's shortest path to the goal runs into (first the

@@ -27,7 +27,7 @@ Status PlannerParams::validate() const {
   if (!(std::isfinite(fine_clearance) && fine_clearance >= 0.0))
     return Status::failure("fine_clearance must be a non-negative number");
   if (!(turn_bound_bearing >= 0.0 && turn_bound_bearing <= 4.0))
-    return Status::failure("turn_bound_bearing must be in [0, 4] rad (above pi: never)");
+    return Status::failure("turn_bound_bearing must be in [0, 4] rad (pi or more: no turn bound)");
   if (!(std::isfinite(heuristic_resolution) && heuristic_resolution > 0.0 && heuristic_resolution <= 10.0))
     return Status::failure("heuristic_resolution must be in (0, 10] m");
   if (!(std::isfinite(wall_min_length) && wall_min_length > 0.0))

@@ -37,8 +37,11 @@ void Planner::Impl::makeHeuristic(double cost_per_metre) {
     self.stats_.heuristic_setup_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   }
   if (around.empty()) geodesic.reset();  // the straight distance is the same, and cheaper
-  const double bearing = std::abs(wrapAngle(std::atan2(goal.y - start.y, goal.x - start.x) - start.yaw));
-  if (bearing >= params().turn_bound_bearing) self.stats_.turn_bound = turnBound();
+  // A larger offset is a looser relaxation: still a consistent lower bound, and no arc cosine for
+  // the states heading within it of their goal.
+  TurnBound turn = turnBound();
+  turn.offset = std::max(turn.offset, params().turn_bound_bearing);
+  if (turn.offset < M_PI) self.stats_.turn_bound = turn;
   heuristic =
       std::make_unique<ObstacleHeuristic>(goal, cost_per_metre, &field, std::move(geodesic), self.stats_.turn_bound);
 }

@@ -40,23 +40,34 @@ TEST(TurnBound, StraightWithinTheOffsetAHalfTurnMoreBehind) {
   EXPECT_DOUBLE_EQ(TurnBound().length(-10.0, 0.0, 0.0, 0.5), 9.5);  // no bound: the straight line
 }
 
-TEST(TurnBound, UsedFromStartsFacingAwayByTheConfiguredBearing) {
+TEST(TurnBound, CountsTheTurnBeyondTheConfiguredBearing) {
   const OccupancyGrid open = makeGrid(0.0, 16.0, 0.0, 10.0, 0.05);
   const GoalRegion goal{12.0, 5.0, 0.4};
   PlannerParams p;
-  EXPECT_EQ(p.turn_bound_bearing, 0.0);  // by default from every start
+  EXPECT_EQ(p.turn_bound_bearing, 0.0);  // by default the whole turn: the chords' own offset
+  auto whole = test::makePlanner(p);
+  whole->setMap(open);
+  ASSERT_TRUE(whole->solve({3.0, 5.0, 3.0}, goal).found());
+  const TurnBound b = whole->stats().turn_bound;
+  EXPECT_GT(b.curvature, 0.0);
+  EXPECT_LT(b.offset, 0.3);
   p.turn_bound_bearing = M_PI / 4;
-  auto planner = test::makePlanner(p);
-  planner->setMap(open);
-  ASSERT_TRUE(planner->solve({3.0, 5.0, 0.5}, goal).found());  // 0.5 rad off: below pi / 4
-  EXPECT_EQ(planner->stats().turn_bound.curvature, 0.0);
-  ASSERT_TRUE(planner->solve({3.0, 5.0, 1.0}, goal).found());
-  EXPECT_GT(planner->stats().turn_bound.curvature, 0.0);
-  p.turn_bound_bearing = 4.0;  // never
-  auto never = test::makePlanner(p);
-  never->setMap(open);
-  ASSERT_TRUE(never->solve({3.0, 5.0, 3.0}, goal).found());
-  EXPECT_EQ(never->stats().turn_bound.curvature, 0.0);
+  auto looser = test::makePlanner(p);
+  looser->setMap(open);
+  ASSERT_TRUE(looser->solve({3.0, 5.0, 3.0}, goal).found());
+  EXPECT_EQ(looser->stats().turn_bound.curvature, b.curvature);
+  EXPECT_EQ(looser->stats().turn_bound.offset, M_PI / 4);
+  // Looser: below the whole turn's bound, the straight line within pi / 4 of the goal.
+  for (const double yaw : {0.5, 1.0, 2.0, 3.0}) {
+    const TurnBound& l = looser->stats().turn_bound;
+    EXPECT_LE(l.length(9.0, 0.0, yaw, 0.4), b.length(9.0, 0.0, yaw, 0.4));
+    if (yaw < M_PI / 4) EXPECT_EQ(l.length(9.0, 0.0, yaw, 0.4), 8.6);
+  }
+  p.turn_bound_bearing = 4.0;  // none
+  auto none = test::makePlanner(p);
+  none->setMap(open);
+  ASSERT_TRUE(none->solve({3.0, 5.0, 3.0}, goal).found());
+  EXPECT_EQ(none->stats().turn_bound.curvature, 0.0);
 }
 
 TEST(TurnBound, ObstacleHeuristicWithItStaysBelowTheCostToGoFromEveryHeading) {

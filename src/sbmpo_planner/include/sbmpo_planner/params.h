@@ -32,10 +32,10 @@ struct PlannerParams {
   /// narrower ways between obstacles and cost more to set up per goal (docs/planner.md).
   double heuristic_resolution = 0.2;
   /// [rad] the obstacle heuristic also bounds the way a state must turn before it heads for the goal
-  /// (TurnBound, from the control set's sharpest turn; fixed control sets only) when the start's
-  /// bearing to the goal is at least this: 0 (the default) always, above pi never. States that
-  /// swerve round an obstacle face away from the goal too, so the bound helps from any start
-  /// (docs/planner.md); it costs a few tens of nanoseconds a state.
+  /// (TurnBound, from the control set's sharpest turn; fixed control sets only), counting only the
+  /// turn beyond this bearing (at least the chords' own offset): a looser relaxation, still a
+  /// consistent lower bound, that costs nothing for the states heading within it of their goal.
+  /// 0 (the default): the whole turn; pi or more: no turn bound (docs/planner.md).
   double turn_bound_bearing = 0.0;
   double wall_min_length = 2.0;                             //!< [m] shortest wall the geodesic heuristic goes around
   int max_walls = 4;                                        //!< walls the geodesic heuristic uses at most
