@@ -99,6 +99,13 @@ TEST_F(TrackerNodeTest, ImpossibleGoalAbortsGoalsSucceedCancelStops) {
   const double t_still = odom_.header.stamp.toSec();
   ASSERT_TRUE(waitFor([&] { return odom_.header.stamp.toSec() > t_still + 1.0; }, 20.0));
   EXPECT_EQ(strides_.size(), after_first);  // standing: no strides
+  // A goal where the robot stands: succeeded at once, as move_base does, without a stride.
+  client_.sendGoal(goal(0.0, 0.0, "base_link"));
+  ASSERT_TRUE(waitFor([&] { return done(); }, 20.0)) << client_.getState().toString();
+  EXPECT_EQ(client_.getState(), SimpleClientGoalState::SUCCEEDED) << client_.getState().getText();
+  EXPECT_NE(client_.getState().getText().find("already in the goal region"), std::string::npos)
+      << client_.getState().getText();
+  EXPECT_EQ(strides_.size(), after_first);
 
   // 3. A far goal, canceled after three strides: preempted, at most two more strides begin (see
   //    below), then the robot stands.

@@ -219,6 +219,11 @@ bool SbmpcTrackerRos::startGoal() {
                                          << "), taking them as the same frame");
     odom_to_global_ = Pose2D();
   }
+  // Already there: succeed at once, as move_base does, instead of asking for a plan of no strides.
+  if (goal_.contains(pose_.x, pose_.y)) {
+    endGoal("succeeded", "already in the goal region", odom_time_);
+    return false;
+  }
   // A publisher drops what it sends before a subscriber has connected. Launched together with the
   // simulator, a plan can be ready before the simulator's subscription is: the commands were
   // lost and the robot stood until the run timed out (found in a batch of runs on a loaded machine).
