@@ -141,16 +141,14 @@ void DistanceField::compute(const GoalRegion& goal) {
 }
 
 bool DistanceField::blocksAllOf(const DistanceField& other) const {
-  if (!(x0_ == other.x0_ && y0_ == other.y0_ && cell_ == other.cell_ && nx_ == other.nx_ && ny_ == other.ny_))
-    return false;
+  if (!sameGrid(other)) return false;
   for (std::size_t i = 0; i < blocked_.size(); ++i)
     if (other.blocked_[i] && !blocked_[i]) return false;
   return true;
 }
 
 bool DistanceField::sameCells(const DistanceField& other) const {
-  return x0_ == other.x0_ && y0_ == other.y0_ && cell_ == other.cell_ && nx_ == other.nx_ && ny_ == other.ny_ &&
-         blocked_ == other.blocked_;
+  return sameGrid(other) && blocked_ == other.blocked_;
 }
 
 }  // namespace sbmpo_planner

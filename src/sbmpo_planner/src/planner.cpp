@@ -84,7 +84,6 @@ Status Planner::setMap(const OccupancyGrid& grid) {
   impl_->has_map = s.ok();
   impl_->resetSearch();
   if (s.ok()) impl_->updateWalls();
-  impl_->field_current = false;
   if (s.ok()) impl_->updateField(false);
   return s;
 }

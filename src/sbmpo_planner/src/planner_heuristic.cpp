@@ -1,6 +1,4 @@
 // The search's heuristic: the walls the geodesic one goes around, the obstacle one's wavefront.
-#include <chrono>
-
 #include "planner_impl.h"
 
 namespace sbmpo_planner {
@@ -21,22 +19,23 @@ void Planner::Impl::makeHeuristic(double cost_per_metre) {
   const std::vector<Box2> around =
       params().wall_selection == WallSelection::kAll ? walls : wallsOnTheWay(goal, start.x, start.y, walls);
   self.stats_.heuristic_walls = around.size();
-  auto geodesic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, around, gridBounds(checker.grid()));
   if (kind == HeuristicKind::kGeodesic) {
-    heuristic = std::move(geodesic);
+    heuristic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, around, gridBounds(checker.grid()));
     return;
   }
   const bool same_goal = field_goal.x == goal.x && field_goal.y == goal.y && field_goal.tolerance == goal.tolerance;
   if (!field_current || !same_goal) {
     if (next_pending) field = std::move(next_field);
     next_pending = false;
-    const Clock::time_point t0 = Clock::now();
     field.compute(goal);
     field_current = true;
     field_goal = goal;
-    self.stats_.heuristic_setup_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    self.stats_.heuristic_corners = field.reached();
   }
-  if (around.empty()) geodesic.reset();  // the straight distance is the same, and cheaper
+  // Without walls the geodesic distance is the straight one, which ObstacleHeuristic takes itself.
+  std::unique_ptr<GeodesicHeuristic> geodesic;
+  if (!around.empty())
+    geodesic = std::make_unique<GeodesicHeuristic>(goal, cost_per_metre, around, gridBounds(checker.grid()));
   // A larger offset is a looser relaxation: still a consistent lower bound, and no arc cosine for
   // the states heading within it of their goal.
   TurnBound turn = turnBound();

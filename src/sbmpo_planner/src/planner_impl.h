@@ -627,7 +627,10 @@ struct Planner::Impl {
   /// start node's turned by its dtheta (a live stride starts at its node's current state).
   std::array<double, 2> headingOf(std::int32_t e, const Pose2D& end) const {
     if (e < 0) return {std::cos(end.yaw), std::sin(end.yaw)};
-    const Edge& ed = edges[static_cast<size_t>(e)];
+    return endHeading(edges[static_cast<size_t>(e)]);
+  }
+  /// The same for a stride of a primitive (not the goal stride).
+  std::array<double, 2> endHeading(const Edge& ed) const {
     const Primitive& p = prims[static_cast<size_t>(ed.prim)];
     const std::array<double, 2>& f = heading_cs[static_cast<size_t>(ed.from)];
     return {f[0] * p.cos_dtheta - f[1] * p.sin_dtheta, f[1] * p.cos_dtheta + f[0] * p.sin_dtheta};
@@ -721,10 +724,8 @@ struct Planner::Impl {
   /// pot() at the end of stride @p ed, its heading turned from its node's (no sine or cosine).
   double potAtEnd(const Edge& ed) const {
     if (ed.prim < 0) return pot(ed.end);  // the goal stride
-    const Primitive& p = prims[static_cast<size_t>(ed.prim)];
-    const std::array<double, 2>& f = heading_cs[static_cast<size_t>(ed.from)];
-    return heuristic->costToGo(ed.end, f[0] * p.cos_dtheta - f[1] * p.sin_dtheta,
-                               f[1] * p.cos_dtheta + f[0] * p.sin_dtheta);
+    const std::array<double, 2> cs = endHeading(ed);
+    return heuristic->costToGo(ed.end, cs[0], cs[1]);
   }
   static double reducedCost(double cost, double h_from, double h_to) {
     return std::max(0.0, cost + h_to - h_from);  // >= 0 up to rounding: h is consistent

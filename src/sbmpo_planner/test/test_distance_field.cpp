@@ -269,12 +269,12 @@ TEST(ObstacleHeuristic, WavefrontIsReusedForTheSameGoalAndMap) {
   planner->setMap(grid);
   const GoalRegion goal{10.5, 2.0, 0.4};
   ASSERT_TRUE(planner->solve({1.0, 1.0, 0.0}, goal).found());
-  EXPECT_GT(planner->stats().heuristic_setup_ms, 0.0);
+  EXPECT_GT(planner->stats().heuristic_corners, 0u);
   const Plan again = planner->solve({1.5, 2.0, 0.5}, goal);
   ASSERT_TRUE(again.found());
-  EXPECT_EQ(planner->stats().heuristic_setup_ms, 0.0);  // same goal, same cells
+  EXPECT_EQ(planner->stats().heuristic_corners, 0u);  // same goal, same cells
   ASSERT_TRUE(planner->solve({1.5, 2.0, 0.5}, GoalRegion{10.5, 4.0, 0.4}).found());
-  EXPECT_GT(planner->stats().heuristic_setup_ms, 0.0);
+  EXPECT_GT(planner->stats().heuristic_corners, 0u);
 }
 
 TEST(ObstacleHeuristic, AnEnclosedGoalIsNoPathWithoutASearch) {

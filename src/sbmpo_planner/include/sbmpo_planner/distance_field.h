@@ -52,30 +52,18 @@ class DistanceField {
   /// <= the length of every path from (x, y) into the goal disc that stays out of the blocked
   /// cells [m]; kUnreachable where none exists; 0 outside the cells (no information).
   double lowerBound(double x, double y) const {
-    const double fx = (x - x0_) * inv_cell_, fy = (y - y0_) * inv_cell_;
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return 0.0;
-    const int i = static_cast<int>(fx), j = static_cast<int>(fy);
-    const double u = fx - i, w = fy - j;
-    const std::size_t v = static_cast<std::size_t>(j) * (nx_ + 1) + i;
-    const std::size_t up = v + static_cast<std::size_t>(nx_ + 1);
-    const double b =
-        std::max(std::max(bound_[v] - cell_ * std::sqrt(u * u + w * w),
-                          bound_[v + 1] - cell_ * std::sqrt((1.0 - u) * (1.0 - u) + w * w)),
-                 std::max(bound_[up] - cell_ * std::sqrt(u * u + (1.0 - w) * (1.0 - w)),
-                          bound_[up + 1] - cell_ * std::sqrt((1.0 - u) * (1.0 - u) + (1.0 - w) * (1.0 - w))));
-    if (b >= 0.5 * kUnreachable) return kUnreachable;
-    return b > 0.0 ? b : 0.0;
+    Corner c;
+    return locate(x, y, &c) ? boundIn(c) : 0.0;
   }
 
   /// max(@p floor, lowerBound(x, y)), without the square roots where the cell's corners cannot
   /// exceed @p floor (in open space, where the straight line is the better bound).
   double atLeast(double x, double y, double floor) const {
-    const double fx = (x - x0_) * inv_cell_, fy = (y - y0_) * inv_cell_;
-    if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return floor;
-    const std::size_t v = static_cast<std::size_t>(static_cast<int>(fy)) * (nx_ + 1) + static_cast<int>(fx);
-    const std::size_t up = v + static_cast<std::size_t>(nx_ + 1);
+    Corner c;
+    if (!locate(x, y, &c)) return floor;
+    const std::size_t v = c.v, up = v + static_cast<std::size_t>(nx_ + 1);
     if (std::max(std::max(bound_[v], bound_[v + 1]), std::max(bound_[up], bound_[up + 1])) <= floor) return floor;
-    return std::max(floor, lowerBound(x, y));
+    return std::max(floor, boundIn(c));
   }
 
   double cellSize() const { return cell_; }
@@ -93,6 +81,34 @@ class DistanceField {
   std::size_t reached() const { return reached_; }
 
  private:
+  /// A point's cell: its lower-left corner's index and the point's offsets in it [cells].
+  struct Corner {
+    std::size_t v;
+    double u, w;
+  };
+  bool locate(double x, double y, Corner* c) const {
+    const double fx = (x - x0_) * inv_cell_, fy = (y - y0_) * inv_cell_;
+    if (!(fx >= 0.0 && fy >= 0.0 && fx < nx_ && fy < ny_)) return false;
+    const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+    *c = {static_cast<std::size_t>(j) * (nx_ + 1) + i, fx - i, fy - j};
+    return true;
+  }
+  /// lowerBound() in the cell of @p c: the best of its corners less the distance to each.
+  double boundIn(const Corner& c) const {
+    const std::size_t v = c.v, up = v + static_cast<std::size_t>(nx_ + 1);
+    const double u = c.u, w = c.w;
+    const double b =
+        std::max(std::max(bound_[v] - cell_ * std::sqrt(u * u + w * w),
+                          bound_[v + 1] - cell_ * std::sqrt((1.0 - u) * (1.0 - u) + w * w)),
+                 std::max(bound_[up] - cell_ * std::sqrt(u * u + (1.0 - w) * (1.0 - w)),
+                          bound_[up + 1] - cell_ * std::sqrt((1.0 - u) * (1.0 - u) + (1.0 - w) * (1.0 - w))));
+    if (b >= 0.5 * kUnreachable) return kUnreachable;
+    return b > 0.0 ? b : 0.0;
+  }
+  bool sameGrid(const DistanceField& other) const {
+    return x0_ == other.x0_ && y0_ == other.y0_ && cell_ == other.cell_ && nx_ == other.nx_ && ny_ == other.ny_;
+  }
+
   double x0_ = 0.0, y0_ = 0.0, cell_ = 1.0, inv_cell_ = 1.0;
   int nx_ = 0, ny_ = 0;
   std::vector<std::uint8_t> blocked_;

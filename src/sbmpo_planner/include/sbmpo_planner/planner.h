@@ -73,10 +73,10 @@ struct SearchStats {
   double heuristic_cost_per_metre = 0.0;  //!< the heuristic's multiplier
   std::size_t heuristic_walls =
       0;  //!< walls the geodesic heuristic goes around, last solve() (PlannerParams::wall_selection)
-  double heuristic_setup_ms = 0.0;  //!< [ms] the obstacle heuristic's wavefront, last solve() (0: reused)
-  TurnBound turn_bound;             //!< the obstacle heuristic's (no bound: curvature 0), last solve()
-  int refinements = 0;              //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
-  bool shifted = false;             //!< the last solve() searched on shifted cells (shift_on_exhaustion)
+  std::size_t heuristic_corners = 0;  //!< corners the obstacle heuristic's wavefront reached, last solve() (0: reused)
+  TurnBound turn_bound;               //!< the obstacle heuristic's (no bound: curvature 0), last solve()
+  int refinements = 0;                //!< finer searches after exhausted ones, last solve() (refine_on_exhaustion)
+  bool shifted = false;               //!< the last solve() searched on shifted cells (shift_on_exhaustion)
 };
 
 /// One branch of the search tree (Fig. 1): a propagated stride.
