@@ -19,7 +19,7 @@ catkin_package(
 
 # ROS-free core: leg kinematics, virtual PD, toe trajectory, stride schedule,
 # gait parameters, the trot controller.
-llama_core_libraries(CORE_DEPS llama_description)
+llama_core_libraries(CORE_DEPS llama_description llama_world)
 add_library(llama_controller_core
   src/leg_kinematics.cpp src/toe_trajectory.cpp src/trot_schedule.cpp src/gait_params.cpp
   src/trot_controller.cpp src/gait_analysis.cpp)

@@ -16,7 +16,7 @@ catkin_package(
 
 # ROS-free core: scenario and map files, rasterisation, plan files. Links no simulator, no planner.
 llama_core_libraries(CORE_DEPS llama_description)
-add_library(llama_world_core src/scenario.cpp src/plan_file.cpp)
+add_library(llama_world_core src/gait_command.cpp src/scenario.cpp src/plan_file.cpp)
 target_include_directories(llama_world_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
 target_include_directories(llama_world_core SYSTEM PUBLIC ${llama_description_INCLUDE_DIRS})

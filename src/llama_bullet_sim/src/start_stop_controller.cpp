@@ -70,12 +70,9 @@ void StartStopController::setCommand(const GaitCommand& command) {
     }
     return;
   }
-  llama_controller::GaitParams gait = gait_;
-  const GaitCommand first = llama_controller::clampToDomain(command, nullptr);
-  gait.frequency = first.f;
-  gait.dy = first.dy;
   // Reset now, at the last state seen, so that the start-up begins with this command.
-  trot_ = std::make_unique<llama_controller::TrotController>(description_, gait);
+  trot_ = std::make_unique<llama_controller::TrotController>(description_, gait_,
+                                                             llama_controller::clampToDomain(command, nullptr));
   trot_->reset(last_state_);
   started_by_command_ = true;
 }

@@ -48,7 +48,10 @@ std::optional<StrideRecord> StrideTracker::update(double time, const Pose2D& pos
     current_.startup = startup;
     current_.f = active.f;
     current_.dy = active.dy;
-    const bool same = has_previous_ && active.f == previous_.f && active.dy == previous_.dy;
+    current_.gait = active.gait;
+    current_.yaw = active.yaw;
+    current_.lateral = active.lateral;
+    const bool same = has_previous_ && active == previous_;
     current_.strides_since_change = startup ? 0 : (same ? previous_since_change_ + 1 : 0);
     has_previous_ = !startup;
     previous_ = active;

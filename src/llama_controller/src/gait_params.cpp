@@ -104,20 +104,60 @@ VirtualGains GaitParams::gains() const {
 
 TrajectoryShape GaitParams::shape() const { return {stroke_length, nominal_leg_length, flight_offset, duty_cycle}; }
 
+bool isGait(Gait gait) { return static_cast<int>(gait) < llama_world::kNumGaits; }
+
+GaitParameter gaitParameter(Gait gait) {
+  switch (gait) {
+    case Gait::kTurn:
+      return {"yaw", &GaitCommand::yaw, kControlDomain.yaw};
+    case Gait::kSidestep:
+      return {"lateral", &GaitCommand::lateral, kControlDomain.lateral};
+    case Gait::kTrot:
+      break;
+  }
+  return {"dy", &GaitCommand::dy, kControlDomain.dy};
+}
+
 Status checkInDomain(const GaitCommand& command) {
+  if (!isGait(command.gait)) {
+    return Status::failure("command gait " + std::to_string(static_cast<int>(command.gait)) + " is not a gait");
+  }
   Status s = checkValue("f", command.f, kControlDomain.frequency);
   if (!s.ok()) return Status::failure("command " + s.error);
-  s = checkValue("dy", command.dy, kControlDomain.dy);
-  if (!s.ok()) return Status::failure("command " + s.error);
-  return s;
+  for (int i = 0; i < llama_world::kNumGaits; ++i) {
+    const GaitParameter p = gaitParameter(static_cast<Gait>(i));
+    const double value = command.*p.member;
+    if (static_cast<Gait>(i) == command.gait) {
+      s = checkValue(p.key, value, p.bounds);
+      if (!s.ok()) return Status::failure("command " + s.error);
+    } else if (value != 0.0) {
+      return Status::failure(std::string("command ") + p.key + " is not a parameter of the " +
+                             llama_world::gaitName(command.gait));
+    }
+  }
+  return Status::success();
 }
 
 GaitCommand clampToDomain(const GaitCommand& command, std::string* warning) {
   const GaitCommand fallback;
   std::string report;
   GaitCommand result;
+  result.gait = command.gait;
+  if (!isGait(command.gait)) {
+    report = "gait " + std::to_string(static_cast<int>(command.gait)) + " is not a gait, using the trot";
+    result.gait = Gait::kTrot;
+  }
   result.f = clampReport("f", command.f, kControlDomain.frequency, fallback.f, &report);
-  result.dy = clampReport("dy", command.dy, kControlDomain.dy, fallback.dy, &report);
+  for (int i = 0; i < llama_world::kNumGaits; ++i) {
+    const GaitParameter p = gaitParameter(static_cast<Gait>(i));
+    const double value = command.*p.member;
+    if (static_cast<Gait>(i) == result.gait) {
+      result.*p.member = clampReport(p.key, value, p.bounds, 0.0, &report);
+    } else if (value != 0.0) {
+      report += (report.empty() ? "" : "; ") + std::string(p.key) + " is not a parameter of the " +
+                llama_world::gaitName(result.gait) + ", using 0";
+    }
+  }
   if (warning) *warning = report.empty() ? report : "command clamped: " + report;
   return result;
 }

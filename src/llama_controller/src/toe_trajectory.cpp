@@ -52,27 +52,51 @@ TrajectorySample ToeTrajectory::sample(double leg_phase) const {
   return s;
 }
 
+Eigen::Vector3d ToeTrajectory::point(double u, double h, const Eigen::Vector2d& stroke, double lateral_offset) const {
+  return {stroke.x() * u, lateral_offset + stroke.y() * u, -shape_.nominal_leg_length + shape_.flight_offset * h};
+}
+
 Eigen::Vector3d ToeTrajectory::point(double u, double h, double dy, double dy_sign, double lateral_offset,
                                      double stroke_scale) const {
-  // DY is a dimensionless turn gain: the toe moves DY metres sideways per metre of
-  // fore-aft stroke (docs/gait_calibration.md, "Reading of DY").
-  return {shape_.stroke_length * stroke_scale * u, lateral_offset + dy_sign * dy * shape_.stroke_length * u,
-          -shape_.nominal_leg_length + shape_.flight_offset * h};
+  return point(u, h, trotStroke(shape_, dy, dy_sign, stroke_scale), lateral_offset);
 }
 
 Eigen::Vector3d ToeTrajectory::standPoint(double lateral_offset) const {
-  return point(0.0, 0.0, 0.0, 0.0, lateral_offset);
+  return point(0.0, 0.0, Eigen::Vector2d::Zero(), lateral_offset);
+}
+
+ToeTarget ToeTrajectory::target(double leg_phase, double frequency, const Eigen::Vector2d& stroke,
+                                double lateral_offset) const {
+  const TrajectorySample s = sample(leg_phase);
+  ToeTarget t;
+  t.position = point(s.u, s.h, stroke, lateral_offset);
+  t.velocity = frequency * Eigen::Vector3d(stroke.x() * s.du, stroke.y() * s.du, shape_.flight_offset * s.dh);
+  t.stance = s.stance;
+  return t;
 }
 
 ToeTarget ToeTrajectory::target(double leg_phase, double frequency, double dy, double dy_sign, double lateral_offset,
                                 double stroke_scale) const {
-  const TrajectorySample s = sample(leg_phase);
-  ToeTarget t;
-  t.position = point(s.u, s.h, dy, dy_sign, lateral_offset, stroke_scale);
-  t.velocity = frequency * Eigen::Vector3d(shape_.stroke_length * stroke_scale * s.du,
-                                           dy_sign * dy * shape_.stroke_length * s.du, shape_.flight_offset * s.dh);
-  t.stance = s.stance;
-  return t;
+  return target(leg_phase, frequency, trotStroke(shape_, dy, dy_sign, stroke_scale), lateral_offset);
+}
+
+Eigen::Vector2d trotStroke(const TrajectoryShape& shape, double dy, double dy_sign, double stroke_scale) {
+  // DY is a dimensionless turn gain: the toe moves DY metres sideways per metre of
+  // fore-aft stroke (docs/gait_calibration.md, "Reading of DY").
+  return {shape.stroke_length * stroke_scale, dy_sign * dy * shape.stroke_length};
+}
+
+Eigen::Vector2d legStroke(const TrajectoryShape& shape, const GaitCommand& command, Leg leg, const Eigen::Vector2d& toe,
+                          double stroke_scale) {
+  switch (command.gait) {
+    case Gait::kTurn:
+      return command.yaw * Eigen::Vector2d(-toe.y(), toe.x());
+    case Gait::kSidestep:
+      return {0.0, command.lateral};
+    case Gait::kTrot:
+      break;
+  }
+  return trotStroke(shape, command.dy, dySign(leg), stroke_scale);
 }
 
 double innerStrokeScale(const TrajectoryShape& shape, double frequency, double dy, double yaw_rate, double gain,

@@ -22,8 +22,17 @@ const GaitParams& validated(const GaitParams& params) {
 
 // Phase samples per cycle for the workspace check, besides the three points.
 constexpr int kWorkspaceSamples = 400;
+// The turn's and the sidestep's fore-aft stroke correction removes this fraction of the last stride's
+// forward drift per stride: it settles within a few strides and never overshoots.
+constexpr double kDriftCorrectionGain = 0.5;
+// ... and is at most this fraction of L_stroke.
+constexpr double kDriftCorrectionLimit = 0.25;
 
 }  // namespace
+
+double lateralReference(const GaitCommand& command) {
+  return command.gait == Gait::kSidestep ? 2.0 * command.lateral * command.f : 0.0;
+}
 
 TrunkMotion trunkMotion(const RobotState& state) {
   const Eigen::Matrix3d rot = state.base_orientation.toRotationMatrix();
@@ -35,29 +44,35 @@ TrunkMotion trunkMotion(const RobotState& state) {
   return m;
 }
 
-Eigen::Vector3d trunkFeedbackOffset(const GaitParams& params, const Eigen::Vector3d& hip, const TrunkMotion& m) {
+Eigen::Vector3d trunkFeedbackOffset(const GaitParams& params, const Eigen::Vector3d& hip, const TrunkMotion& m,
+                                    double lateral_reference) {
   // Height of the hip above the trunk's level pose, small angles: y sin(roll) - x sin(pitch).
   const double height = hip.y() * m.roll - hip.x() * m.pitch;
   const double height_rate = hip.y() * m.angular_velocity.x() - hip.x() * m.angular_velocity.y();
   Eigen::Vector3d offset = Eigen::Vector3d::Zero();
-  offset.y() = params.lateral_velocity_gain * m.linear_velocity.y();
+  offset.y() = params.lateral_velocity_gain * (m.linear_velocity.y() - lateral_reference);
   // A toe target lower in the hip frame is a longer leg: it lifts a hip that is low.
   offset.z() = params.attitude_gain * height + params.attitude_damping * height_rate;
   return offset;
 }
 
 TrotController::TrotController(const RobotDescription& description, const GaitParams& params)
+    : TrotController(description, params, params.initialCommand()) {}
+
+TrotController::TrotController(const RobotDescription& description, const GaitParams& params,
+                               const GaitCommand& initial)
     : params_(validated(params)),
       gains_(params.gains()),
       trajectory_(params.shape()),
-      schedule_(params.startup_duration, params.initialCommand()),
+      schedule_(params.startup_duration, initial),
       legs_{LegKinematics(description.legs[0]), LegKinematics(description.legs[1]), LegKinematics(description.legs[2]),
             LegKinematics(description.legs[3])} {}
 
 void TrotController::reset(const RobotState& state) {
   schedule_.reset(state.time);
   status_.fill(LegStatus());
-  yaw_integral_ = yaw_duration_ = stride_yaw_rate_ = 0.0;
+  yaw_integral_ = yaw_duration_ = stride_yaw_rate_ = forward_integral_ = drift_correction_ = 0.0;
+  reference_start_ = reference_end_ = 0.0;
   last_time_ = state.time;
   started_ = true;
 }
@@ -80,7 +95,10 @@ ToeTarget TrotController::legTarget(Leg leg, double leg_phase, const LegKinemati
   const Eigen::Vector3d& hip = kinematics.geometry().abad_origin;
   const double stroke_scale = innerStrokeScale(trajectory_.shape(), command.f, command.dy, stride_yaw_rate_,
                                                params_.inner_stroke_gain, hip.y() + offset, hip.x());
-  target = trajectory_.target(leg_phase, command.f, command.dy, dySign(leg), offset, stroke_scale);
+  const Eigen::Vector2d toe(hip.x(), hip.y() + offset);
+  const Eigen::Vector2d stroke =
+      legStroke(trajectory_.shape(), command, leg, toe, stroke_scale) + Eigen::Vector2d(drift_correction_, 0.0);
+  target = trajectory_.target(leg_phase, command.f, stroke, offset);
   if (schedule_.strideIndex() == 1) {
     // Amplitude ramp a = stride phase over the first stride (da/dt = f).
     const Eigen::Vector3d stand = trajectory_.standPoint(offset);
@@ -91,17 +109,36 @@ ToeTarget TrotController::legTarget(Leg leg, double leg_phase, const LegKinemati
   return target;
 }
 
+void TrotController::updateDriftCorrection(double forward_velocity) {
+  const GaitCommand& command = schedule_.activeCommand();
+  if (command.gait == Gait::kTrot || schedule_.strideIndex() <= 1) {
+    drift_correction_ = 0.0;  // the trot's stroke is the paper's; stride 1 (the ramp) starts from rest
+    return;
+  }
+  // A trunk carried by the planted toes moves 2 f stroke per second (two sweeps per stride).
+  const double limit = kDriftCorrectionLimit * params_.stroke_length;
+  drift_correction_ =
+      std::clamp(drift_correction_ - kDriftCorrectionGain * forward_velocity / (2.0 * command.f), -limit, limit);
+}
+
 JointVector TrotController::update(const RobotState& state, double /*dt*/) {
   if (!started_) reset(state);
   const TrunkMotion motion = trunkMotion(state);
   // Mean yaw rate per stride, for the inner stroke (rectangle rule on the update steps).
   yaw_integral_ += motion.angular_velocity.z() * (state.time - last_time_);
+  forward_integral_ += motion.linear_velocity.x() * (state.time - last_time_);
   yaw_duration_ += state.time - last_time_;
   last_time_ = state.time;
   if (schedule_.advance(state.time) > 0) {
     stride_yaw_rate_ = yaw_duration_ > 0.0 ? yaw_integral_ / yaw_duration_ : 0.0;
-    yaw_integral_ = yaw_duration_ = 0.0;
+    const double forward_velocity = yaw_duration_ > 0.0 ? forward_integral_ / yaw_duration_ : 0.0;
+    yaw_integral_ = yaw_duration_ = forward_integral_ = 0.0;
+    updateDriftCorrection(forward_velocity);
+    reference_start_ = reference_end_;
+    reference_end_ = lateralReference(schedule_.activeCommand());
   }
+  // Over a stride whose command changed, the reference moves linearly to the new one, so no target jumps.
+  const double lateral_reference = reference_start_ + schedule_.stridePhase() * (reference_end_ - reference_start_);
   JointVector torques;
   for (Leg leg : kAllLegs) {
     const int i = static_cast<int>(leg);
@@ -116,7 +153,7 @@ JointVector TrotController::update(const RobotState& state, double /*dt*/) {
     s.phase = legPhase(leg, schedule_.stridePhase(), params_.duty_cycle);
     ToeTarget target = legTarget(leg, s.phase, kinematics);
     if (!schedule_.inStartup())
-      target.position += trunkFeedbackOffset(params_, kinematics.geometry().abad_origin, motion);
+      target.position += trunkFeedbackOffset(params_, kinematics.geometry().abad_origin, motion, lateral_reference);
     s.stance = target.stance;
     s.clamped = false;
     // Keep the target below the hip by at least the shortest reachable leg, so
@@ -171,21 +208,32 @@ Status TrotController::checkWorkspace(const RobotDescription& description, const
     };
     Status s = reachable(trajectory.standPoint(offset), "standing");
     if (!s.ok()) return s;
+    std::vector<double> phases = {trajectory.touchdownPhase(), trajectory.liftoffPhase(), trajectory.apexPhase()};
+    for (int k = 0; k < kWorkspaceSamples; ++k) phases.push_back(k / double(kWorkspaceSamples));
+    const Eigen::Vector3d& hip = kinematics.geometry().abad_origin;
+    const Eigen::Vector2d toe(hip.x(), hip.y() + offset);
+    // (command, stroke scale): the trot's outer stroke and its shortest inner one (yaw rate at the bound of
+    // innerStrokeScale()), then the other gaits at their bounds.
+    std::vector<std::pair<GaitCommand, double>> cases;
     for (double dy : {kControlDomain.dy.min, 0.0, kControlDomain.dy.max}) {
-      std::vector<double> phases = {trajectory.touchdownPhase(), trajectory.liftoffPhase(), trajectory.apexPhase()};
-      for (int k = 0; k < kWorkspaceSamples; ++k) phases.push_back(k / double(kWorkspaceSamples));
-      // The outer stroke and the shortest inner one (yaw rate at the bound of innerStrokeScale()).
-      const Eigen::Vector3d& hip = kinematics.geometry().abad_origin;
-      const double shortest = innerStrokeScale(params.shape(), params.frequency, dy, dy > 0.0 ? HUGE_VAL : -HUGE_VAL,
-                                               params.inner_stroke_gain, hip.y() + offset, hip.x());
-      for (double stroke_scale : {1.0, shortest}) {
-        for (double phase : phases) {
-          const ToeTarget t = trajectory.target(phase, params.frequency, dy, dySign(leg), offset, stroke_scale);
-          std::ostringstream where;
-          where << "at leg phase " << phase << " with dy " << dy << " and stroke scale " << stroke_scale;
-          s = reachable(t.position, where.str());
-          if (!s.ok()) return s;
-        }
+      cases.push_back({GaitCommand::trot(params.frequency, dy), 1.0});
+      cases.push_back({GaitCommand::trot(params.frequency, dy),
+                       innerStrokeScale(params.shape(), params.frequency, dy, dy > 0.0 ? HUGE_VAL : -HUGE_VAL,
+                                        params.inner_stroke_gain, toe.y(), toe.x())});
+    }
+    for (double yaw : {kControlDomain.yaw.min, kControlDomain.yaw.max})
+      cases.push_back({GaitCommand::turn(params.frequency, yaw), 1.0});
+    for (double lateral : {kControlDomain.lateral.min, kControlDomain.lateral.max})
+      cases.push_back({GaitCommand::sidestep(params.frequency, lateral), 1.0});
+    for (const auto& [command, stroke_scale] : cases) {
+      const Eigen::Vector2d stroke = legStroke(params.shape(), command, leg, toe, stroke_scale);
+      for (double phase : phases) {
+        const ToeTarget t = trajectory.target(phase, params.frequency, stroke, offset);
+        std::ostringstream where;
+        where << "at leg phase " << phase << " of the " << llama_world::gaitName(command.gait) << " (dy " << command.dy
+              << ", yaw " << command.yaw << ", lateral " << command.lateral << ", stroke scale " << stroke_scale << ")";
+        s = reachable(t.position, where.str());
+        if (!s.ok()) return s;
       }
     }
   }

@@ -226,5 +226,57 @@ TEST(ControlDomainTest, CheckRejectsOutsideNamingTheComponent) {
   EXPECT_TRUE(mentions(checkInDomain({3.0, std::nan("")}), "dy"));
 }
 
+TEST(ControlDomainTest, EachGaitHasItsOwnParameterAndTheOthersMustBeZero) {
+  EXPECT_TRUE(checkInDomain(GaitCommand::turn(4.74, -0.3)).ok());
+  EXPECT_TRUE(checkInDomain(GaitCommand::sidestep(2.5, 0.08)).ok());
+  EXPECT_TRUE(mentions(checkInDomain(GaitCommand::turn(3.0, 0.31)), "yaw = 0.31"));
+  EXPECT_TRUE(mentions(checkInDomain(GaitCommand::sidestep(3.0, -0.09)), "lateral = -0.09"));
+  EXPECT_TRUE(mentions(checkInDomain(GaitCommand::sidestep(2.0, 0.05)), "f = 2"));
+  GaitCommand mixed = GaitCommand::turn(3.0, 0.2);
+  mixed.dy = 0.05;
+  EXPECT_TRUE(mentions(checkInDomain(mixed), "dy is not a parameter of the turn"));
+  GaitCommand unknown;
+  unknown.gait = static_cast<Gait>(7);
+  EXPECT_TRUE(mentions(checkInDomain(unknown), "gait 7 is not a gait"));
+  EXPECT_STREQ(gaitParameter(Gait::kTrot).key, "dy");
+  EXPECT_STREQ(gaitParameter(Gait::kTurn).key, "yaw");
+  EXPECT_STREQ(gaitParameter(Gait::kSidestep).key, "lateral");
+}
+
+TEST(ControlDomainTest, ClampKeepsTheGaitClampsItsParameterAndClearsTheOthers) {
+  std::string warning;
+  GaitCommand c = clampToDomain(GaitCommand::turn(5.0, -0.5), &warning);
+  EXPECT_EQ(c, GaitCommand::turn(kControlDomain.frequency.max, kControlDomain.yaw.min));
+  EXPECT_NE(warning.find("yaw -0.5"), std::string::npos) << warning;
+
+  GaitCommand mixed = GaitCommand::sidestep(3.0, 0.05);
+  mixed.yaw = 0.1;
+  c = clampToDomain(mixed, &warning);
+  EXPECT_EQ(c, GaitCommand::sidestep(3.0, 0.05));
+  EXPECT_NE(warning.find("yaw is not a parameter of the sidestep, using 0"), std::string::npos) << warning;
+
+  GaitCommand unknown = GaitCommand::trot(3.0, 0.1);
+  unknown.gait = static_cast<Gait>(200);
+  c = clampToDomain(unknown, &warning);
+  EXPECT_EQ(c, GaitCommand::trot(3.0, 0.1));
+  EXPECT_NE(warning.find("gait 200 is not a gait, using the trot"), std::string::npos) << warning;
+
+  c = clampToDomain(GaitCommand::sidestep(3.0, std::nan("")), &warning);
+  EXPECT_EQ(c, GaitCommand::sidestep(3.0, 0.0));
+  EXPECT_NE(warning.find("lateral nan"), std::string::npos) << warning;
+}
+
+TEST(GaitNames, RoundTripAndRejectUnknownNames) {
+  for (int i = 0; i < llama_world::kNumGaits; ++i) {
+    Gait g = Gait::kTrot;
+    ASSERT_TRUE(llama_world::parseGait(llama_world::gaitName(static_cast<Gait>(i)), &g));
+    EXPECT_EQ(g, static_cast<Gait>(i));
+  }
+  Gait g = Gait::kTurn;
+  EXPECT_FALSE(llama_world::parseGait("gallop", &g));
+  EXPECT_EQ(g, Gait::kTurn);
+  EXPECT_STREQ(llama_world::gaitName(static_cast<Gait>(9)), "unknown");
+}
+
 }  // namespace
 }  // namespace llama_controller

@@ -120,6 +120,51 @@ TEST(ToeTrajectoryTest, PositiveDyYawsTheBodyLeft) {
   EXPECT_EQ(dySign(Leg::kRearRight), -1.0);
 }
 
+TEST(ToeTrajectoryTest, TheTrotsStrokeVectorGivesBitForBitTheTrotsTarget) {
+  const ToeTrajectory t(tableII());
+  const Eigen::Vector2d toe(0.3, 0.18);
+  for (double phase : {0.0, 0.13, 0.4, 0.77}) {
+    for (double k : {1.0, 0.8}) {
+      const ToeTarget trot = t.target(phase, kF, kDy, -1.0, kOffset, k);
+      const ToeTarget general = t.target(phase, kF, trotStroke(tableII(), kDy, -1.0, k), kOffset);
+      EXPECT_EQ(trot.position, general.position);
+      EXPECT_EQ(trot.velocity, general.velocity);
+      EXPECT_EQ(legStroke(tableII(), GaitCommand::trot(kF, kDy), Leg::kRearLeft, toe, k),
+                trotStroke(tableII(), kDy, -1.0, k));
+    }
+  }
+}
+
+TEST(ToeTrajectoryTest, TurnStrokesRotateEveryPlantedToeAboutTheTrunkCentre) {
+  // In stance a toe moves by -stroke relative to the trunk: a rotation by +yaw of the trunk about its centre.
+  const ToeTrajectory t(tableII());
+  for (double yaw : {0.3, 0.1, -0.2}) {
+    for (Leg leg : kAllLegs) {
+      const bool front = dySign(leg) > 0, left = leg == Leg::kFrontLeft || leg == Leg::kRearLeft;
+      const Eigen::Vector2d toe(front ? 0.3 : -0.3, left ? 0.18 : -0.18);
+      const Eigen::Vector2d stroke = legStroke(tableII(), GaitCommand::turn(kF, yaw), leg, toe);
+      EXPECT_NEAR(stroke.dot(toe), 0.0, 1e-15);  // tangential
+      EXPECT_NEAR(stroke.norm(), std::abs(yaw) * toe.norm(), 1e-15);
+      const double rotation = toe.x() * stroke.y() - toe.y() * stroke.x();  // trunk point's motion about the centre
+      EXPECT_GT(rotation * yaw, 0.0) << "yaw " << yaw << " leg " << static_cast<int>(leg);
+      // The toe sweeps from +stroke/2 at touchdown to -stroke/2 at lift-off, on the ground line.
+      const Eigen::Vector3d td = t.target(t.touchdownPhase(), kF, stroke, kOffset).position;
+      const Eigen::Vector3d lo = t.target(t.liftoffPhase() - 1e-12, kF, stroke, kOffset).position;
+      EXPECT_NEAR((td - lo).head<2>().x(), stroke.x(), 1e-9);
+      EXPECT_NEAR((td - lo).head<2>().y(), stroke.y(), 1e-9);
+      EXPECT_NEAR(td.z(), lo.z(), 1e-12);
+    }
+  }
+}
+
+TEST(ToeTrajectoryTest, SidestepStrokeIsTheSameLateralLineForEveryLeg) {
+  for (Leg leg : kAllLegs) {
+    const Eigen::Vector2d stroke =
+        legStroke(tableII(), GaitCommand::sidestep(kF, -0.06), leg, Eigen::Vector2d(0.3, 0.18), 0.5);
+    EXPECT_EQ(stroke, Eigen::Vector2d(0.0, -0.06));  // no stroke scale: that is the trot's inner stroke
+  }
+}
+
 TEST(ToeTrajectoryTest, TurnGainIsLateralDisplacementPerUnitOfStroke) {
   // DY is dimensionless: over the stance every toe moves DY metres sideways per
   // metre of fore-aft travel, front legs to the right and rear legs to the left for DY > 0.

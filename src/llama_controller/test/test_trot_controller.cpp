@@ -203,6 +203,79 @@ TEST_F(TrotControllerTest, TrotsDiagonalPairsWithCommandsAtBoundariesAndContinuo
   }
 }
 
+TEST_F(TrotControllerTest, GaitSwitchesTakeEffectAtBoundariesAndMoveNoTarget) {
+  const GaitParams params;
+  TrotController c(description_, params);
+  const std::vector<GaitCommand> sequence = {GaitCommand::turn(4.74, 0.3),      GaitCommand::sidestep(2.5, -0.08),
+                                             GaitCommand::turn(3.0, -0.3),      GaitCommand::trot(4.74, 0.12),
+                                             GaitCommand::sidestep(4.74, 0.08), GaitCommand::trot(2.5, -0.12),
+                                             GaitCommand::turn(2.5, 0.0)};
+  size_t next = 0;
+  std::vector<Eigen::Vector3d> previous(kNumLegs);
+  double largest_jump = 0.0;
+  int last_stride = 0;
+  std::vector<Gait> seen;
+  for (int k = 0; k <= static_cast<int>(std::lround(6.0 / kDt)); ++k) {
+    const double t = k * kDt;
+    c.update(standingState(c, t), kDt);
+    if (c.strideIndex() != last_stride) {
+      last_stride = c.strideIndex();
+      seen.push_back(c.activeCommand().gait);
+      // One new command per stride, each taking effect at the next boundary.
+      if (next < sequence.size()) c.setCommand(sequence[next++]);
+      EXPECT_TRUE(c.lastCommandWarning().empty()) << c.lastCommandWarning();
+    }
+    for (Leg leg : kAllLegs) {
+      const LegStatus& status = c.legStatus(leg);
+      EXPECT_FALSE(status.clamped) << "t = " << t;
+      if (k > 0) largest_jump = std::max(largest_jump, (status.toe_target - previous[static_cast<int>(leg)]).norm());
+      previous[static_cast<int>(leg)] = status.toe_target;
+    }
+  }
+  ASSERT_EQ(next, sequence.size());
+  ASSERT_GE(seen.size(), sequence.size() + 1);
+  for (size_t i = 0; i < sequence.size(); ++i) EXPECT_EQ(seen[i + 1], sequence[i].gait) << "stride " << i + 2;
+  // At most the fastest target's travel in one step (a switch at touchdown instead of mid-stance jumps by cm).
+  EXPECT_LT(largest_jump, 2.5e-3);
+  EXPECT_EQ(c.driftCorrection(), 0.0);  // the standing state does not move
+}
+
+TEST_F(TrotControllerTest, TurnAndSidestepCorrectTheForeAftDriftAndTheTrotDoesNot) {
+  const GaitParams params;
+  for (const GaitCommand& command :
+       {GaitCommand::turn(4.0, 0.2), GaitCommand::sidestep(4.0, 0.05), GaitCommand::trot(4.0, 0.1)}) {
+    TrotController c(description_, params, command);
+    double previous = 0.0;
+    for (int k = 0; k <= static_cast<int>(std::lround(4.0 / kDt)); ++k) {
+      RobotState state = standingState(c, k * kDt);
+      state.base_linear_velocity = Eigen::Vector3d(-0.1, 0.0, 0.0);  // drifting backwards
+      c.update(state, kDt);
+      if (command.gait == Gait::kTrot) {
+        ASSERT_EQ(c.driftCorrection(), 0.0);
+        continue;
+      }
+      // The forward stroke grows stride by stride up to its limit, L_stroke / 4.
+      EXPECT_GE(c.driftCorrection(), previous);
+      EXPECT_LE(c.driftCorrection(), 0.25 * params.stroke_length + 1e-15);
+      previous = c.driftCorrection();
+    }
+    if (command.gait != Gait::kTrot) EXPECT_DOUBLE_EQ(previous, 0.25 * params.stroke_length);
+  }
+}
+
+TEST(TrunkFeedback, TheSidestepHoldsTheLateralSpeedItsStrokeCarriesInsteadOfBrakingIt) {
+  EXPECT_EQ(lateralReference(GaitCommand::trot(4.0, 0.1)), 0.0);
+  EXPECT_EQ(lateralReference(GaitCommand::turn(4.0, 0.2)), 0.0);
+  EXPECT_DOUBLE_EQ(lateralReference(GaitCommand::sidestep(4.0, -0.05)), -0.4);
+  const GaitParams params;
+  TrunkMotion motion;
+  motion.linear_velocity.y() = -0.4;
+  EXPECT_EQ(trunkFeedbackOffset(params, Eigen::Vector3d(0.3, 0.1, 0.0), motion, -0.4).y(), 0.0);
+  // Faster than the reference: the feet land further out in the direction of motion, which brakes it.
+  EXPECT_DOUBLE_EQ(trunkFeedbackOffset(params, Eigen::Vector3d(0.3, 0.1, 0.0), motion, -0.2).y(),
+                   params.lateral_velocity_gain * -0.2);
+}
+
 TEST_F(TrotControllerTest, OutOfDomainCommandIsClampedWithAWarning) {
   TrotController c(description_, GaitParams());
   c.update(standingState(c, 0.0), kDt);

@@ -17,8 +17,13 @@ using llama_world::wrapAngle;
 
 namespace {
 
-bool finite(const GaitCommand& c) { return std::isfinite(c.f) && std::isfinite(c.dy); }
-bool same(const GaitCommand& a, const GaitCommand& b) { return a.f == b.f && a.dy == b.dy; }
+bool finite(const GaitCommand& c) {
+  return std::isfinite(c.f) && std::isfinite(c.dy) && std::isfinite(c.yaw) && std::isfinite(c.lateral);
+}
+
+/// What a sweep of @p gait measures its parameter by: the yaw rate, or for the sidestep the lateral speed.
+double response(Gait gait, const GaitMetrics& m) { return gait == Gait::kSidestep ? m.lateral_speed : m.yaw_rate; }
+double parameter(const GaitCommand& c) { return c.*llama_controller::gaitParameter(c.gait).member; }
 
 /// Accumulates the window metrics step by step.
 class WindowMeter {
@@ -43,6 +48,7 @@ class WindowMeter {
     last_ = p;
     const double dx = p.x - p0_.x, dy = p.y - p0_.y;
     m_.lateral_drift = std::max(m_.lateral_drift, std::abs(-dx * std::sin(p0_.yaw) + dy * std::cos(p0_.yaw)));
+    m_.max_displacement = std::max(m_.max_displacement, std::hypot(dx, dy));
     m_.max_yaw_deviation = std::max(m_.max_yaw_deviation, std::abs(yaw - yaw0_));
     const double cos_tilt = (st.base_orientation * Eigen::Vector3d::UnitZ()).z();
     m_.max_tilt = std::max(m_.max_tilt, std::acos(std::clamp(cos_tilt, -1.0, 1.0)));
@@ -58,6 +64,7 @@ class WindowMeter {
     out->window_end = sim.time();
     out->strides = m_.strides;
     out->lateral_drift = m_.lateral_drift;
+    out->max_displacement = m_.max_displacement;
     out->max_yaw_deviation = m_.max_yaw_deviation;
     out->max_tilt = m_.max_tilt;
     out->distance = distance_;
@@ -99,6 +106,11 @@ Status GaitExperiment::validate() const {
   }
   if (initial_command && !finite(*initial_command)) return Status::failure("initial command must be finite");
   if (turn_command && !finite(*turn_command)) return Status::failure("turn command must be finite");
+  for (const TimedCommand& c : switches) {
+    if (!(std::isfinite(c.time) && c.time >= 0.0) || !finite(c.command)) {
+      return Status::failure("switch commands need a finite time >= 0 and finite values");
+    }
+  }
   return sim.validate();
 }
 
@@ -114,6 +126,10 @@ Status runGaitExperiment(const GaitExperiment& e, GaitRunResult* result) {
   GaitCommand measured = controller.activeCommand();
   if (e.initial_command) measured = sim->setCommand(*e.initial_command);
   bool turn_sent = !e.turn_command;
+  std::vector<TimedCommand> switches = e.switches;
+  std::stable_sort(switches.begin(), switches.end(),
+                   [](const TimedCommand& a, const TimedCommand& b) { return a.time < b.time; });
+  size_t next_switch = 0;
   int first_index = -1;  // first stride run with the measured command
   int last_index = controller.strideIndex();
   double yaw = sim->pose().yaw, last_yaw = yaw;  // unwrapped
@@ -136,6 +152,12 @@ Status runGaitExperiment(const GaitExperiment& e, GaitRunResult* result) {
       turn_sent = true;
       first_index = -1;
     }
+    while (next_switch < switches.size() && sim->firstStrideStart() >= 0.0 &&
+           sim->time() >= sim->firstStrideStart() + switches[next_switch].time - 1e-9) {
+      measured = sim->setCommand(switches[next_switch++].command);
+      first_index = -1;
+      window = WindowMeter();
+    }
     sim->step();
     const Pose2D p = sim->pose();
     yaw += wrapAngle(p.yaw - last_yaw);
@@ -143,7 +165,7 @@ Status runGaitExperiment(const GaitExperiment& e, GaitRunResult* result) {
     const int index = controller.strideIndex();
     const int boundaries = index - last_index;
     last_index = index;
-    if (turn_sent && first_index < 0 && index >= 1 && same(controller.activeCommand(), measured)) first_index = index;
+    if (turn_sent && first_index < 0 && index >= 1 && controller.activeCommand() == measured) first_index = index;
     if (window.open()) {
       window.update(*sim, yaw, boundaries);
     } else if (first_index >= 0 && index >= first_index + 1) {
@@ -183,15 +205,29 @@ std::vector<double> rangeOfMotionTurnGains() {
   return dy;
 }
 
-Status runGaitSweep(const GaitExperiment& base, const std::vector<double>& frequencies,
-                    const std::vector<double>& turn_gains, int jobs,
+std::vector<double> rangeOfMotionValues(Gait gait) {
+  const llama_controller::Bounds b = llama_controller::gaitParameter(gait).bounds;
+  std::vector<double> values;
+  for (int k = -6; k <= 6; ++k) values.push_back(b.max * k / 6.0);
+  if (gait == Gait::kTrot) return rangeOfMotionTurnGains();  // the paper's grid, exactly
+  return values;
+}
+
+Status runGaitSweep(const GaitExperiment& base, Gait gait, const std::vector<double>& frequencies,
+                    const std::vector<double>& values, int jobs,
                     const std::function<void(const SweepPoint&, int done, int total)>& progress,
                     std::vector<SweepPoint>* points) {
   if (jobs < 1) return Status::failure("jobs must be at least 1");
-  if (frequencies.empty() || turn_gains.empty()) return Status::failure("the sweep needs frequencies and turn gains");
+  if (!llama_controller::isGait(gait)) return Status::failure("the sweep needs one of the gaits");
+  if (frequencies.empty() || values.empty()) return Status::failure("the sweep needs frequencies and values");
   std::vector<SweepPoint> grid;
   for (double f : frequencies) {
-    for (double dy : turn_gains) grid.push_back({f, dy, {}});
+    for (double value : values) {
+      SweepPoint p;
+      p.command = GaitCommand{f, 0.0, gait};
+      p.command.*llama_controller::gaitParameter(gait).member = value;
+      grid.push_back(p);
+    }
   }
   const int total = static_cast<int>(grid.size());
   std::atomic<int> next{0};
@@ -201,8 +237,8 @@ Status runGaitSweep(const GaitExperiment& base, const std::vector<double>& frequ
   auto work = [&]() {
     for (int i = next++; i < total; i = next++) {
       GaitExperiment e = base;
-      e.initial_command = GaitCommand{grid[i].f, 0.0};
-      e.turn_command = GaitCommand{grid[i].f, grid[i].dy};
+      e.initial_command = GaitCommand{grid[i].command.f, 0.0};
+      e.turn_command = grid[i].command;
       const Status s = runGaitExperiment(e, &grid[i].result);
       std::lock_guard<std::mutex> lock(mutex);
       if (!s.ok() && error.ok()) error = s;
@@ -221,14 +257,15 @@ Status runGaitSweep(const GaitExperiment& base, const std::vector<double>& frequ
 
 SweepTrends checkSweepTrends(const std::vector<SweepPoint>& points) {
   SweepTrends t;
-  std::vector<double> frequencies;
+  std::vector<std::pair<Gait, double>> groups;  // (gait, f)
   for (const SweepPoint& p : points) {
-    if (std::find(frequencies.begin(), frequencies.end(), p.f) == frequencies.end()) frequencies.push_back(p.f);
+    const std::pair<Gait, double> g(p.command.gait, p.command.f);
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
   }
-  for (double f : frequencies) {
+  for (const auto& [gait, f] : groups) {
     std::vector<const SweepPoint*> up;
     for (const SweepPoint& p : points) {
-      if (p.f != f) continue;
+      if (p.command.gait != gait || p.command.f != f) continue;
       ++t.runs;
       const GaitMetrics& m = p.result.metrics;
       if (m.fell || !m.window_reached) {
@@ -236,17 +273,20 @@ SweepTrends checkSweepTrends(const std::vector<SweepPoint>& points) {
         continue;
       }
       up.push_back(&p);
-      if (p.dy != 0.0 && (m.yaw_rate > 0.0) != (p.dy > 0.0)) ++t.sign_violations;
+      const double value = parameter(p.command);
+      if (value != 0.0 && (response(gait, m) > 0.0) != (value > 0.0)) ++t.sign_violations;
     }
     for (int side : {1, -1}) {
       std::vector<const SweepPoint*> branch;
       for (const SweepPoint* p : up) {
-        if (side * p->dy >= 0.0) branch.push_back(p);
+        if (side * parameter(p->command) >= 0.0) branch.push_back(p);
       }
-      std::sort(branch.begin(), branch.end(),
-                [](const SweepPoint* a, const SweepPoint* b) { return std::abs(a->dy) < std::abs(b->dy); });
+      std::sort(branch.begin(), branch.end(), [](const SweepPoint* a, const SweepPoint* b) {
+        return std::abs(parameter(a->command)) < std::abs(parameter(b->command));
+      });
       for (size_t i = 1; i < branch.size(); ++i) {
-        if (std::abs(branch[i]->result.metrics.yaw_rate) <= std::abs(branch[i - 1]->result.metrics.yaw_rate)) {
+        if (std::abs(response(gait, branch[i]->result.metrics)) <=
+            std::abs(response(gait, branch[i - 1]->result.metrics))) {
           ++t.monotony_violations;
         }
       }
@@ -255,11 +295,12 @@ SweepTrends checkSweepTrends(const std::vector<SweepPoint>& points) {
       for (size_t j = i + 1; j < up.size(); ++j) {
         const GaitMetrics& a = up[i]->result.metrics;
         const GaitMetrics& b = up[j]->result.metrics;
-        if (std::abs(a.yaw_rate) == std::abs(b.yaw_rate)) continue;
-        const GaitMetrics& slow = std::abs(a.yaw_rate) < std::abs(b.yaw_rate) ? a : b;
+        if (std::abs(response(gait, a)) == std::abs(response(gait, b))) continue;
+        const GaitMetrics& slow = std::abs(response(gait, a)) < std::abs(response(gait, b)) ? a : b;
         const GaitMetrics& fast = &slow == &a ? b : a;
         ++t.pairs;
-        if (fast.forward_speed > slow.forward_speed) ++t.speed_violations;
+        // Fig. 5b: turning costs forward speed. Only the trot moves forward.
+        if (gait == Gait::kTrot && fast.forward_speed > slow.forward_speed) ++t.speed_violations;
         if (fast.power < slow.power) ++t.power_violations;
       }
     }

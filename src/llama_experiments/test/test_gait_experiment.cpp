@@ -166,8 +166,7 @@ TEST(GaitCost, IsEquationFive) {
 
 SweepPoint point(double f, double dy, double omega, double v, double p, bool fell = false) {
   SweepPoint s;
-  s.f = f;
-  s.dy = dy;
+  s.command = GaitCommand::trot(f, dy);
   s.result.metrics.window_reached = true;
   s.result.metrics.fell = fell;
   s.result.metrics.yaw_rate = omega;

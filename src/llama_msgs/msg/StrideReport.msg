@@ -7,7 +7,10 @@ uint32 strides_since_change        # strides since the gait last changed: 0 for 
                                    # command and for the first after the start-up, 1 for the next, ...
                                    # (the settling strides train leaves out, see stride_model docs)
 float64 f                          # commanded frequency during the stride [Hz]
-float64 dy                         # commanded turn gain DY during the stride [-]
+float64 dy                         # commanded turn gain DY during the stride [-] (trot)
+uint8 gait                         # commanded gait (llama_msgs/GaitCommand's TROT, TURN, SIDESTEP)
+float64 yaw                        # commanded toe sweep rotation [rad] (turn)
+float64 lateral                    # commanded lateral toe sweep [m] (sidestep)
 float64 duration                   # measured stride duration [s]
 geometry_msgs/Pose2D start_pose    # trunk pose at the stride start [m, m, rad]
 geometry_msgs/Pose2D end_pose      # trunk pose at the stride end [m, m, rad]

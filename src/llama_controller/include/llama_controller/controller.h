@@ -12,6 +12,7 @@ namespace llama_controller {
 using llama_description::JointVector;
 using llama_description::kNumJoints;
 using llama_description::kNumLegs;
+using llama_world::Gait;
 using llama_world::GaitCommand;
 
 /// Measured state handed to a controller every physics step (world = odom frame).

@@ -66,20 +66,36 @@ const std::array<GaitParamInfo, kNumGaitParams>& gaitParamTable();
 /// The bounds read from a gait file, in gaitParamTable() order.
 using GaitBounds = std::array<Bounds, kNumGaitParams>;
 
-/// Control domain of the high-level command (Section III-A, DESIGN.md).
+/// Control domain of the high-level command (Section III-A, DESIGN.md), per gait: f for every gait,
+/// then each gait's own parameter (docs/controller.md "Gaits").
 struct ControlDomain {
   Bounds frequency{2.5, 4.74};  //!< f [Hz]
-  Bounds dy{-0.12, 0.12};       //!< DY [-]
+  Bounds dy{-0.12, 0.12};       //!< DY [-] (trot)
+  Bounds yaw{-0.30, 0.30};      //!< toe sweep rotation [rad] (turn)
+  Bounds lateral{-0.08, 0.08};  //!< lateral toe sweep [m] (sidestep)
 };
 constexpr ControlDomain kControlDomain{};
 
-/// Fails with a message naming f or dy when @p command is outside the control
-/// domain or not finite (for the planner and the stride model, which reject).
+/// The one parameter of a gait besides f.
+struct GaitParameter {
+  const char* key;              //!< "dy", "yaw" or "lateral"
+  double GaitCommand::*member;  //!< its field
+  Bounds bounds;                //!< its control domain
+};
+/// The parameter of @p gait, one of the kNumGaits gaits.
+GaitParameter gaitParameter(Gait gait);
+/// True when @p gait is one of the gaits (a number read from a message may not be).
+bool isGait(Gait gait);
+
+/// Fails with a message naming the field when @p command is outside its gait's control domain, not
+/// finite, sets the parameter of another gait, or names no gait (for the planner and the stride
+/// model, which reject).
 Status checkInDomain(const GaitCommand& command);
-/// Clamps @p command into the control domain (for the simulator's command
-/// topic, which clamps and warns). A NaN component is replaced by the default
-/// command's value (f = 4.74 Hz, dy = 0). @p warning (may be null) is set to a
-/// one-line description of what was changed, or cleared when nothing was.
+/// Clamps @p command into its gait's control domain (for the simulator's command topic, which
+/// clamps and warns). A NaN component is replaced by the default command's value (f = 4.74 Hz,
+/// parameter 0), another gait's parameter is cleared, and a command that names no gait becomes a
+/// trot. @p warning (may be null) is set to a one-line description of what was changed, or cleared
+/// when nothing was.
 GaitCommand clampToDomain(const GaitCommand& command, std::string* warning);
 
 /// Loads a gait file. Each key of gaitParamTable() must be present as

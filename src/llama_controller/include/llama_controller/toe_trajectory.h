@@ -3,10 +3,13 @@
 #include <Eigen/Core>
 
 #include "llama_description/robot_description.h"
+#include "llama_world/gait_command.h"
 
 namespace llama_controller {
 
 using llama_description::Leg;
+using llama_world::Gait;
+using llama_world::GaitCommand;
 
 /// The 3-point trajectory of one toe over one gait cycle, normalised: fore-aft
 /// coordinate u in units of L_stroke (+ = forward), lift h in units of L_off.
@@ -52,18 +55,26 @@ struct TrajectoryShape {
 /// the horizontal plane (6.8 deg at the control domain's |DY| = 0.12).
 /// A stroke scale k (innerStrokeScale(), 1 by default) shortens the fore-aft
 /// excursion alone: x = k L_stroke u, y and z unchanged; k = 1 is the above.
+///
+/// In general the horizontal part is a stroke vector d (legStroke(): the trunk's displacement over
+/// the ground that one stance implies at that toe): x = d_x u, y = o + d_y u. The trot's is
+/// trotStroke() = (k L_stroke, s DY L_stroke); the turn's and the sidestep's are in legStroke().
 class ToeTrajectory {
  public:
   explicit ToeTrajectory(const TrajectoryShape& shape);
 
   /// Normalised sample; @p leg_phase is wrapped into [0, 1).
   TrajectorySample sample(double leg_phase) const;
-  /// Toe position and velocity (velocity = frequency * d/d(phase)); @p stroke_scale: k above.
+  /// Toe position and velocity (velocity = frequency * d/d(phase)) for the stroke vector @p stroke [m].
+  ToeTarget target(double leg_phase, double frequency, const Eigen::Vector2d& stroke, double lateral_offset) const;
+  /// The same for the trot's stroke; @p stroke_scale: k above.
   ToeTarget target(double leg_phase, double frequency, double dy, double dy_sign, double lateral_offset,
                    double stroke_scale = 1.0) const;
   /// Standing point (u, h) = (0, 0): the toe straight below the hip pitch joint at L_nom.
   Eigen::Vector3d standPoint(double lateral_offset) const;
-  /// Hip-frame position of normalised (u, h).
+  /// Hip-frame position of normalised (u, h) for the stroke vector @p stroke [m].
+  Eigen::Vector3d point(double u, double h, const Eigen::Vector2d& stroke, double lateral_offset) const;
+  /// The same for the trot's stroke.
   Eigen::Vector3d point(double u, double h, double dy, double dy_sign, double lateral_offset,
                         double stroke_scale = 1.0) const;
 
@@ -77,6 +88,16 @@ class ToeTrajectory {
   TrajectoryShape shape_;
 };
 
+/// The trot's stroke vector of one leg: (k L_stroke, s DY L_stroke), @p dy_sign = s (dySign()), @p stroke_scale = k.
+Eigen::Vector2d trotStroke(const TrajectoryShape& shape, double dy, double dy_sign, double stroke_scale = 1.0);
+/// The stroke vector of @p leg under @p command (ToeTrajectory), whose standing toe is at @p toe (base_link x, y) [m]:
+///  - trot: trotStroke() with the leg's dySign() and @p stroke_scale;
+///  - turn: yaw (-toe_y, toe_x), the displacement of the trunk point above the toe in a rotation by `yaw`
+///    about the trunk centre, so every planted toe sweeps the same angle and the trunk turns on the spot
+///    (+ yaw: CCW, as + DY);
+///  - sidestep: (0, lateral) for every leg.
+Eigen::Vector2d legStroke(const TrajectoryShape& shape, const GaitCommand& command, Leg leg, const Eigen::Vector2d& toe,
+                          double stroke_scale = 1.0);
 /// +1 for the front legs, -1 for the rear legs: with DY > 0 the front toes
 /// sweep right and the rear toes left during stance, which yaws the body left (CCW).
 double dySign(Leg leg);

@@ -42,7 +42,13 @@ TrunkMotion trunkMotion(const RobotState& state);
 /// placement: a stance foot ahead of the sideways motion brakes it, a swing foot lands there), and down by
 /// attitude_gain x (the height error of the leg's hip from roll and pitch) plus attitude_damping x
 /// its rate (the leg lengthens under a hip that is low). @p hip: the leg's ab/ad joint in base_link.
-Eigen::Vector3d trunkFeedbackOffset(const GaitParams& params, const Eigen::Vector3d& hip, const TrunkMotion& motion);
+Eigen::Vector3d trunkFeedbackOffset(const GaitParams& params, const Eigen::Vector3d& hip, const TrunkMotion& motion,
+                                    double lateral_reference = 0.0);
+
+/// The lateral velocity the trunk feedback holds the trunk to under @p command [m/s]: 0, except in a sidestep,
+/// where it is the speed of a trunk carried by the planted toes without slip, two sweeps per stride
+/// (2 lateral f); the feedback then damps the sway about that speed instead of braking the step.
+double lateralReference(const GaitCommand& command);
 
 /// The trot controller of Section II-B-2: per leg a virtual RRP leg with PD
 /// on (R, phi, psi) (Table II gains) mapped to joint torques by J^T, tracking
@@ -58,8 +64,12 @@ class TrotController : public Controller {
  public:
   /// @throws std::invalid_argument when params.validate() fails (message = its error).
   TrotController(const llama_description::RobotDescription& description, const GaitParams& params);
+  /// The same with @p initial as the first stride's command instead of params.initialCommand() (e.g. a
+  /// turn, which a gait file cannot name).
+  TrotController(const llama_description::RobotDescription& description, const GaitParams& params,
+                 const GaitCommand& initial);
 
-  /// Starts the start-up phase at state.time with the initial command (params.frequency, params.dy).
+  /// Starts the start-up phase at state.time with the initial command.
   void reset(const RobotState& state) override;
   /// Joint torques [N m] for state at state.time (dt is not integrated: the
   /// clock is state.time). Calls reset() itself on the first call.
@@ -77,6 +87,9 @@ class TrotController : public Controller {
   /// Mean yaw rate of the trunk (its own z axis) over the previous stride [rad/s], 0 in stride 0 and
   /// after reset(); the inner stroke of the current stride uses it.
   double strideYawRate() const { return stride_yaw_rate_; }
+  /// Fore-aft stroke added to every leg's in a turn or sidestep [m] (0 in the trot): a stride-to-stride
+  /// integrator that removes half the previous stride's mean forward velocity, at most L_stroke / 4.
+  double driftCorrection() const { return drift_correction_; }
   /// Phase of the current stride [0, 1), 0 during start-up.
   double stridePhase() const { return schedule_.stridePhase(); }
   const TrotSchedule& schedule() const { return schedule_; }
@@ -87,13 +100,15 @@ class TrotController : public Controller {
   /// a good initial pose for the simulator. @pre checkWorkspace() succeeded.
   JointVector standingJointAngles() const;
 
-  /// Checks that the standing point and the whole trajectory, for every DY of
-  /// the control domain, are reachable by every leg within its joint limits
-  /// (targets that are not get clamped in R at run time).
+  /// Checks that the standing point and the whole trajectory, at the bounds of every gait's control domain
+  /// (trot DY with the outer and the shortest inner stroke, turn yaw, sidestep lateral), are reachable by
+  /// every leg within its joint limits (targets that are not get clamped in R at run time).
   static Status checkWorkspace(const llama_description::RobotDescription& description, const GaitParams& params);
 
  private:
   ToeTarget legTarget(Leg leg, double leg_phase, const LegKinematics& kinematics) const;
+  /// At a stride boundary: the fore-aft stroke of a turn or sidestep, from the last stride's mean forward velocity.
+  void updateDriftCorrection(double forward_velocity);
 
   GaitParams params_;
   VirtualGains gains_;
@@ -108,6 +123,11 @@ class TrotController : public Controller {
   double yaw_duration_ = 0.0;
   double last_time_ = 0.0;
   double stride_yaw_rate_ = 0.0;
+  double forward_integral_ = 0.0;  // of the trunk's forward velocity over the current stride
+  double drift_correction_ = 0.0;  // fore-aft stroke added in a turn or sidestep [m]
+  // lateralReference() at the start of the current stride and of its command.
+  double reference_start_ = 0.0;
+  double reference_end_ = 0.0;
 };
 
 }  // namespace llama_controller

@@ -17,6 +17,13 @@ using llama_bullet_sim::Pose2D;
 using llama_bullet_sim::SimConfig;
 using llama_bullet_sim::Simulator;
 using llama_bullet_sim::Status;
+using llama_world::Gait;
+
+/// A command sent a fixed time after the first stride boundary.
+struct TimedCommand {
+  double time = 0.0;  //!< [s] after the first stride boundary
+  GaitCommand command;
+};
 
 /// One headless trot run with a fixed command schedule, measured the way the
 /// calibration, the range-of-motion sweep and the gait optimiser need it
@@ -27,13 +34,15 @@ using llama_bullet_sim::Status;
 /// as the optimiser's frequencies do), and, `straight_duration` seconds after the
 /// first stride boundary, `turn_command` (Fig. 4: 1 s standing, 3 s forward,
 /// then turning). Commands go through Simulator::setCommand() and so take effect
-/// at the next stride boundary.
+/// at the next stride boundary. `switches` are sent at their times as well (e.g. random gait switches);
+/// the last command sent is the measured one.
 struct GaitExperiment {
   SimConfig sim;                               //!< open ground by default
   ControllerChoice controller;                 //!< the trot controller with its gait file
   std::optional<GaitCommand> initial_command;  //!< applied from stride 1 (sent during the start-up)
   std::optional<GaitCommand> turn_command;     //!< sent straight_duration after the first stride boundary
   double straight_duration = 3.0;              //!< [s] only used with turn_command
+  std::vector<TimedCommand> switches;          //!< further commands, in any order
   double duration = 30.0;                      //!< simulated time, start-up included [s]
   double trace_period = 0.0;                   //!< base_link trace sampling [s]; 0: no trace
   bool stop_on_fall = true;
@@ -76,6 +85,7 @@ struct GaitMetrics {
   double distance = 0.0;           //!< path length of base_link in the ground plane [m]
   double forward_distance = 0.0;   //!< displacement along the heading at the window start [m]
   double lateral_drift = 0.0;  //!< largest distance from the line through the window-start pose along its heading [m]
+  double max_displacement = 0.0;   //!< largest distance from the window-start position [m] (a turn in place's drift)
   double max_yaw_deviation = 0.0;  //!< largest |yaw - yaw at the window start| [rad] (Eq. 5's max(yaw))
   double max_tilt = 0.0;           //!< largest angle of the trunk's z axis from the vertical [rad]
   double sim_time = 0.0;           //!< simulated time of the run [s]
@@ -102,34 +112,38 @@ double gaitCost(const GaitMetrics& metrics, double duration);
 std::vector<double> rangeOfMotionFrequencies();
 std::vector<double> rangeOfMotionTurnGains();
 
+/// The range-of-motion values of @p gait's parameter: the paper's DY grid for the trot, and 13 values
+/// evenly over the control domain (0 in the middle) for the other gaits.
+std::vector<double> rangeOfMotionValues(Gait gait);
+
 /// One run of a sweep.
 struct SweepPoint {
-  double f = 0.0;
-  double dy = 0.0;
+  GaitCommand command;  //!< the swept command (after the straight trot)
   GaitRunResult result;
 };
 
-/// Runs @p base once per (f, dy) of the grid with turn_command = (f, dy) and
-/// initial_command = (f, 0), on @p jobs threads (results in grid order, f major).
-/// @p progress (may be empty) is called after each run (from the worker threads,
-/// serialised).
-Status runGaitSweep(const GaitExperiment& base, const std::vector<double>& frequencies,
-                    const std::vector<double>& turn_gains, int jobs,
+/// Runs @p base once per (f, value) of the grid with initial_command = the trot (f, 0) and
+/// turn_command = @p gait at (f, value) (its parameter: gaitParameter()), on @p jobs threads (results
+/// in grid order, f major). @p progress (may be empty) is called after each run (from the worker
+/// threads, serialised).
+Status runGaitSweep(const GaitExperiment& base, Gait gait, const std::vector<double>& frequencies,
+                    const std::vector<double>& values, int jobs,
                     const std::function<void(const SweepPoint&, int done, int total)>& progress,
                     std::vector<SweepPoint>* points);
 
-/// The Fig. 4/5 trends of issue 4 checked on a sweep, per frequency over the
-/// upright runs: the sign of the yaw rate is that of DY; |yaw rate| grows with
-/// |DY| on each side; and over all pairs of runs at one f with different |yaw
-/// rate|, the faster-turning one is slower (forward speed) and draws more power.
+/// The Fig. 4/5 trends of issue 4 checked on a sweep, per gait and frequency over the upright runs,
+/// with the response the yaw rate (trot, turn) or the lateral speed (sidestep): the sign of the
+/// response is that of the gait's parameter; |response| grows with |parameter| on each side; and
+/// over all pairs of runs at one f with different |response|, the faster one draws more power and,
+/// for the trot, is slower (forward speed).
 struct SweepTrends {
   int runs = 0;
   int falls = 0;
-  int sign_violations = 0;      //!< runs with DY != 0 whose yaw rate has the other sign
-  int monotony_violations = 0;  //!< neighbouring DY on one side with |yaw rate| not growing
+  int sign_violations = 0;      //!< runs with parameter != 0 whose response has the other sign
+  int monotony_violations = 0;  //!< neighbouring parameters on one side with |response| not growing
   int pairs = 0;                //!< run pairs compared for speed and power
-  int speed_violations = 0;     //!< pairs where the faster-turning run is faster
-  int power_violations = 0;     //!< pairs where the faster-turning run draws less power
+  int speed_violations = 0;     //!< trot pairs where the faster-turning run is faster
+  int power_violations = 0;     //!< pairs where the faster-responding run draws less power
 };
 SweepTrends checkSweepTrends(const std::vector<SweepPoint>& points);
 

@@ -12,7 +12,8 @@ namespace {
 /// The command line.
 struct Options {
   llama_experiments::tools::CommonOptions common;
-  double f = std::nan(""), dy = 0.0, turn_after = -1.0;
+  double f = std::nan(""), dy = 0.0, yaw = 0.0, lateral = 0.0, turn_after = -1.0;
+  std::string gait = "trot";
   std::string trace_file, joint_file;
   double trace_period = 0.01;
   bool json = false;
@@ -24,17 +25,24 @@ Options parse(int argc, char** argv, int* exit_code) {
   Options o;
   o.common.add(&app, 30.0);
   app.add_option("--f", o.f, "stride frequency from stride 1 (default: the gait file's)");
-  app.add_option("--dy", o.dy, "turn gain (with --f)")->capture_default_str();
+  app.add_option("--gait", o.gait, "gait from stride 1 (with --f): trot, turn or sidestep")->capture_default_str();
+  app.add_option("--dy", o.dy, "trot: turn gain (with --f)")->capture_default_str();
+  app.add_option("--yaw", o.yaw, "turn: toe sweep rotation [rad] (with --f)")->capture_default_str();
+  app.add_option("--lateral", o.lateral, "sidestep: lateral toe sweep [m] (with --f)")->capture_default_str();
   app.add_option("--turn-after", o.turn_after,
-                 "run (f, 0) for this many seconds after the start-up, then (f, dy) (Fig. 4: 3)");
+                 "trot (f, 0) for this many seconds after the start-up, then the command (Fig. 4: 3)");
   app.add_option("--trace", o.trace_file, "write the base_link trajectory (t, x, y, yaw) as CSV");
   app.add_option("--trace-period", o.trace_period, "trace sampling [s]")->capture_default_str();
   app.add_option("--joint-trace", o.joint_file,
                  "write every step's joint angles, speeds and applied torques (t, q0..q11, qd0.., tau0..) as CSV");
   app.add_flag("--json", o.json, "print a JSON object");
   *exit_code = llama_experiments::tools::parse(&app, argc, argv, "gait_eval");
-  if (*exit_code < 0 && std::isnan(o.f) && (o.dy != 0.0 || o.turn_after >= 0.0)) {
-    *exit_code = fail("gait_eval", "--dy and --turn-after need --f");
+  llama_world::Gait gait;
+  if (*exit_code < 0 && !llama_world::parseGait(o.gait, &gait)) {
+    *exit_code = fail("gait_eval", "--gait " + o.gait + " is not one of trot, turn, sidestep");
+  } else if (*exit_code < 0 && std::isnan(o.f) &&
+             (o.dy != 0.0 || o.yaw != 0.0 || o.lateral != 0.0 || o.gait != "trot" || o.turn_after >= 0.0)) {
+    *exit_code = fail("gait_eval", "--gait, --dy, --yaw, --lateral and --turn-after need --f");
   }
   return o;
 }
@@ -45,12 +53,15 @@ Status run(const Options& o, llama_experiments::GaitRunResult* out) {
   Status s = o.common.experiment(&e);
   if (!s.ok()) return s;
   if (!std::isnan(o.f)) {
+    llama_world::Gait gait = llama_world::Gait::kTrot;
+    llama_world::parseGait(o.gait, &gait);  // checked in parse()
+    const llama_bullet_sim::GaitCommand command{o.f, o.dy, gait, o.yaw, o.lateral};
     if (o.turn_after >= 0.0) {
       e.initial_command = llama_bullet_sim::GaitCommand{o.f, 0.0};
-      e.turn_command = llama_bullet_sim::GaitCommand{o.f, o.dy};
+      e.turn_command = command;
       e.straight_duration = o.turn_after;
     } else {
-      e.initial_command = llama_bullet_sim::GaitCommand{o.f, o.dy};
+      e.initial_command = command;
     }
   }
   e.trace_period = o.trace_file.empty() ? 0.0 : o.trace_period;

@@ -1,12 +1,41 @@
 #pragma once
 
+#include <cstdint>
+#include <string>
+
 namespace llama_world {
 
-/// One stride's command u = (f, DY) (paper Section III-A; llama_msgs/GaitCommand): what a planner
-/// sends and the trot controller applies at the next stride boundary.
+/// The robot's gaits (llama_msgs/GaitCommand.gait). Each is a flying trot of the same diagonal pairs and
+/// toe trajectory; they differ in the line each planted toe sweeps (docs/controller.md "Gaits").
+enum class Gait : std::uint8_t {
+  kTrot = 0,      //!< the paper's trot: forward stroke turned by DY (f, dy)
+  kTurn = 1,      //!< turn in place: every toe sweeps the arc of a rotation about the trunk centre (f, yaw)
+  kSidestep = 2,  //!< sideways: every toe sweeps a lateral line (f, lateral)
+};
+constexpr int kNumGaits = 3;
+
+/// "trot", "turn", "sidestep".
+const char* gaitName(Gait gait);
+/// The gait named @p name (gaitName()'s), false when there is none.
+bool parseGait(const std::string& name, Gait* gait);
+
+/// One stride's command (paper Section III-A, extended by the gaits; llama_msgs/GaitCommand): what a
+/// planner or a teleoperator sends and the trot controller applies at the next stride boundary. Only
+/// the parameter of `gait` is used; the others are 0.
 struct GaitCommand {
-  double f = 4.74;  //!< stride frequency [Hz]; 0 asks the robot to stand (kStandCommand)
-  double dy = 0.0;  //!< turn gain DY [-]: lateral toe motion per metre of stroke, positive turns left
+  double f = 4.74;          //!< stride frequency [Hz]; 0 asks the robot to stand (kStandCommand)
+  double dy = 0.0;          //!< trot: turn gain DY [-], lateral toe motion per metre of stroke, + turns left
+  Gait gait = Gait::kTrot;  //!< which gait the stride runs
+  double yaw = 0.0;         //!< turn: rotation each planted toe sweeps about the trunk centre [rad], + left
+  double lateral = 0.0;     //!< sidestep: lateral sweep of every planted toe [m], + moves the trunk left
+
+  static GaitCommand trot(double f, double dy) { return {f, dy, Gait::kTrot, 0.0, 0.0}; }
+  static GaitCommand turn(double f, double yaw) { return {f, 0.0, Gait::kTurn, yaw, 0.0}; }
+  static GaitCommand sidestep(double f, double lateral) { return {f, 0.0, Gait::kSidestep, 0.0, lateral}; }
+  bool operator==(const GaitCommand& o) const {
+    return f == o.f && dy == o.dy && gait == o.gait && yaw == o.yaw && lateral == o.lateral;
+  }
+  bool operator!=(const GaitCommand& o) const { return !(*this == o); }
 };
 
 /// f = 0: one slowest straight stride, then stand (docs/navigation.md).

@@ -25,6 +25,9 @@ llama_msgs::StrideReport toMsg(const StrideRecord& r, const std::string& frame_i
   m.strides_since_change = static_cast<std::uint32_t>(std::max(0, r.strides_since_change));
   m.f = r.f;
   m.dy = r.dy;
+  m.gait = static_cast<std::uint8_t>(r.gait);
+  m.yaw = r.yaw;
+  m.lateral = r.lateral;
   m.duration = r.duration;
   m.start_pose = toMsg(r.start_pose);
   m.end_pose = toMsg(r.end_pose);
@@ -43,6 +46,9 @@ StrideRecord fromMsg(const llama_msgs::StrideReport& m) {
   r.strides_since_change = static_cast<int>(m.strides_since_change);
   r.f = m.f;
   r.dy = m.dy;
+  r.gait = static_cast<Gait>(m.gait);  // an unknown number stays unknown (gaitName(): "unknown"), never a trot
+  r.yaw = m.yaw;
+  r.lateral = m.lateral;
   r.duration = m.duration;
   r.start_time = m.header.stamp.toSec() - m.duration;
   r.start_pose = fromMsg(m.start_pose);

@@ -14,6 +14,9 @@ TEST(Conversions, StrideRecordRoundTripsThroughItsMessage) {
   r.strides_since_change = 2;
   r.f = 3.5;
   r.dy = -0.06;
+  r.gait = Gait::kSidestep;  // a record names one parameter; the conversion does not care
+  r.yaw = 0.25;
+  r.lateral = -0.04;
   r.start_time = 12.25;
   r.duration = 0.28;
   r.start_pose = {1.0, -2.0, 0.5};
@@ -35,6 +38,11 @@ TEST(Conversions, StrideRecordRoundTripsThroughItsMessage) {
   EXPECT_TRUE(back.end_pose == r.end_pose);
   EXPECT_EQ(back.mean_power, r.mean_power);
   EXPECT_EQ(back.energy, r.energy);
+  EXPECT_EQ(back.command(), r.command());
+
+  llama_msgs::StrideReport unknown = m;
+  unknown.gait = 9;
+  EXPECT_STREQ(gaitName(fromMsg(unknown).gait), "unknown");  // never read as a trot
 }
 
 TEST(Conversions, GridRoundTripsAndBadGridsAreRefused) {

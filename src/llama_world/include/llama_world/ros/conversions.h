@@ -18,7 +18,7 @@ Pose2D fromMsg(const geometry_msgs::Pose2D& msg);
 
 /// Stamped at the stride's end (sim time), in @p frame_id.
 llama_msgs::StrideReport toMsg(const StrideRecord& record, const std::string& frame_id = "odom");
-/// start_time is the stamp less the duration.
+/// start_time is the stamp less the duration; a gait number that names no Gait is kept as it is.
 StrideRecord fromMsg(const llama_msgs::StrideReport& msg);
 
 /// The grid with an unrotated origin; the header is left to the caller.
