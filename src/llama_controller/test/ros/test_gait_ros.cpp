@@ -43,5 +43,30 @@ TEST(GaitRosTest, NaNCommandIsRejectedAndNotApplied) {
   EXPECT_EQ(c.dy, 0.05);
 }
 
+TEST(GaitRosTest, GaitsRoundTripAndAnUnknownGaitIsRejected) {
+  for (const GaitCommand& in : {GaitCommand::turn(3.0, -0.2), GaitCommand::sidestep(4.0, 0.05)}) {
+    GaitCommand out;
+    std::string warning;
+    ASSERT_TRUE(fromMsg(toMsg(in), &out, &warning).ok());
+    EXPECT_EQ(out, in);
+    EXPECT_TRUE(warning.empty()) << warning;
+  }
+  llama_msgs::GaitCommand m = toMsg(GaitCommand::turn(3.0, 0.4));
+  GaitCommand out;
+  std::string warning;
+  ASSERT_TRUE(fromMsg(m, &out, &warning).ok());
+  EXPECT_EQ(out.yaw, kControlDomain.yaw.max);
+  EXPECT_NE(warning.find("yaw 0.4"), std::string::npos) << warning;
+  m.gait = 5;
+  out = GaitCommand::trot(2.5, 0.0);
+  const Status s = fromMsg(m, &out, &warning);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.error.find("gait 5"), std::string::npos) << s.error;
+  EXPECT_EQ(out, GaitCommand::trot(2.5, 0.0));
+  m = toMsg(GaitCommand::sidestep(3.0, 0.0));
+  m.lateral = std::nan("");
+  EXPECT_FALSE(fromMsg(m, &out, &warning).ok());
+}
+
 }  // namespace
 }  // namespace llama_controller
