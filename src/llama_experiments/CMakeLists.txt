@@ -63,7 +63,7 @@ catkin_install_python(PROGRAMS scripts/plot_gait_sweep.py DESTINATION ${CATKIN_P
 install(PROGRAMS scripts/make_provisional_model.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(test_gait_experiment test/test_gait_experiment.cpp)
+  catkin_add_gtest(test_gait_experiment test/test_gait_experiment.cpp test/test_gaits.cpp)
   target_link_libraries(test_gait_experiment llama_experiments_core gtest_main)
   add_dependencies(test_gait_experiment gait_optimize gait_sweep)
   target_compile_definitions(test_gait_experiment PRIVATE

@@ -67,6 +67,7 @@ inline nlohmann::json toJson(const GaitMetrics& m) {
           {"distance_m", m.distance},
           {"forward_distance_m", m.forward_distance},
           {"lateral_drift_m", m.lateral_drift},
+          {"max_displacement_m", m.max_displacement},
           {"max_yaw_deviation_rad", m.max_yaw_deviation},
           {"max_tilt_rad", m.max_tilt},
           {"sim_time_s", m.sim_time},
