@@ -107,15 +107,16 @@ TrajectoryShape GaitParams::shape() const { return {stroke_length, nominal_leg_l
 bool isGait(Gait gait) { return static_cast<int>(gait) < llama_world::kNumGaits; }
 
 GaitParameter gaitParameter(Gait gait) {
+  const char* key = llama_world::gaitParameterName(gait);
   switch (gait) {
     case Gait::kTurn:
-      return {"yaw", &GaitCommand::yaw, kControlDomain.yaw};
+      return {key, &GaitCommand::yaw, kControlDomain.yaw};
     case Gait::kSidestep:
-      return {"lateral", &GaitCommand::lateral, kControlDomain.lateral};
+      return {key, &GaitCommand::lateral, kControlDomain.lateral};
     case Gait::kTrot:
       break;
   }
-  return {"dy", &GaitCommand::dy, kControlDomain.dy};
+  return {key, &GaitCommand::dy, kControlDomain.dy};
 }
 
 Status checkInDomain(const GaitCommand& command) {

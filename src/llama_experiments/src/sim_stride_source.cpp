@@ -29,8 +29,8 @@ class SimulatorStrideSource : public StrideSource {
     std::vector<llama_world::GaitCommand> commands;
     double planned_time = 0.0;
     for (const Segment& seg : spec.segments) {
-      for (int k = 0; k < seg.strides; ++k) commands.push_back({seg.f, seg.dy});
-      planned_time += seg.strides / seg.f;
+      for (int k = 0; k < seg.strides; ++k) commands.push_back(seg.command);
+      planned_time += seg.strides / seg.command.f;
     }
     if (commands.empty()) return Status::success();
     std::unique_ptr<llama_bullet_sim::Simulator> sim;

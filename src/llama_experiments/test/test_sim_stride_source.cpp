@@ -30,7 +30,7 @@ TEST(DefaultModel, PredictsTheSimulatorsSteadyTrotWithin10Percent) {
     spec.id = 1;
     spec.kind = "sweep";
     spec.startup_strides = 3;
-    spec.segments = {{point.first, point.second, 48}};
+    spec.segments = {{llama_world::GaitCommand::trot(point.first, point.second), 48}};
     std::vector<StrideRecord> strides;
     const Status s = source->run(spec, [&](const StrideRecord& x) {
       strides.push_back(x);
@@ -65,7 +65,9 @@ TEST(SimulatorSource, RunsTheTrotThroughThePlannedCommands) {
   spec.id = 5;
   spec.kind = "random";
   spec.startup_strides = 2;
-  spec.segments = {{4.0, 0.0, 4}, {3.0, 0.1, 3}, {4.74, -0.06, 2}};
+  spec.segments = {{llama_world::GaitCommand::trot(4.0, 0.0), 4},
+                   {llama_world::GaitCommand::trot(3.0, 0.1), 3},
+                   {llama_world::GaitCommand::trot(4.74, -0.06), 2}};
   std::vector<StrideRecord> strides;
   const Status s = source->run(spec, [&](const StrideRecord& x) {
     strides.push_back(x);

@@ -14,6 +14,18 @@ const char* gaitName(Gait gait) {
   return "unknown";
 }
 
+const char* gaitParameterName(Gait gait) {
+  switch (gait) {
+    case Gait::kTurn:
+      return "yaw";
+    case Gait::kSidestep:
+      return "lateral";
+    case Gait::kTrot:
+      break;
+  }
+  return "dy";
+}
+
 bool parseGait(const std::string& name, Gait* gait) {
   for (int i = 0; i < kNumGaits; ++i) {
     if (name == gaitName(static_cast<Gait>(i))) {

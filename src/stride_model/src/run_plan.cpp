@@ -26,16 +26,26 @@ int RunSpec::totalStrides() const {
 std::string RunSpec::describe() const {
   std::ostringstream os;
   os << "run " << id << " " << kind;
-  if (segments.size() == 1)
-    os << " f=" << segments[0].f << " dy=" << segments[0].dy;
-  else
+  if (segments.size() == 1) {
+    const llama_world::GaitCommand& c = segments[0].command;
+    if (c.gait != Gait::kTrot) os << " " << llama_world::gaitName(c.gait);
+    os << " f=" << c.f << " " << llama_world::gaitParameterName(c.gait) << "=" << c.parameter();
+  } else
     os << " " << segments.size() << " segments";
   return os.str();
 }
 
 Status CollectParams::validate() const {
-  Status s = domain.validate();
-  if (!s.ok()) return s;
+  if (gaits.empty()) return Status::failure("gaits must name at least one gait");
+  for (Gait g : randomGaits()) {
+    const Status s = domains.of(g).validate();
+    if (!s.ok()) return s;
+  }
+  for (Gait g : gaits) {
+    const Status s = domains.of(g).validate();
+    if (!s.ok()) return s;
+  }
+  const ControlDomain domain = domains.of(Gait::kTrot);
   for (double f : sweep_f)
     if (!domain.contains(f, 0.5 * (domain.dy_min + domain.dy_max)))
       return Status::failure("sweep_f value " + std::to_string(f) + " is outside the control domain " +
@@ -66,7 +76,9 @@ Status loadCollectParams(const std::string& yaml_file, CollectParams* params) {
   fields.integer("segment_max_strides", &p.segment_max_strides);
   fields.integer("startup_strides", &p.startup_strides);
   fields.unsignedInteger("seed", &p.seed);
-  fields.controlDomain(&p.domain);
+  fields.gaitList("gaits", &p.gaits);
+  fields.gaitList("random_gaits", &p.random_gaits);
+  fields.gaitDomains(&p.domains);
   return fields.readValidated(yaml_file, p, params);
 }
 
@@ -75,17 +87,28 @@ std::vector<RunSpec> makeRunPlan(const CollectParams& params) {
   Random rng(params.seed);
   const long long dy_lo = toMicro(params.sweep_dy_min), dy_hi = toMicro(params.sweep_dy_max);
   const long long dy_step = std::max(1LL, toMicro(params.sweep_dy_step));
-  for (double f : params.sweep_f) {
-    for (long long dy = dy_lo; dy <= dy_hi; dy += dy_step) {
-      RunSpec run;
-      run.id = static_cast<int>(plan.size());
-      run.kind = "sweep";
-      run.startup_strides = params.startup_strides;
-      run.segments.push_back({f, fromMicro(dy), params.startup_strides + params.sweep_strides});
-      plan.push_back(run);
+  std::vector<double> trot_values;
+  for (long long dy = dy_lo; dy <= dy_hi; dy += dy_step) trot_values.push_back(fromMicro(dy));
+  for (Gait gait : params.gaits) {
+    std::vector<double> values = trot_values;
+    if (gait != Gait::kTrot) {  // as many values, evenly over the gait's domain
+      const ControlDomain d = params.domains.of(gait);
+      const auto n = static_cast<int>(values.size());
+      for (int i = 0; i < n; ++i)
+        values[i] = n == 1 ? 0.5 * (d.dy_min + d.dy_max) : d.dy_min + (d.dy_max - d.dy_min) * i / (n - 1);
+    }
+    for (double f : params.sweep_f) {
+      for (double value : values) {
+        RunSpec run;
+        run.id = static_cast<int>(plan.size());
+        run.kind = "sweep";
+        run.startup_strides = params.startup_strides;
+        run.segments.push_back(
+            {llama_world::GaitCommand::of(gait, f, value), params.startup_strides + params.sweep_strides});
+        plan.push_back(run);
+      }
     }
   }
-  const ControlDomain& d = params.domain;
   for (int r = 0; r < params.random_runs; ++r) {
     RunSpec run;
     run.id = static_cast<int>(plan.size());
@@ -94,8 +117,12 @@ std::vector<RunSpec> makeRunPlan(const CollectParams& params) {
     int remaining = params.startup_strides + params.random_strides;
     while (remaining > 0) {
       Segment s;
-      s.f = rng.uniform(d.f_min, d.f_max);
-      s.dy = rng.uniform(d.dy_min, d.dy_max);
+      // A trot-only plan draws no gait, so that its commands are those of before the gaits.
+      const std::vector<Gait>& gaits = params.randomGaits();
+      const Gait gait = gaits.size() == 1 ? gaits[0] : gaits[rng.uniformInt(0, static_cast<int>(gaits.size()) - 1)];
+      const ControlDomain d = params.domains.of(gait);
+      const double f = rng.uniform(d.f_min, d.f_max);
+      s.command = llama_world::GaitCommand::of(gait, f, rng.uniform(d.dy_min, d.dy_max));
       s.strides = std::min(remaining, rng.uniformInt(params.segment_min_strides, params.segment_max_strides));
       // The start-up is trotted at the first command, so the first segment covers it as well.
       if (run.segments.empty()) s.strides = std::min(remaining, s.strides + params.startup_strides);

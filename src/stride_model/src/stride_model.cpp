@@ -20,7 +20,8 @@ constexpr int kFormatVersion = 1;
 const std::array<int, 4> kLayerSizes = {StrideMlp::kInputs, StrideMlp::kHidden1, StrideMlp::kHidden2,
                                         StrideMlp::kOutputs};
 const std::array<const char*, 3> kActivations = {"logistic", "logistic", "linear"};
-const std::array<const char*, 2> kInputNames = {"f", "dy"};
+// The second input is named by the gait (llama_world::gaitParameterName()).
+constexpr const char* kFrequencyInput = "f";
 
 // Shortest text that reads back as the same double.
 std::string num(double x) { return json(x).dump(); }
@@ -239,18 +240,24 @@ Status parseRoot(const json& root, StrideModel* model) {
                            layers->dump());
   const std::string activations[] = {kActivations[0], kActivations[1], kActivations[2]};
   LLAMA_RETURN_IF_ERROR(checkStringList(root, "activations", activations, 3));
-  const std::string inputs[] = {kInputNames[0], kInputNames[1]};
-  LLAMA_RETURN_IF_ERROR(checkStringList(root, "inputs", inputs, 2));
-  const std::string outputs[] = {outputName(0), outputName(1), outputName(2), outputName(3)};
-  LLAMA_RETURN_IF_ERROR(checkStringList(root, "outputs", outputs, kNumOutputs));
-
   ControlDomain domain;
   const json* d;
   LLAMA_RETURN_IF_ERROR(fieldOf(root, "", "domain", &d));
+  if (d->contains("gait")) {  // absent: the trot (the files of before the gaits)
+    std::string gait;
+    LLAMA_RETURN_IF_ERROR(readStringField(*d, "domain", "gait", &gait));
+    if (!llama_world::parseGait(gait, &domain.gait))
+      return Status::failure("field 'domain.gait' is '" + gait + "', not one of trot, turn, sidestep");
+  }
+  const std::string parameter = llama_world::gaitParameterName(domain.gait);
+  const std::string inputs[] = {kFrequencyInput, parameter};
+  LLAMA_RETURN_IF_ERROR(checkStringList(root, "inputs", inputs, 2));
+  const std::string outputs[] = {outputName(0), outputName(1), outputName(2), outputName(3)};
+  LLAMA_RETURN_IF_ERROR(checkStringList(root, "outputs", outputs, kNumOutputs));
   LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", "f_min", &domain.f_min));
   LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", "f_max", &domain.f_max));
-  LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", "dy_min", &domain.dy_min));
-  LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", "dy_max", &domain.dy_max));
+  LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", (parameter + "_min").c_str(), &domain.dy_min));
+  LLAMA_RETURN_IF_ERROR(readNumberField(*d, "domain", (parameter + "_max").c_str(), &domain.dy_max));
   LLAMA_RETURN_IF_ERROR(domain.validate());
 
   Normalization<2> in_norm;
@@ -300,15 +307,31 @@ const char* outputName(int index) {
 }
 
 Status ControlDomain::validate() const {
+  if (static_cast<int>(gait) >= llama_world::kNumGaits) return Status::failure("control domain names no gait");
+  const std::string p = llama_world::gaitParameterName(gait);
   for (double x : {f_min, f_max, dy_min, dy_max})
     if (!std::isfinite(x)) return Status::failure("control domain bounds must be finite numbers");
   if (!(f_min < f_max)) return Status::failure("control domain needs f_min < f_max, got " + describe());
-  if (!(dy_min < dy_max)) return Status::failure("control domain needs dy_min < dy_max, got " + describe());
+  if (!(dy_min < dy_max))
+    return Status::failure("control domain needs " + p + "_min < " + p + "_max, got " + describe());
   return Status::success();
 }
 
 std::string ControlDomain::describe() const {
-  return "f in [" + num(f_min) + ", " + num(f_max) + "] Hz, dy in [" + num(dy_min) + ", " + num(dy_max) + "] m";
+  const std::string range = "f in [" + num(f_min) + ", " + num(f_max) + "] Hz, " +
+                            llama_world::gaitParameterName(gait) + " in [" + num(dy_min) + ", " + num(dy_max) + "]";
+  return gait == Gait::kTrot ? range : std::string(llama_world::gaitName(gait)) + ": " + range;
+}
+
+ControlDomain GaitDomains::of(Gait gait) const {
+  const auto& p = parameter[static_cast<int>(gait)];
+  ControlDomain d;
+  d.f_min = f_min;
+  d.f_max = f_max;
+  d.dy_min = p[0];
+  d.dy_max = p[1];
+  d.gait = gait;
+  return d;
 }
 
 namespace detail {
@@ -361,8 +384,9 @@ Prediction StrideModel::predict(double f, double dy) const {
 
 Status StrideModel::predictChecked(double f, double dy, Prediction* out) const {
   if (!domain_.contains(f, dy))
-    return Status::failure("control (f=" + num(f) + " Hz, dy=" + num(dy) + " m) is outside the model's domain " +
-                           domain_.describe() + "; the model does not extrapolate");
+    return Status::failure("control (f=" + num(f) + " Hz, " + llama_world::gaitParameterName(domain_.gait) + "=" +
+                           num(dy) + ") is outside the model's domain " + domain_.describe() +
+                           "; the model does not extrapolate");
   *out = predict(f, dy);
   return Status::success();
 }
@@ -388,10 +412,14 @@ std::string StrideModel::toJson() const {
   root["format_version"] = kFormatVersion;
   root["layers"] = kLayerSizes;
   root["activations"] = json::array({kActivations[0], kActivations[1], kActivations[2]});
-  root["inputs"] = json::array({kInputNames[0], kInputNames[1]});
+  const std::string parameter = llama_world::gaitParameterName(domain_.gait);
+  root["inputs"] = json::array({kFrequencyInput, parameter});
   root["outputs"] = json::array({outputName(0), outputName(1), outputName(2), outputName(3)});
-  root["domain"] = {
-      {"f_min", domain_.f_min}, {"f_max", domain_.f_max}, {"dy_min", domain_.dy_min}, {"dy_max", domain_.dy_max}};
+  root["domain"] = {{"f_min", domain_.f_min},
+                    {"f_max", domain_.f_max},
+                    {parameter + "_min", domain_.dy_min},
+                    {parameter + "_max", domain_.dy_max}};
+  if (domain_.gait != Gait::kTrot) root["domain"]["gait"] = llama_world::gaitName(domain_.gait);
   root["input_normalization"] = {{"offset", vectorArray(input_norm_.offset)},
                                  {"scale", vectorArray(input_norm_.scale)}};
   root["output_normalization"] = {{"offset", vectorArray(output_norm_.offset)},

@@ -6,12 +6,16 @@
 
 namespace stride_model {
 
-TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, double f_min, double f_max, double dy_min,
-                                double dy_max, int settle_strides, SampleFilterReport* report) {
+TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, const ControlDomain& domain,
+                                int settle_strides, SampleFilterReport* report) {
   SampleFilterReport r;
   std::vector<const StrideRecord*> kept;
   kept.reserve(samples.size());
   for (const StrideRecord& s : samples) {
+    if (s.gait != domain.gait) {
+      ++r.other_gait;
+      continue;
+    }
     if (s.startup) {
       ++r.startup;
       continue;
@@ -20,14 +24,15 @@ TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, double
       ++r.settling;
       continue;
     }
-    const double v[] = {s.f, s.dy, s.omega, s.vx, s.vy, s.mean_power};
+    const double parameter = s.command().parameter();
+    const double v[] = {s.f, parameter, s.omega, s.vx, s.vy, s.mean_power};
     bool finite = true;
     for (double x : v) finite = finite && std::isfinite(x);
     if (!finite) {
       ++r.non_finite;
       continue;
     }
-    if (s.f < f_min || s.f > f_max || s.dy < dy_min || s.dy > dy_max) {
+    if (!domain.contains(s.f, parameter)) {
       ++r.out_of_domain;
       continue;
     }
@@ -38,7 +43,7 @@ TrainingData selectTrainingData(const std::vector<StrideRecord>& samples, double
   data.targets.resize(4, static_cast<Eigen::Index>(kept.size()));
   for (std::size_t i = 0; i < kept.size(); ++i) {
     const auto c = static_cast<Eigen::Index>(i);
-    data.inputs.col(c) << kept[i]->f, kept[i]->dy;
+    data.inputs.col(c) << kept[i]->f, kept[i]->command().parameter();
     data.targets.col(c) << kept[i]->omega, kept[i]->vx, kept[i]->vy, kept[i]->mean_power;
   }
   r.kept = kept.size();

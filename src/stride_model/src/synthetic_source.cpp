@@ -27,7 +27,7 @@ Status SyntheticStrideSource::run(const RunSpec& spec, const StrideSink& sink) {
   std::uint32_t since_change = 0;
   bool previous_was_startup = true;  // the first stride counts as the first after a start
   for (const Segment& seg : spec.segments) {
-    const Eigen::Vector4d target = rel.steady(seg.f, seg.dy);
+    const Eigen::Vector4d target = rel.steady(seg.command.f, seg.command.parameter());
     for (int k = 0; k < seg.strides; ++k, ++index) {
       Eigen::Vector4d mean = target;
       const bool startup = static_cast<int>(index) < spec.startup_strides;
@@ -41,9 +41,12 @@ Status SyntheticStrideSource::run(const RunSpec& spec, const StrideSink& sink) {
       previous_was_startup = startup;
       s.strides_since_change = since_change;
       s.index = index;
-      s.f = seg.f;
-      s.dy = seg.dy;
-      s.duration = (1.0 + rel.noise_duration * rng.normal()) / seg.f;
+      s.f = seg.command.f;
+      s.dy = seg.command.dy;
+      s.gait = seg.command.gait;
+      s.yaw = seg.command.yaw;
+      s.lateral = seg.command.lateral;
+      s.duration = (1.0 + rel.noise_duration * rng.normal()) / seg.command.f;
       s.omega = mean(0) + rel.noise_omega * rng.normal();
       s.vx = mean(1) * (1.0 + rel.noise_vx * rng.normal());
       s.vy = mean(2) + rel.noise_vy * rng.normal();

@@ -69,7 +69,7 @@ Status TrainingParams::validate() const {
   if (settle_strides < 0 || settle_strides > 100) return Status::failure("settle_strides must be in [0, 100]");
   s = lm.validate();
   if (!s.ok()) return s;
-  return domain.validate();
+  return domain().validate();
 }
 
 Status loadTrainingParams(const std::string& yaml_file, TrainingParams* params) {
@@ -87,7 +87,8 @@ Status loadTrainingParams(const std::string& yaml_file, TrainingParams* params) 
   fields.number("mu_max", &p.lm.mu_max);
   fields.number("min_gradient", &p.lm.min_gradient);
   fields.number("goal_mse", &p.lm.goal_mse);
-  fields.controlDomain(&p.domain);
+  fields.gait("gait", &p.gait);
+  fields.gaitDomains(&p.domains);
   return fields.readValidated(yaml_file, p, params);
 }
 
@@ -146,7 +147,7 @@ Status trainStrideModel(const TrainingData& data, const TrainingParams& params, 
   md.best_epoch = r.lm.best_epoch;
   md.stop_reason = r.lm.stop_reason;
   md.data_files = data_files;
-  StrideModel trained(net, in_norm, out_norm, params.domain, md);
+  StrideModel trained(net, in_norm, out_norm, params.domain(), md);
   r.r2_train = splitR2(trained, data, r.split.train);
   r.r2_validation = splitR2(trained, data, r.split.validation);
   r.r2_test = splitR2(trained, data, r.split.test);
@@ -158,7 +159,7 @@ Status trainStrideModel(const TrainingData& data, const TrainingParams& params, 
   md.r2_val = r.r2_validation;
   md.r2_test = r.r2_test;
   md.r2_validation = r.r2_validation.overall;
-  *model = StrideModel(net, in_norm, out_norm, params.domain, md);
+  *model = StrideModel(net, in_norm, out_norm, params.domain(), md);
   if (report) *report = std::move(r);
   return Status::success();
 }

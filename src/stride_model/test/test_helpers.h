@@ -23,7 +23,7 @@ inline StrideMlp randomNetwork(std::uint64_t seed) {
 }
 
 /// A complete model with random weights, plausible normalisation and filled metadata.
-inline StrideModel randomModel(std::uint64_t seed) {
+inline StrideModel randomModel(std::uint64_t seed, const ControlDomain& domain = ControlDomain()) {
   Normalization<2> in;
   in.offset << 3.62, 0.0;
   in.scale << 1.12, 0.12;
@@ -47,7 +47,7 @@ inline StrideModel randomModel(std::uint64_t seed) {
   md.best_epoch = 17;
   md.stop_reason = "validation error did not improve for 6 epochs";
   md.data_files = {"a.bag", "b.bag"};
-  return StrideModel(randomNetwork(seed), in, out, ControlDomain(), md);
+  return StrideModel(randomNetwork(seed), in, out, domain, md);
 }
 
 /// A fresh path under /tmp for this test process.

@@ -50,6 +50,26 @@ TEST(ModelFile, SaveLoadRoundTripIsBitExact) {
   std::remove(file.c_str());
 }
 
+TEST(ModelFile, AModelOfAnotherGaitNamesItsGaitAndItsParameter) {
+  const StrideModel turn = test::randomModel(5, GaitDomains().of(Gait::kTurn));
+  const json j = json::parse(turn.toJson());
+  EXPECT_EQ(j["domain"]["gait"], "turn");
+  EXPECT_EQ(j["inputs"], json::array({"f", "yaw"}));
+  EXPECT_EQ(j["domain"]["yaw_max"], 0.30);
+  EXPECT_FALSE(j["domain"].contains("dy_max"));
+  StrideModel loaded;
+  ASSERT_TRUE(StrideModel::parse(turn.toJson(), "turn.json", &loaded).ok());
+  EXPECT_EQ(loaded.domain().gait, Gait::kTurn);
+  EXPECT_EQ(loaded.domain().dy_min, -0.30);
+  EXPECT_EQ(loaded.toJson(), turn.toJson());
+  Prediction p;
+  const Status s = loaded.predictChecked(3.0, 0.31, &p);
+  EXPECT_NE(s.error.find("yaw=0.31"), std::string::npos) << s.error;
+  EXPECT_NE(s.error.find("turn: f in [2.5, 4.74] Hz, yaw in [-0.3, 0.3]"), std::string::npos) << s.error;
+  // A trot model's file has no gait key, as before the gaits.
+  EXPECT_FALSE(json::parse(test::randomModel(5).toJson())["domain"].contains("gait"));
+}
+
 /// Text of a valid model file, edited by @p edit, then parsed; returns the error ("" if it loaded).
 std::string loadEdited(const std::function<void(json&)>& edit) {
   json root = json::parse(test::randomModel(1).toJson());
@@ -67,6 +87,11 @@ void expectError(const std::function<void(json&)>& edit, const std::string& frag
 
 TEST(ModelFile, UnchangedTextLoads) {
   EXPECT_EQ(loadEdited([](json&) {}), "");
+}
+
+TEST(ModelFile, AnUnknownGaitOrAnInputThatIsNotTheGaitsIsRejected) {
+  expectError([](json& j) { j["domain"]["gait"] = "gallop"; }, "'domain.gait' is 'gallop'");
+  expectError([](json& j) { j["domain"]["gait"] = "turn"; }, "inputs");  // a trot file's inputs and keys
 }
 
 TEST(ModelFile, WrongLayerSizesAreRejected) {

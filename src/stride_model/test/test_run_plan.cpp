@@ -26,12 +26,12 @@ TEST(RunPlan, DefaultPlanIsThePaperSweepPlusRandomRuns) {
     training_strides += r.totalStrides() - r.startup_strides;
     if (r.kind == "sweep") {
       ASSERT_EQ(r.segments.size(), 1u);
-      sweep.insert({r.segments[0].f, r.segments[0].dy});
+      sweep.insert({r.segments[0].command.f, r.segments[0].command.dy});
     } else {
       EXPECT_EQ(r.kind, "random");
       EXPECT_GT(r.segments.size(), 10u);
       for (std::size_t s = 0; s < r.segments.size(); ++s) {
-        EXPECT_TRUE(params.domain.contains(r.segments[s].f, r.segments[s].dy));
+        EXPECT_TRUE(params.domains.of(Gait::kTrot).contains(r.segments[s].command.f, r.segments[s].command.dy));
         EXPECT_LE(r.segments[s].strides, params.segment_max_strides + (s == 0 ? params.startup_strides : 0));
         if (s + 1 < r.segments.size()) {
           EXPECT_GE(r.segments[s].strides, params.segment_min_strides);
@@ -48,7 +48,44 @@ TEST(RunPlan, DefaultPlanIsThePaperSweepPlusRandomRuns) {
   // Deterministic.
   const std::vector<RunSpec> again = makeRunPlan(params);
   EXPECT_EQ(again.back().segments.size(), plan.back().segments.size());
-  EXPECT_EQ(again.back().segments[3].f, plan.back().segments[3].f);
+  EXPECT_EQ(again.back().segments[3].command, plan.back().segments[3].command);
+}
+
+TEST(RunPlan, AGaitsPlanSweepsEachGaitAndItsRandomRunsSwitchBetweenAllThree) {
+  CollectParams params;
+  params.gaits = {Gait::kTurn, Gait::kSidestep};
+  params.random_gaits = {Gait::kTrot, Gait::kTurn, Gait::kSidestep};
+  ASSERT_TRUE(params.validate().ok());
+  const std::vector<RunSpec> plan = makeRunPlan(params);
+  ASSERT_EQ(plan.size(), 2u * 6u * 13u + 22u);
+  std::map<Gait, std::set<std::pair<double, double>>> sweeps;
+  std::set<std::pair<Gait, Gait>> switches;
+  for (const RunSpec& r : plan) {
+    for (std::size_t s = 0; s < r.segments.size(); ++s) {
+      const llama_world::GaitCommand& c = r.segments[s].command;
+      EXPECT_TRUE(params.domains.of(c.gait).contains(c.f, c.parameter())) << r.describe();
+      if (r.kind == "sweep") sweeps[c.gait].insert({c.f, c.parameter()});
+      if (s > 0) switches.insert({r.segments[s - 1].command.gait, c.gait});
+    }
+  }
+  EXPECT_EQ(sweeps.count(Gait::kTrot), 0u);
+  EXPECT_EQ(sweeps[Gait::kTurn].size(), 78u);
+  EXPECT_EQ(sweeps[Gait::kTurn].count({2.5, -0.30}), 1u);
+  EXPECT_EQ(sweeps[Gait::kTurn].count({4.74, 0.30}), 1u);
+  EXPECT_EQ(sweeps[Gait::kSidestep].size(), 78u);
+  EXPECT_EQ(switches.size(), 9u);  // every ordered pair of gaits, staying in one included
+  EXPECT_EQ(plan[78].describe(), "run 78 sweep sidestep f=2.5 lateral=-0.08");
+}
+
+TEST(RunPlan, ATrotOnlyPlanIsThePlanOfBeforeTheGaits) {
+  // Its random commands draw no gait: the committed default model's data set is still this plan's.
+  const std::vector<RunSpec> plan = makeRunPlan(CollectParams());
+  for (const RunSpec& r : plan)
+    for (const Segment& s : r.segments) ASSERT_EQ(s.command.gait, Gait::kTrot);
+  // The first random run's first command, as the plan drew it before the gaits (seed 7: Random's first draws).
+  const Segment& first = plan[78].segments[0];
+  EXPECT_EQ(first.command, llama_world::GaitCommand::trot(4.1898230813024018, 0.10783228869423461));
+  EXPECT_EQ(first.strides, 4 + CollectParams().startup_strides);
 }
 
 TEST(RunPlan, InvalidParamsAreNamed) {
@@ -72,7 +109,7 @@ TEST(SyntheticSource, FollowsItsRelationAndFlagsStartup) {
 
   RunSpec spec;
   spec.startup_strides = 2;
-  spec.segments = {{3.0, 0.05, 6}, {4.0, -0.05, 4}};
+  spec.segments = {{llama_world::GaitCommand::trot(3.0, 0.05), 6}, {llama_world::GaitCommand::trot(4.0, -0.05), 4}};
   spec.seed = 9;
   std::vector<StrideRecord> strides;
   SyntheticStrideSource source;

@@ -57,7 +57,7 @@ TEST(TrainingData, SelectionExcludesStartupNonFiniteAndOutOfDomain) {
   samples[2].mean_power = std::nan("");
   samples[3].f = 5.0;
   SampleFilterReport r;
-  const TrainingData d = selectTrainingData(samples, 2.5, 4.74, -0.12, 0.12, 0, &r);
+  const TrainingData d = selectTrainingData(samples, ControlDomain(), 0, &r);
   EXPECT_EQ(r.kept, 3u);
   EXPECT_EQ(r.startup, 1u);
   EXPECT_EQ(r.non_finite, 1u);
@@ -77,14 +77,31 @@ TEST(TrainingData, SelectionLeavesOutTheStridesSettlingAfterAChange) {
   const std::uint32_t since[] = {0, 1, 2, 3, 0, 2};
   for (std::size_t i = 0; i < samples.size(); ++i) samples[i].strides_since_change = since[i];
   SampleFilterReport r;
-  const TrainingData d = selectTrainingData(samples, 2.5, 4.74, -0.12, 0.12, 2, &r);
+  const TrainingData d = selectTrainingData(samples, ControlDomain(), 2, &r);
   EXPECT_EQ(r.settling, 3u);
   ASSERT_EQ(d.size(), 3u);
   EXPECT_EQ(d.targets(1, 0), 2.0);
   EXPECT_EQ(d.targets(1, 1), 3.0);
   EXPECT_EQ(d.targets(1, 2), 5.0);
-  EXPECT_EQ(selectTrainingData(samples, 2.5, 4.74, -0.12, 0.12, 0, &r).size(), 6u);
+  EXPECT_EQ(selectTrainingData(samples, ControlDomain(), 0, &r).size(), 6u);
   EXPECT_EQ(r.settling, 0u);
+}
+
+TEST(TrainingData, AModelOfAGaitTrainsOnItsStridesAndItsParameter) {
+  std::vector<StrideRecord> samples(4);
+  for (std::size_t i = 0; i < samples.size(); ++i) samples[i].f = 3.0;
+  samples[0].gait = Gait::kTurn;
+  samples[0].yaw = 0.2;
+  samples[1].gait = Gait::kTurn;
+  samples[1].yaw = 0.35;  // outside the turn's domain
+  samples[2].dy = 0.1;    // a trot
+  samples[3].gait = Gait::kSidestep;
+  SampleFilterReport r;
+  const TrainingData d = selectTrainingData(samples, GaitDomains().of(Gait::kTurn), 0, &r);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d.inputs(1, 0), 0.2);
+  EXPECT_EQ(r.other_gait, 2u);
+  EXPECT_EQ(r.out_of_domain, 1u);
 }
 
 TEST(TrainingData, HashIsFnv1aOfTheSamples) {

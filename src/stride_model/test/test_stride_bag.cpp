@@ -21,7 +21,8 @@ std::vector<StrideRecord> someStrides(int n, std::uint64_t seed) {
   RunSpec spec;
   spec.id = 0;
   spec.startup_strides = 2;
-  spec.segments = {{3.5, 0.06, n / 2}, {2.5, -0.1, n - n / 2}};
+  spec.segments = {{llama_world::GaitCommand::trot(3.5, 0.06), n / 2},
+                   {llama_world::GaitCommand::trot(2.5, -0.1), n - n / 2}};
   spec.seed = seed;
   std::vector<StrideRecord> out;
   SyntheticStrideSource source;

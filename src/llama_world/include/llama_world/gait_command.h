@@ -18,6 +18,8 @@ constexpr int kNumGaits = 3;
 const char* gaitName(Gait gait);
 /// The gait named @p name (gaitName()'s), false when there is none.
 bool parseGait(const std::string& name, Gait* gait);
+/// The name of @p gait's parameter besides f: "dy", "yaw" or "lateral" ("dy" for an unknown gait).
+const char* gaitParameterName(Gait gait);
 
 /// One stride's command (paper Section III-A, extended by the gaits; llama_msgs/GaitCommand): what a
 /// planner or a teleoperator sends and the trot controller applies at the next stride boundary. Only
@@ -32,6 +34,14 @@ struct GaitCommand {
   static GaitCommand trot(double f, double dy) { return {f, dy, Gait::kTrot, 0.0, 0.0}; }
   static GaitCommand turn(double f, double yaw) { return {f, 0.0, Gait::kTurn, yaw, 0.0}; }
   static GaitCommand sidestep(double f, double lateral) { return {f, 0.0, Gait::kSidestep, 0.0, lateral}; }
+  /// @p gait at (f, its parameter).
+  static GaitCommand of(Gait gait, double f, double parameter) {
+    return gait == Gait::kTurn       ? turn(f, parameter)
+           : gait == Gait::kSidestep ? sidestep(f, parameter)
+                                     : trot(f, parameter);
+  }
+  /// The gait's own parameter: yaw, lateral or (the trot, and an unknown gait) dy.
+  double parameter() const { return gait == Gait::kTurn ? yaw : gait == Gait::kSidestep ? lateral : dy; }
   bool operator==(const GaitCommand& o) const {
     return f == o.f && dy == o.dy && gait == o.gait && yaw == o.yaw && lateral == o.lateral;
   }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "llama_description/params.h"
+#include "llama_world/gait_command.h"
 #include "stride_model/detail/mlp_kernel.h"
 #include "stride_model/mlp.h"
 #include "stride_model/normalization.h"
@@ -14,6 +15,7 @@
 namespace stride_model {
 
 using llama_description::Status;
+using llama_world::Gait;
 
 /// Outputs of the network, in this order everywhere (rows of batched outputs, model file).
 enum class Output { kOmega = 0, kVx = 1, kVy = 2, kPower = 3 };
@@ -29,18 +31,33 @@ struct Prediction {
   double power;  //!< mean electrical power of the 12 motors [W]
 };
 
-/// The controls the model was trained for (Section III-A); closed intervals.
+/// The controls the model was trained for (Section III-A); closed intervals. The second input is
+/// the gait's parameter (GaitCommand::parameter()): DY for the trot, yaw for the turn, lateral for
+/// the sidestep; dy_min/dy_max bound it whatever the gait (the model file names it by the gait).
 struct ControlDomain {
-  double f_min = 2.5;     //!< [Hz]
-  double f_max = 4.74;    //!< [Hz]
-  double dy_min = -0.12;  //!< [-]
-  double dy_max = 0.12;   //!< [-]
+  double f_min = 2.5;       //!< [Hz]
+  double f_max = 4.74;      //!< [Hz]
+  double dy_min = -0.12;    //!< the gait's parameter [-, rad, m]
+  double dy_max = 0.12;     //!< ...
+  Gait gait = Gait::kTrot;  //!< the gait the model predicts
   /// True when f in [f_min, f_max] and dy in [dy_min, dy_max] (NaN is outside).
   bool contains(double f, double dy) const { return f >= f_min && f <= f_max && dy >= dy_min && dy <= dy_max; }
-  /// Finite bounds with min < max.
+  /// Finite bounds with min < max, and one of the gaits.
   Status validate() const;
-  /// One line naming the bounds, e.g. "f in [2.5, 4.74] Hz, dy in [-0.12, 0.12] m".
+  /// One line naming the bounds, e.g. "f in [2.5, 4.74] Hz, dy in [-0.12, 0.12]" or
+  /// "turn: f in [2.5, 4.74] Hz, yaw in [-0.3, 0.3]".
   std::string describe() const;
+};
+
+/// The control domain of every gait, for the files that span gaits (the collection plan, the
+/// training parameters); the defaults are the controller's (llama_controller::kControlDomain).
+struct GaitDomains {
+  double f_min = 2.5;   //!< [Hz]
+  double f_max = 4.74;  //!< [Hz]
+  /// [min, max] of each gait's parameter, in Gait order: dy, yaw [rad], lateral [m].
+  std::array<std::array<double, 2>, llama_world::kNumGaits> parameter{{{-0.12, 0.12}, {-0.30, 0.30}, {-0.08, 0.08}}};
+  /// The domain of @p gait. @pre a known gait
+  ControlDomain of(Gait gait) const;
 };
 
 /// Coefficient of determination per output and their mean ("overall").

@@ -18,13 +18,16 @@ struct TrainingParams {
   /// below this): the planner adds their extra energy as its transition term.
   int settle_strides = 2;
   LmParams lm;
-  ControlDomain domain;  //!< stored in the model; samples outside are excluded
+  Gait gait = Gait::kTrot;  //!< the gait the model is trained for; strides of other gaits are excluded
+  GaitDomains domains;      //!< domain(): stored in the model; samples outside it are excluded
+  ControlDomain domain() const { return domains.of(gait); }
   Status validate() const;
 };
 
 /// Reads a flat YAML map of TrainingParams (keys: train_fraction, validation_fraction, seed, settle_strides,
 /// max_epochs, max_validation_failures, mu_initial, mu_decrease, mu_increase, mu_max,
-/// min_gradient, goal_mse, f_min, f_max, dy_min, dy_max). Keys may be omitted (defaults kept);
+/// min_gradient, goal_mse, gait, f_min, f_max and each gait's parameter bounds: dy_min, dy_max,
+/// yaw_min, yaw_max, lateral_min, lateral_max). Keys may be omitted (defaults kept);
 /// unknown keys and bad values are errors naming the key. @p params unchanged on failure.
 Status loadTrainingParams(const std::string& yaml_file, TrainingParams* params);
 

@@ -25,8 +25,13 @@ class YamlFields {
   /// A YAML sequence of finite numbers (flow [a, b] or block style).
   void numberList(const std::string& key, std::vector<double>* target);
   Status read(const std::string& yaml_file) const;
-  /// Binds f_min, f_max, dy_min, dy_max.
-  void controlDomain(ControlDomain* domain);
+  /// A gait by name ("trot", "turn", "sidestep").
+  void gait(const std::string& key, Gait* target);
+  /// A non-empty YAML sequence of distinct gait names.
+  void gaitList(const std::string& key, std::vector<Gait>* target);
+  /// Binds f_min, f_max and the parameter bounds of every gait: dy_min, dy_max, yaw_min, yaw_max,
+  /// lateral_min, lateral_max.
+  void gaitDomains(GaitDomains* domains);
 
   /// read() into the variables bound to @p candidate, then candidate.validate(); on success
   /// copies @p candidate to @p out. Errors name the file.

@@ -96,7 +96,7 @@ Status writePlotData(const std::string& dir, const TrainingData& data, const Tra
 /// The command line.
 struct Options {
   std::vector<std::string> bags;
-  std::string out_file, config_file, plot_dir;
+  std::string out_file, config_file, plot_dir, gait;
   std::uint64_t seed = 0;
   bool has_seed = false;  //!< --seed given: it replaces the config's
   bool as_json = false;
@@ -118,6 +118,7 @@ Options parse(int argc, char** argv, int* exit_code) {
   app.add_option("--out", o.out_file, "model file to write (JSON)")->required();
   auto* seed_opt = app.add_option("--seed", o.seed, "split and weight-initialisation seed (default: config)");
   app.add_option("--config", o.config_file, "training parameters (YAML, default: the installed config/train.yaml)");
+  app.add_option("--gait", o.gait, "gait to train for: trot, turn or sidestep (default: the config's gait)");
   app.add_option("--plot-dir", o.plot_dir, "write CSVs and PNG plots (Fig. 5, Fig. 7) into this directory");
   app.add_flag("--json", o.as_json, "print a JSON report on stdout");
   *exit_code = cli::parse(app, argc, argv);
@@ -132,6 +133,10 @@ Status run(const Options& o, Result* out) {
   Status s = loadTrainingParams(o.config_file, &params);
   if (!s.ok()) return s;
   if (o.has_seed) params.seed = o.seed;
+  if (!o.gait.empty() && !llama_world::parseGait(o.gait, &params.gait))
+    return Status::failure("--gait " + o.gait + " is not one of trot, turn, sidestep");
+  s = params.validate();
+  if (!s.ok()) return s;
 
   StrideBagContents contents;
   std::vector<std::vector<std::string>> sources;
@@ -146,14 +151,12 @@ Status run(const Options& o, Result* out) {
     names.push_back(baseName(bag));
   }
   SampleFilterReport& filter = out->filter;
-  const ControlDomain& d = params.domain;
-  out->data =
-      selectTrainingData(contents.samples, d.f_min, d.f_max, d.dy_min, d.dy_max, params.settle_strides, &filter);
+  out->data = selectTrainingData(contents.samples, params.domain(), params.settle_strides, &filter);
   std::fprintf(stderr,
-               "train: %zu strides used, excluded %zu start-up, %zu settling (fewer than %d strides since a change), "
-               "%zu non-finite, %zu out of domain\n",
-               filter.kept, filter.startup, filter.settling, params.settle_strides, filter.non_finite,
-               filter.out_of_domain);
+               "train: %zu %s strides used, excluded %zu of other gaits, %zu start-up, %zu settling (fewer than %d "
+               "strides since a change), %zu non-finite, %zu out of domain\n",
+               filter.kept, llama_world::gaitName(params.gait), filter.other_gait, filter.startup, filter.settling,
+               params.settle_strides, filter.non_finite, filter.out_of_domain);
   const std::string source = dataSource(sources);
 
   return trainStrideModel(
@@ -190,10 +193,12 @@ int write(const Options& o, const Result& r) {
     const SampleFilterReport& filter = r.filter;
     cli::printJson(
         {{"model", o.out_file},
+         {"gait", llama_world::gaitName(model.domain().gait)},
          {"source", md.source},
          {"samples", md.samples},
          {"excluded",
-          {{"startup", filter.startup},
+          {{"other_gait", filter.other_gait},
+           {"startup", filter.startup},
            {"settling", filter.settling},
            {"non_finite", filter.non_finite},
            {"out_of_domain", filter.out_of_domain}}},
