@@ -18,11 +18,12 @@ catkin_package(
 )
 
 # ROS-free core: leg kinematics, virtual PD, toe trajectory, stride schedule,
-# gait parameters, the trot controller.
+# gait parameters, the trot controller, the twist → gait command mapping of teleoperation.
 llama_core_libraries(CORE_DEPS llama_description llama_world)
 add_library(llama_controller_core
   src/leg_kinematics.cpp src/toe_trajectory.cpp src/trot_schedule.cpp src/gait_params.cpp
-  src/trot_controller.cpp src/gait_analysis.cpp)
+  src/trot_controller.cpp src/gait_analysis.cpp src/twist_gait_params.cpp src/twist_gait.cpp
+  src/teleop_schedule.cpp)
 target_include_directories(llama_controller_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${EIGEN3_INCLUDE_DIRS})
 target_include_directories(llama_controller_core SYSTEM PUBLIC ${llama_description_INCLUDE_DIRS} ${llama_world_INCLUDE_DIRS})
@@ -59,7 +60,7 @@ if(CATKIN_ENABLE_TESTING)
   # the installed URDF and gait file, so run them after install.
   catkin_add_gtest(test_llama_controller
     test/test_leg_kinematics.cpp test/test_toe_trajectory.cpp test/test_trot_schedule.cpp
-    test/test_gait_params.cpp test/test_trot_controller.cpp test/test_leg_step.cpp)
+    test/test_gait_params.cpp test/test_trot_controller.cpp test/test_leg_step.cpp test/test_twist_gait.cpp)
   target_link_libraries(test_llama_controller llama_controller_core ${urdfdom_LIBRARIES} gtest_main)
   target_include_directories(test_llama_controller SYSTEM PRIVATE ${urdfdom_INCLUDE_DIRS})
   # Own binary: it replaces the global operator new to count allocations.
