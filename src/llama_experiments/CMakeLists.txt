@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.16)
 project(llama_experiments)
 
-set(ROS_COMPONENTS roscpp rosbag llama_description llama_world llama_msgs llama_controller llama_bullet_sim
+set(ROS_COMPONENTS roscpp rosbag geometry_msgs llama_description llama_world llama_msgs llama_controller llama_bullet_sim
   stride_model sbmpo_planner)
 find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
 find_package(Eigen3 REQUIRED)
@@ -51,8 +51,15 @@ add_executable(ompl_compare bench/ompl_compare.cpp)
 target_include_directories(ompl_compare SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(ompl_compare llama_experiments_core ${OMPL_LIBRARIES} CLI11::CLI11)
 
+# Teleoperation: cmd_vel (geometry_msgs/Twist) to gait commands (docs/teleop.md).
+add_executable(twist_to_gait src/ros/twist_to_gait_node.cpp src/ros/twist_to_gait_ros.cpp)
+target_include_directories(twist_to_gait PRIVATE include)
+target_include_directories(twist_to_gait SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(twist_to_gait ${catkin_LIBRARIES})
+add_dependencies(twist_to_gait ${catkin_EXPORTED_TARGETS})
+
 install(TARGETS llama_experiments_core gait_eval gait_sweep gait_optimize llama_sim_run llama_experiments_collect
-  ompl_compare
+  ompl_compare twist_to_gait
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
@@ -86,4 +93,9 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(test_${t} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
     add_dependencies(test_${t} ${catkin_EXPORTED_TARGETS})
   endforeach()
+  # The twist_to_gait node driving the simulator (rostest).
+  add_rostest_gtest(test_twist_to_gait test/ros/twist_to_gait.test test/ros/test_twist_to_gait.cpp)
+  target_link_libraries(test_twist_to_gait ${catkin_LIBRARIES})
+  target_include_directories(test_twist_to_gait SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
+  add_dependencies(test_twist_to_gait ${catkin_EXPORTED_TARGETS} twist_to_gait)
 endif()

@@ -4,12 +4,14 @@
   <version>0.1.0</version>
   <description>Experiments and tools above the LLAMA algorithms: the launched stack (navigate.launch), headless
     runs (llama_sim_run, open loop or with the SBMPC tracker), stride collection (collect), gait calibration,
-    sweeps and optimisation (gait_eval, gait_sweep, gait_optimize) and the OMPL comparison.</description>
+    sweeps and optimisation (gait_eval, gait_sweep, gait_optimize), teleoperation from cmd_vel (twist_to_gait,
+    teleop.launch) and the OMPL comparison.</description>
   <maintainer email="dev@llama-nav.example">LLAMA navigation developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <depend>roscpp</depend>
   <depend>rosbag</depend>
+  <depend>geometry_msgs</depend>               <!-- twist_to_gait: cmd_vel -->
   <depend>llama_description</depend>
   <depend>llama_world</depend>
   <depend>llama_msgs</depend>
