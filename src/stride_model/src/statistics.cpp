@@ -13,14 +13,17 @@ double rSquared(const Eigen::Ref<const Eigen::VectorXd>& target, const Eigen::Re
 }
 
 R2Scores r2Scores(const Eigen::Ref<const Eigen::Matrix4Xd>& targets,
-                  const Eigen::Ref<const Eigen::Matrix4Xd>& predictions) {
+                  const Eigen::Ref<const Eigen::Matrix4Xd>& predictions, const std::array<bool, kNumOutputs>& fitted) {
   R2Scores s;
   double sum = 0.0;
+  int n = 0;
   for (int k = 0; k < kNumOutputs; ++k) {
     s.per_output[k] = rSquared(targets.row(k).transpose(), predictions.row(k).transpose());
+    if (!fitted[k]) continue;
     sum += s.per_output[k];
+    ++n;
   }
-  s.overall = sum / kNumOutputs;
+  s.overall = n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN();
   return s;
 }
 

@@ -301,6 +301,18 @@ json r2ToJson(const R2Scores& s) {
   return o;
 }
 
+std::array<bool, kNumOutputs> fittedOutputs(Gait gait) {
+  switch (gait) {
+    case Gait::kTurn:
+      return {{true, false, false, true}};
+    case Gait::kSidestep:
+      return {{true, false, true, true}};
+    case Gait::kTrot:
+      break;
+  }
+  return {{true, true, true, true}};
+}
+
 const char* outputName(int index) {
   static const char* const kNames[kNumOutputs] = {"omega", "vx", "vy", "power"};
   return (index >= 0 && index < kNumOutputs) ? kNames[index] : "?";
@@ -475,5 +487,10 @@ Status StrideModel::load(const std::string& file, StrideModel* model) {
 }
 
 std::string defaultModelFile() { return std::string(STRIDE_MODEL_SHARE_DIR) + "/models/default.json"; }
+
+std::string defaultModelFile(Gait gait) {
+  if (gait == Gait::kTrot) return defaultModelFile();
+  return std::string(STRIDE_MODEL_SHARE_DIR) + "/models/" + llama_world::gaitName(gait) + ".json";
+}
 
 }  // namespace stride_model

@@ -42,7 +42,7 @@ R2Scores splitR2(const StrideModel& model, const TrainingData& data, const std::
   const Eigen::Matrix2Xd x = columns<2>(data.inputs, idx);
   Eigen::Matrix4Xd y;
   model.predictBatch(x, &y);
-  return r2Scores(columns<4>(data.targets, idx), y);
+  return r2Scores(columns<4>(data.targets, idx), y, fittedOutputs(model.domain().gait));
 }
 
 }  // namespace
@@ -122,9 +122,15 @@ Status trainStrideModel(const TrainingData& data, const TrainingParams& params, 
   r.split = splitSamples(data.size(), params);
   const Normalization<2> in_norm = fitMinMax<2>(columns<2>(data.inputs, r.split.train));
   const Normalization<4> out_norm = fitStandard<4>(columns<4>(data.targets, r.split.train));
-  const NetData<StrideMlp> train = netData(data, r.split.train, in_norm, out_norm);
-  const NetData<StrideMlp> validation = netData(data, r.split.validation, in_norm, out_norm);
-  const NetData<StrideMlp> test = netData(data, r.split.test, in_norm, out_norm);
+  // An output the gait does not drive is fitted as its training mean (0 in network units): its noise
+  // would otherwise dominate the validation error and stop the training early.
+  TrainingData fit = data;
+  const std::array<bool, kNumOutputs> fitted = fittedOutputs(params.gait);
+  for (int k = 0; k < kNumOutputs; ++k)
+    if (!fitted[k]) fit.targets.row(k).setConstant(out_norm.offset(k));
+  const NetData<StrideMlp> train = netData(fit, r.split.train, in_norm, out_norm);
+  const NetData<StrideMlp> validation = netData(fit, r.split.validation, in_norm, out_norm);
+  const NetData<StrideMlp> test = netData(fit, r.split.test, in_norm, out_norm);
 
   // The weights draw from a stream of their own, so that changing the split sizes does not
   // change the initial weights.

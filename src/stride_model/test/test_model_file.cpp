@@ -183,5 +183,28 @@ TEST(ModelFile, InstalledDefaultModelLoadsAndIsLabelled) {
   EXPECT_GT(p.power, 0.0);
 }
 
+TEST(ModelFile, TheInstalledTurnAndSidestepModelsPredictTheirGaits) {
+  StrideModel turn, sidestep;
+  ASSERT_TRUE(StrideModel::load(defaultModelFile(Gait::kTurn), &turn).ok());
+  ASSERT_TRUE(StrideModel::load(defaultModelFile(Gait::kSidestep), &sidestep).ok());
+  EXPECT_EQ(turn.domain().gait, Gait::kTurn);
+  EXPECT_EQ(sidestep.domain().gait, Gait::kSidestep);
+  EXPECT_EQ(turn.metadata().source, "simulation");
+  // The turn turns on the spot: omega ~ 2.2 yaw f (docs/gaits.md), the trunk still.
+  const Prediction t = turn.predict(3.5, 0.2);
+  EXPECT_NEAR(t.omega, 2.2 * 0.2 * 3.5, 0.1);
+  EXPECT_LT(std::abs(t.vx), 0.02);
+  EXPECT_LT(std::abs(t.vy), 0.02);
+  EXPECT_LT(turn.predict(3.5, -0.2).omega, 0.0);
+  // The sidestep moves sideways: vy ~ 2.2 lateral f.
+  const Prediction s = sidestep.predict(4.0, -0.06);
+  EXPECT_NEAR(s.vy, 2.2 * -0.06 * 4.0, 0.05);
+  EXPECT_LT(std::abs(s.vx), 0.02);
+  EXPECT_LT(std::abs(s.omega), 0.05);
+  // Each fits its driven outputs well on held-out strides (the noise-limited ones: docs/gaits.md).
+  EXPECT_GT(turn.metadata().r2_test.per_output[0], 0.99);
+  EXPECT_GT(sidestep.metadata().r2_test.per_output[2], 0.99);
+}
+
 }  // namespace
 }  // namespace stride_model

@@ -44,6 +44,12 @@ TEST(RSquared, ScoresPerOutputAndOverallMean) {
   EXPECT_DOUBLE_EQ(s.per_output[2], 0.0);
   EXPECT_NEAR(s.per_output[3], -3.0, 1e-14);
   EXPECT_NEAR(s.overall, (0.98 + 1.0 + 0.0 - 3.0) / 4.0, 1e-14);
+  // A turn's model fits omega and power; vx and vy are noise it predicts as their mean.
+  const R2Scores turn = r2Scores(t, p, fittedOutputs(Gait::kTurn));
+  EXPECT_EQ(turn.per_output, s.per_output);
+  EXPECT_NEAR(turn.overall, (0.98 - 3.0) / 2.0, 1e-14);
+  EXPECT_EQ(fittedOutputs(Gait::kTrot), (std::array<bool, kNumOutputs>{{true, true, true, true}}));
+  EXPECT_EQ(fittedOutputs(Gait::kSidestep), (std::array<bool, kNumOutputs>{{true, false, true, true}}));
 }
 
 TEST(TrainingData, SelectionExcludesStartupNonFiniteAndOutOfDomain) {

@@ -11,8 +11,9 @@ namespace stride_model {
 /// when the prediction is exact and 0 otherwise. @pre equal sizes; empty input gives NaN.
 double rSquared(const Eigen::Ref<const Eigen::VectorXd>& target, const Eigen::Ref<const Eigen::VectorXd>& prediction);
 
-/// R^2 of every output row (omega, vx, vy, power) and their mean as "overall".
+/// R^2 of every output row (omega, vx, vy, power) and their mean over the rows @p fitted marks as "overall".
 R2Scores r2Scores(const Eigen::Ref<const Eigen::Matrix4Xd>& targets,
-                  const Eigen::Ref<const Eigen::Matrix4Xd>& predictions);
+                  const Eigen::Ref<const Eigen::Matrix4Xd>& predictions,
+                  const std::array<bool, kNumOutputs>& fitted = {{true, true, true, true}});
 
 }  // namespace stride_model

@@ -60,10 +60,17 @@ struct GaitDomains {
   ControlDomain of(Gait gait) const;
 };
 
-/// Coefficient of determination per output and their mean ("overall").
+/// Which outputs a model of @p gait fits (order of Output). The others the gait does not drive:
+/// what they measure is stride-to-stride noise about a constant, so the model predicts their mean
+/// over the training data and leaves them out of the fit and of its overall R^2. The trot fits all
+/// four; the turn omega and power (its trunk stays put: vx, vy); the sidestep omega, vy and power
+/// (its heading and its fore-aft position stay: vx).
+std::array<bool, kNumOutputs> fittedOutputs(Gait gait);
+
+/// Coefficient of determination per output and their mean over the fitted outputs ("overall").
 struct R2Scores {
   std::array<double, kNumOutputs> per_output{{0.0, 0.0, 0.0, 0.0}};  //!< order of Output
-  double overall = 0.0;                                              //!< mean of per_output
+  double overall = 0.0;  //!< mean of per_output over the fitted outputs (fittedOutputs())
 };
 
 /// Where a model came from and how well it fits; stored in the model file.
@@ -144,5 +151,7 @@ PackedStrideMlp packStrideMlp(const StrideMlp& network, const Normalization<2>& 
 
 /// The installed default model: <share>/stride_model/models/default.json.
 std::string defaultModelFile();
+/// The installed model of @p gait: defaultModelFile() for the trot, models/turn.json, models/sidestep.json.
+std::string defaultModelFile(Gait gait);
 
 }  // namespace stride_model

@@ -98,7 +98,8 @@ struct Options {
   std::vector<std::string> bags;
   std::string out_file, config_file, plot_dir, gait;
   std::uint64_t seed = 0;
-  bool has_seed = false;  //!< --seed given: it replaces the config's
+  bool has_seed = false;    //!< --seed given: it replaces the config's
+  int settle_strides = -1;  //!< >= 0: replaces the config's
   bool as_json = false;
 };
 
@@ -119,6 +120,8 @@ Options parse(int argc, char** argv, int* exit_code) {
   auto* seed_opt = app.add_option("--seed", o.seed, "split and weight-initialisation seed (default: config)");
   app.add_option("--config", o.config_file, "training parameters (YAML, default: the installed config/train.yaml)");
   app.add_option("--gait", o.gait, "gait to train for: trot, turn or sidestep (default: the config's gait)");
+  app.add_option("--settle-strides", o.settle_strides,
+                 "strides after a change left out (default: the config's; a switch of gait settles over about 5)");
   app.add_option("--plot-dir", o.plot_dir, "write CSVs and PNG plots (Fig. 5, Fig. 7) into this directory");
   app.add_flag("--json", o.as_json, "print a JSON report on stdout");
   *exit_code = cli::parse(app, argc, argv);
@@ -133,6 +136,7 @@ Status run(const Options& o, Result* out) {
   Status s = loadTrainingParams(o.config_file, &params);
   if (!s.ok()) return s;
   if (o.has_seed) params.seed = o.seed;
+  if (o.settle_strides >= 0) params.settle_strides = o.settle_strides;
   if (!o.gait.empty() && !llama_world::parseGait(o.gait, &params.gait))
     return Status::failure("--gait " + o.gait + " is not one of trot, turn, sidestep");
   s = params.validate();
