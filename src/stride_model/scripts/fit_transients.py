@@ -2,6 +2,7 @@
 """Fits the energy of command changes that the steady-stride model does not see.
 
     fit_transients.py --bag strides.bag [--bag ...] [--model MODEL.json] [--settling] [--json]
+    fit_transients.py --bag gaits.bag --gaits [--settle 5] [--json]
 
 A new (f, DY) takes effect at a stride boundary and the gait needs about two strides to settle:
 those strides spend more (or less) than the model predicts for their control. Over every
@@ -14,6 +15,11 @@ the bag (collect's order); a run begins where the stride index does not increase
 it also prints how the power of the strides after a change settles: the mean and RMS of
 (measured - model) mean power by StrideReport.strides_since_change (0, 1, ..., 5 and more),
 start-up strides apart; train's settle_strides leaves out the first ones.
+
+With --gaits it prices the switches between gaits instead (collect_gaits.yaml's random runs): for
+every switch of gait inside a run, the excess energy of the --settle strides that follow (fewer when
+the next command comes sooner), each stride against the installed model of its own gait, averaged
+per ordered pair of gaits (docs/gaits.md "Switching costs").
 """
 import argparse
 import json
@@ -38,8 +44,10 @@ class Mlp(object):
         self.y_off = np.array(m["output_normalization"]["offset"])
         self.y_scale = np.array(m["output_normalization"]["scale"])
         d = m["domain"]
-        self.lo = np.array([d["f_min"], d["dy_min"]])
-        self.hi = np.array([d["f_max"], d["dy_max"]])
+        self.gait = d.get("gait", "trot")
+        p = m["inputs"][1]  # the gait's parameter: dy, yaw or lateral
+        self.lo = np.array([d["f_min"], d[p + "_min"]])
+        self.hi = np.array([d["f_max"], d[p + "_max"]])
 
     def power(self, f, dy):
         x = (np.clip([f, dy], self.lo, self.hi) - self.x_off) / self.x_scale
@@ -66,13 +74,61 @@ def read_runs(bags):
     return runs
 
 
+GAITS = ["trot", "turn", "sidestep"]  # llama_msgs/GaitCommand's TROT, TURN, SIDESTEP
+PARAMETER = ["dy", "yaw", "lateral"]
+
+
+def gait_switches(runs, settle):
+    """Excess energy [J] of the strides after each switch of gait, per (from, to) pair."""
+    share = rospkg.RosPack().get_path("stride_model") + "/models/"
+    models = [Mlp(share + name) for name in ("default.json", "turn.json", "sidestep.json")]
+    pairs = {}
+    for run in runs:
+        def excess(st):
+            return st.energy - models[st.gait].power(st.f, getattr(st, PARAMETER[st.gait])) * st.duration
+        for i in range(1, len(run)):
+            a, b = run[i - 1], run[i]
+            if b.startup or a.gait == b.gait or b.gait >= len(GAITS) or a.gait >= len(GAITS):
+                continue
+            window = [run[i]]
+            for st in run[i + 1:i + settle]:
+                if st.strides_since_change == 0:
+                    break  # the next command: its own change
+                window.append(st)
+            pairs.setdefault((GAITS[a.gait], GAITS[b.gait]), []).append(sum(excess(st) for st in window))
+    return [{"from": f, "to": t, "switches": len(v), "mean_excess_J": float(np.mean(v)), "sd_J": float(np.std(v))}
+            for (f, t), v in sorted(pairs.items())]
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[1])
     ap.add_argument("--bag", action="append", required=True, help="stride bag (repeatable)")
     ap.add_argument("--model", help="stride model (default: the installed default model)")
     ap.add_argument("--settling", action="store_true", help="power residual by strides since the last change")
+    ap.add_argument("--gaits", action="store_true", help="the energy of switching between gaits, per pair of gaits")
+    ap.add_argument("--settle", type=int, default=5, help="with --gaits: strides after a switch counted (default 5)")
     ap.add_argument("--json", action="store_true", help="print the result as JSON")
     args = ap.parse_args()
+    if args.gaits:
+        if args.settle < 1:
+            sys.stderr.write("fit_transients: error: --settle must be at least 1\n")
+            return 1
+        try:
+            switches = gait_switches(read_runs(args.bag), args.settle)
+        except (ValueError, OSError, KeyError) as e:
+            sys.stderr.write("fit_transients: error: %s\n" % e)
+            return 1
+        if not switches:
+            sys.stderr.write("fit_transients: error: no switch of gait in %s (collect_gaits.yaml's random runs have them)\n"
+                             % ", ".join(args.bag))
+            return 1
+        if args.json:
+            print(json.dumps({"settle_strides": args.settle, "gait_switches": switches}, indent=1))
+        else:
+            for p in switches:
+                print("fit_transients: %-8s -> %-8s %4d switches: %+7.1f J over the model (sd %.1f J)"
+                      % (p["from"], p["to"], p["switches"], p["mean_excess_J"], p["sd_J"]))
+        return 0
     model_path = args.model or rospkg.RosPack().get_path("stride_model") + "/models/default.json"
     try:
         model = Mlp(model_path)

@@ -140,6 +140,56 @@ TEST(FitTransientsTool, RecoversTheTransitionAndStartEnergiesOfSyntheticRuns) {
   const Output bad = runTool("fit_transients.py", "--bag " + dir + "/missing.bag");
   EXPECT_NE(bad.code, 0);
   EXPECT_EQ(lineCount(bad.err), 1) << bad.err;
+  // A trot-only bag has no switch of gait to price.
+  const Output none = runTool("fit_transients.py", "--gaits --bag " + bag);
+  EXPECT_EQ(none.code, 1);
+  EXPECT_NE(none.err.find("no switch of gait"), std::string::npos) << none.err;
+  std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(FitTransientsTool, PricesEachSwitchOfGaitAgainstTheModelOfTheNewGait) {
+  // Strides that cost exactly the installed models' power, plus 300 J on the two strides after each
+  // switch from the trot to the turn and 40 J after each switch back: the tool finds those sums.
+  StrideModel models[2];
+  ASSERT_TRUE(StrideModel::load(defaultModelFile(Gait::kTrot), &models[0]).ok());
+  ASSERT_TRUE(StrideModel::load(defaultModelFile(Gait::kTurn), &models[1]).ok());
+  const std::string dir = test::tempPath("gait_switches");
+  ASSERT_EQ(::mkdir(dir.c_str(), 0755), 0);
+  const std::string bag = dir + "/gaits.bag";
+  std::unique_ptr<StrideBagWriter> w;
+  ASSERT_TRUE(StrideBagWriter::open(bag, "unit-test", &w).ok());
+  double stamp = 0.0;
+  for (int run = 0; run < 3; ++run) {
+    for (std::uint32_t i = 0; i < 40; ++i) {
+      const bool turn = (i / 8) % 2 == 1;  // 8 strides of each gait
+      StrideRecord s;
+      s.index = i + 1;
+      s.startup = i == 0;
+      s.strides_since_change = i % 8;
+      s.f = 3.0 + 0.1 * run;
+      s.gait = turn ? Gait::kTurn : Gait::kTrot;
+      (turn ? s.yaw : s.dy) = 0.05;
+      s.duration = 1.0 / s.f;
+      s.energy = models[turn ? 1 : 0].predict(s.f, 0.05).power * s.duration;
+      if (i > 0 && i % 8 < 2) s.energy += 0.5 * (turn ? 300.0 : 40.0);
+      s.mean_power = s.energy / s.duration;
+      s.start_time = stamp;
+      stamp += s.duration;
+      ASSERT_TRUE(w->write(s).ok());
+    }
+  }
+  ASSERT_TRUE(w->close().ok());
+  const Output o = runTool("fit_transients.py", "--gaits --json --bag " + bag);
+  ASSERT_EQ(o.code, 0) << o.err;
+  const nlohmann::json j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j.at("settle_strides").get<int>(), 5);
+  ASSERT_EQ(j.at("gait_switches").size(), 2u);
+  for (const auto& p : j.at("gait_switches")) {
+    const bool to_turn = p.at("to") == "turn";
+    EXPECT_EQ(p.at("from"), to_turn ? "trot" : "turn");
+    EXPECT_EQ(p.at("switches").get<int>(), 6);  // two each way per run
+    EXPECT_NEAR(p.at("mean_excess_J").get<double>(), to_turn ? 300.0 : 40.0, 1e-6);
+  }
   std::system(("rm -rf '" + dir + "'").c_str());
 }
 
