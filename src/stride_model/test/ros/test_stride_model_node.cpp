@@ -52,6 +52,29 @@ TEST_F(StrideModelNodeTest, AnswersPredictWithTheDefaultModel) {
   expectPrediction(predict(2.5, -0.12), model.predict(2.5, -0.12));
 }
 
+TEST_F(StrideModelNodeTest, AnswersEachGaitWithItsModelAndRefusesAMixedOrUnknownGait) {
+  for (Gait gait : {Gait::kTurn, Gait::kSidestep}) {
+    StrideModel model;
+    ASSERT_TRUE(StrideModel::load(defaultModelFile(gait), &model).ok());
+    llama_msgs::PredictStride srv;
+    srv.request.gait = static_cast<std::uint8_t>(gait);
+    srv.request.f = 3.5;
+    (gait == Gait::kTurn ? srv.request.yaw : srv.request.lateral) = -0.05;
+    ASSERT_TRUE(ros::service::call("/stride_model/predict", srv));
+    expectPrediction(srv.response, model.predict(3.5, -0.05));
+    srv.request.dy = 0.05;  // the trot's parameter in a turn or sidestep request
+    ASSERT_TRUE(ros::service::call("/stride_model/predict", srv));
+    EXPECT_FALSE(srv.response.success);
+    EXPECT_NE(srv.response.message.find("dy is not a parameter"), std::string::npos) << srv.response.message;
+  }
+  llama_msgs::PredictStride unknown;
+  unknown.request.gait = 3;
+  unknown.request.f = 3.0;
+  ASSERT_TRUE(ros::service::call("/stride_model/predict", unknown));
+  EXPECT_FALSE(unknown.response.success);
+  EXPECT_NE(unknown.response.message.find("gait 3"), std::string::npos) << unknown.response.message;
+}
+
 TEST_F(StrideModelNodeTest, RefusesOutOfDomainControls) {
   for (const auto& [f, dy] : std::vector<std::pair<double, double>>{{5.5, 0.0}, {3.0, 0.2}, {1.0, -0.5}}) {
     const auto r = predict(f, dy);
