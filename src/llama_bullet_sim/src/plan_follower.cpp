@@ -4,12 +4,18 @@
 #include <cmath>
 
 #include "llama_bullet_sim/start_stop_controller.h"
+#include "llama_controller/gait_params.h"
 
 namespace llama_bullet_sim {
 
 Status OpenLoopFollower::initialize(const PlanFile& plan, const Scenario& /*scenario*/,
                                     const FollowerOptions& /*options*/) {
   if (plan.strides.empty()) return Status::failure("the plan has no strides (status " + plan.status + ")");
+  // Open loop runs the controls as they are: one the simulator would clamp is not the plan's.
+  for (std::size_t i = 0; i < plan.strides.size(); ++i) {
+    const Status s = llama_controller::checkInDomain(plan.strides[i].command);
+    if (!s.ok()) return Status::failure("plan stride " + std::to_string(i + 1) + ": " + s.error);
+  }
   strides_ = plan.strides;
   sent_ = 0;
   status_ = FollowerStatus();

@@ -177,5 +177,17 @@ TEST(PlanRun, RefusesAPlanWithoutStrides) {
   EXPECT_FALSE(follower.initialize(plan, Scenario(), {}).ok());
 }
 
+TEST(PlanRun, RefusesAPlanWhoseControlsLieOutsideTheDomainNamingTheStride) {
+  // The simulator would clamp them, so the run would not be the plan's (it used to run with exit 0).
+  nlohmann::json j = straightPlan(4, 4.0);
+  j["strides"][2]["f"] = 6.0;
+  PlanFile plan;
+  ASSERT_TRUE(parsePlanJson(j, &plan).ok());
+  OpenLoopFollower follower;
+  const Status s = follower.initialize(plan, *openField(50.0).config.scenario, {});
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.error.find("plan stride 3: command f = 6"), std::string::npos) << s.error;
+}
+
 }  // namespace
 }  // namespace llama_bullet_sim

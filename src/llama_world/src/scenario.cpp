@@ -95,9 +95,21 @@ bool Obstacle::contains(double px, double py, double inflation) const {
   return std::abs(lx) <= size_x / 2 + inflation && std::abs(ly) <= size_y / 2 + inflation;
 }
 
+namespace {
+
+/// floor(@p v) limited to [-1, @p n]: a point beyond the grid stays beyond it on its side, and a huge
+/// or NaN coordinate never overflows int (a cylinder of radius 1e9 was dropped by the rasteriser).
+int cellIndex(double v, int n) {
+  const double c = std::floor(v);
+  if (!(c >= -1.0)) return -1;  // also NaN
+  return c >= n ? n : static_cast<int>(c);
+}
+
+}  // namespace
+
 void OccupancyGrid::worldToCell(double x, double y, int* ix, int* iy) const {
-  *ix = static_cast<int>(std::floor((x - origin_x) / resolution));
-  *iy = static_cast<int>(std::floor((y - origin_y) / resolution));
+  *ix = cellIndex((x - origin_x) / resolution, width);
+  *iy = cellIndex((y - origin_y) / resolution, height);
 }
 
 bool OccupancyGrid::blocked(double x, double y) const {

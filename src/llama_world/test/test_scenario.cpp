@@ -1,6 +1,7 @@
 // Scenario files: parsing, validation naming the bad entry, rasterisation, map_server maps.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 
 #include "llama_world/scenario.h"
@@ -48,6 +49,35 @@ TEST(Scenario, RasterisesObstaclesIntoTheGrid) {
   EXPECT_FALSE(g.blocked(5.5, -1.0));
   EXPECT_FALSE(g.blocked(0.0, 0.0));
   EXPECT_TRUE(g.blocked(25.0, 0.0)) << "outside the map is not traversable";
+}
+
+TEST(Scenario, AnObstacleFarLargerThanTheMapBlocksAllOfIt) {
+  // Their cell ranges used to overflow int, and the rasteriser dropped them while the simulator had them.
+  for (const char* obstacle : {"{type: cylinder, x: 0, y: 0, radius: 1.0e9, height: 1.0}",
+                               "{type: box, x: 0, y: 0, yaw: 0, size_x: 3.0e8, size_y: 3.0e8, height: 1.0}"}) {
+    Scenario s;
+    const std::string text =
+        "name: huge\nframe_id: map\nresolution: 0.5\nbounds: {x_min: -5, x_max: 5, y_min: -5, "
+        "y_max: 5}\nstart: {x: -4, y: 0, yaw: 0}\ngoal: {x: 4, y: 0, tolerance: 0.5}\n"
+        "obstacles:\n  - " +
+        std::string(obstacle) + "\n";
+    const Status st = loadScenario(writeTemp("huge.yaml", text), &s);
+    ASSERT_TRUE(st.ok()) << st.error;
+    const OccupancyGrid g = rasterize(s);
+    for (int8_t cell : g.data) ASSERT_EQ(cell, 100) << obstacle;
+  }
+  OccupancyGrid g;
+  g.resolution = 1.0;
+  g.width = g.height = 4;
+  g.data.assign(16, 0);
+  int ix, iy;
+  g.worldToCell(1e300, -1e300, &ix, &iy);
+  EXPECT_EQ(ix, 4);
+  EXPECT_EQ(iy, -1);
+  g.worldToCell(std::nan(""), 2.5, &ix, &iy);
+  EXPECT_EQ(ix, -1);
+  EXPECT_EQ(iy, 2);
+  EXPECT_TRUE(g.blocked(std::nan(""), 1.0));
 }
 
 TEST(Scenario, BadObstacleIsRejectedNamingTheEntry) {

@@ -67,6 +67,10 @@ Status StrideModelAdapter::load(const std::string& file, Propagation propagation
   stride_model::StrideModel m;
   const Status s = stride_model::StrideModel::load(file, &m);
   if (!s.ok()) return s;
+  if (m.domain().gait != llama_world::Gait::kTrot) {  // its second input is not DY
+    return Status::failure(file + " is a model of the " + llama_world::gaitName(m.domain().gait) +
+                           "; the planner plans with the trot's model (docs/gaits.md)");
+  }
   *out = std::make_shared<StrideModelAdapter>(std::move(m), file, propagation);
   return Status::success();
 }

@@ -219,6 +219,10 @@ TEST(StrideModelAdapter, PredictsLikeTheLibraryAndBoundsEnergyPerMetre) {
   EXPECT_GT(bound, 0.99 * sampled_min);  // certified and tight
   std::shared_ptr<const StrideModelAdapter> missing;
   EXPECT_FALSE(StrideModelAdapter::load("/nonexistent/model.json", Propagation::kPaper, &missing).ok());
+  // A model of another gait reads its second input as yaw or lateral, not DY: refused.
+  const Status s =
+      StrideModelAdapter::load(stride_model::defaultModelFile(llama_world::Gait::kTurn), Propagation::kPaper, &missing);
+  EXPECT_NE(s.error.find("is a model of the turn"), std::string::npos) << s.error;
 }
 
 TEST(PlanIo, JsonHasTheDesignFieldsAndRoundTrips) {

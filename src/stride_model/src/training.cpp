@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ctime>
 #include <map>
+#include <set>
 
 #include "stride_model/statistics.h"
 #include "stride_model/yaml_params.h"
@@ -117,6 +118,16 @@ Status trainStrideModel(const TrainingData& data, const TrainingParams& params, 
                            std::to_string(kMinSamples) + ")");
   if (!data.inputs.allFinite() || !data.targets.allFinite())
     return Status::failure("training data contains non-finite numbers");
+  // Copies of a few strides fit exactly (R^2 = 1) and say nothing of the rest of the domain.
+  constexpr std::size_t kMinDistinctControls = 10;
+  std::set<std::pair<double, double>> controls;
+  for (Eigen::Index c = 0; c < data.inputs.cols() && controls.size() < kMinDistinctControls; ++c)
+    controls.insert({data.inputs(0, c), data.inputs(1, c)});
+  if (controls.size() < kMinDistinctControls) {
+    return Status::failure("the training strides hold only " + std::to_string(controls.size()) +
+                           " distinct controls; a model needs strides at " + std::to_string(kMinDistinctControls) +
+                           " or more points of its domain (collect's sweep and random runs)");
+  }
 
   TrainingReport r;
   r.split = splitSamples(data.size(), params);

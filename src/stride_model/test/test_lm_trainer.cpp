@@ -141,6 +141,15 @@ TEST(Training, RejectsTooFewSamplesAndBadParams) {
   StrideModel m;
   EXPECT_NE(trainStrideModel(syntheticData(5, 1), TrainingParams(), "t", {}, {}, &m, nullptr).error.find("too few"),
             std::string::npos);
+  // 500 copies of 3 strides: an exact fit of nothing, refused instead of reported as R^2 = 1.
+  TrainingData copies{Eigen::Matrix2Xd(2, 500), Eigen::Matrix4Xd(4, 500)};
+  const TrainingData three = syntheticData(3, 2);
+  for (int c = 0; c < 500; ++c) {
+    copies.inputs.col(c) = three.inputs.col(c % 3);
+    copies.targets.col(c) = three.targets.col(c % 3);
+  }
+  const Status s = trainStrideModel(copies, TrainingParams(), "t", {}, {}, &m, nullptr);
+  EXPECT_NE(s.error.find("only 3 distinct controls"), std::string::npos) << s.error;
   TrainingParams p;
   p.train_fraction = 0.9;
   p.validation_fraction = 0.2;

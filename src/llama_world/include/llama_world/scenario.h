@@ -47,7 +47,8 @@ struct OccupancyGrid {
 
   bool cellInMap(int ix, int iy) const { return ix >= 0 && iy >= 0 && ix < width && iy < height; }
   int8_t at(int ix, int iy) const { return data[static_cast<size_t>(iy) * width + ix]; }
-  /// Cell of a world point (may be outside the map).
+  /// Cell of a world point; beyond the map it is -1 or width (height) on that side, also for a huge or
+  /// NaN coordinate (NaN: -1).
   void worldToCell(double x, double y, int* ix, int* iy) const;
   /// Occupied or unknown, or outside the map: not traversable.
   bool blocked(double x, double y) const;
