@@ -87,7 +87,7 @@ if(CATKIN_ENABLE_TESTING)
 
   # The tracker node with the simulator and the planner node (rostest).
   find_package(rostest REQUIRED)
-  foreach(t tracker_node tracker_unheard tracker_map_wait)
+  foreach(t tracker_node tracker_unheard tracker_map_wait tracker_sim_killed)
     add_rostest_gtest(test_${t} test/ros/${t}.test test/ros/test_${t}.cpp)
     target_link_libraries(test_${t} ${catkin_LIBRARIES})
     target_include_directories(test_${t} SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})

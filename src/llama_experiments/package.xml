@@ -28,4 +28,5 @@
   <exec_depend>rviz</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosnode</test_depend>
 </package>
