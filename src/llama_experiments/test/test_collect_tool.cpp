@@ -37,8 +37,9 @@ std::string slurp(const std::string& file) {
 /// Runs an installed tool (collect is ours, the others stride_model's, found by rosrun in the sourced
 /// workspace) with @p args (a shell fragment).
 Output runTool(const std::string& tool, const std::string& args) {
-  const std::string exe =
-      tool == "collect" ? std::string(LLAMA_EXPERIMENTS_BIN_DIR) + "/collect" : "rosrun stride_model " + tool;
+  const std::string exe = tool == "collect" || tool == "llama_sim_run"
+                              ? std::string(LLAMA_EXPERIMENTS_BIN_DIR) + "/" + tool
+                              : "rosrun stride_model " + tool;
   const std::string out = tempPath("stdout"), err = tempPath("stderr");
   const std::string cmd = exe + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(cmd.c_str());
@@ -82,6 +83,26 @@ TEST(CollectTool, CollectsSimulatedStridesAndResumes) {
   EXPECT_NE(bad.code, 0);
   EXPECT_EQ(lineCount(bad.err), 1) << bad.err;
   std::system(("rm -rf '" + dir + "'").c_str());
+}
+
+TEST(Tools, RecordingOntoAFullDiskOrADeviceIsAOneLineErrorAndTheOldBagSurvives) {
+  // llama_sim_run --record aborted (rc 134) on both: rosbag's exception escaped.
+  const std::string bag = tempPath("record.bag");
+  {
+    std::ofstream old(bag);
+    old << "old";
+  }
+  ASSERT_EQ(::symlink("/dev/full", (bag + ".partial").c_str()), 0);  // every write fails: ENOSPC
+  Output o = runTool("llama_sim_run", "--gait 4.74,0 --duration 10 --record " + bag);
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_EQ(lineCount(o.err), 1) << o.err;
+  EXPECT_NE(o.err.find(bag + ".partial"), std::string::npos) << o.err;
+  EXPECT_EQ(slurp(bag), "old");
+  std::remove((bag + ".partial").c_str());
+  std::remove(bag.c_str());
+  o = runTool("llama_sim_run", "--gait 4.74,0 --duration 1 --record /dev/full");
+  EXPECT_EQ(o.code, 2) << o.err;
+  EXPECT_NE(o.err.find("not a regular file"), std::string::npos) << o.err;
 }
 
 TEST(Tools, CollectSyntheticThenTrainThenPredictWithTheNewModel) {

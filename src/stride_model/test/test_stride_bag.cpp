@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <fstream>
 #include <iterator>
@@ -126,6 +127,36 @@ TEST(StrideBag, WriterDestroyedWithoutCloseLeavesOnlyThePartialFile) {
   EXPECT_FALSE(exists(file));
   EXPECT_TRUE(exists(file + ".partial"));
   std::remove((file + ".partial").c_str());
+}
+
+TEST(StrideBag, AFullDiskIsAnErrorAndTheOldBagSurvives) {
+  // FILE.partial is /dev/full: every write fails with ENOSPC, as on a full disk. rosbag's close and
+  // destructor threw then (the tools aborted); now each step reports it and nothing terminates.
+  const std::string file = test::tempPath("full.bag");
+  {
+    std::ofstream old(file);
+    old << "old";
+  }
+  ASSERT_EQ(::symlink("/dev/full", (file + ".partial").c_str()), 0);
+  std::unique_ptr<StrideBagWriter> w;
+  Status s = StrideBagWriter::open(file, "unit-test", &w);
+  if (s.ok()) {  // rosbag buffers: the failure may come with a later write or at close
+    for (const StrideRecord& r : someStrides(400, 4)) {
+      s = w->write(r);
+      if (!s.ok()) break;
+    }
+    if (s.ok()) s = w->close();
+    w.reset();
+  }
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.error.find(file + ".partial"), std::string::npos) << s.error;
+  std::ifstream in(file);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "old");
+  std::remove((file + ".partial").c_str());
+  std::remove(file.c_str());
+  // A target that is not a regular file is refused before anything is written.
+  s = StrideBagWriter::open("/dev/full", "unit-test", &w);
+  EXPECT_NE(s.error.find("/dev/full: it exists and is not a regular file"), std::string::npos) << s.error;
 }
 
 TEST(StrideBag, RunStoreCollectsResumesAndMergesInPlanOrder) {

@@ -1,7 +1,5 @@
 // llama_sim_run: headless batch runs over the simulator core (DESIGN.md
 // "Command-line tools"). Needs no roscore; --record writes a rosbag directly.
-#include <rosbag/bag.h>
-#include <rosbag/exceptions.h>
 
 #include <CLI/CLI.hpp>
 #include <iostream>
@@ -12,6 +10,7 @@
 #include "llama_bullet_sim/ros/conversions.h"
 #include "llama_bullet_sim/run.h"
 #include "llama_experiments/sbmpc_follower.h"
+#include "stride_model/ros/stride_bag.h"
 
 namespace {
 
@@ -189,23 +188,15 @@ Status run(const Options& o, Result* out) {
     if (!s.ok()) return s;
   }
 
-  rosbag::Bag bag;
+  // Written to FILE.partial and renamed at the end: a failed run (a full disk) leaves FILE as it was.
+  std::unique_ptr<stride_model::StrideBagWriter> bag;
   if (!o.record.empty()) {
-    try {
-      bag.open(o.record, rosbag::bagmode::Write);
-    } catch (const rosbag::BagException& e) {
-      return Status::failure(o.record + ": " + e.what());
-    }
+    s = stride_model::StrideBagWriter::open(o.record, "llama_sim_run", &bag);
+    if (!s.ok()) return s;
   }
-  std::string bag_error;
+  Status bag_status;
   auto on_stride = [&](const llama_bullet_sim::StrideRecord& r) {
-    if (!bag.isOpen() || !bag_error.empty()) return;
-    try {
-      const llama_msgs::StrideReport msg = llama_world::toMsg(r);
-      bag.write("/llama/stride", msg.header.stamp, msg);
-    } catch (const rosbag::BagException& e) {
-      bag_error = e.what();
-    }
+    if (bag && bag_status.ok()) bag_status = bag->write(r);
   };
   if (o.planRun()) {
     llama_bullet_sim::PlanRunOptions run;
@@ -220,10 +211,9 @@ Status run(const Options& o, Result* out) {
     run.duration = o.duration;
     s = llama_bullet_sim::runGait(run, on_stride, &out->summary, &out->warning);
   }
-  if (bag.isOpen()) bag.close();
-  if (!s.ok()) return s;
-  if (!bag_error.empty()) return Status::failure(o.record + ": " + bag_error);
-  return Status::success();
+  if (!s.ok()) return s;  // the bag's destructor leaves FILE alone
+  if (!bag_status.ok()) return bag_status;
+  return bag ? bag->close() : Status::success();
 }
 
 /// Prints the clamping warning on stderr and the run on stdout.

@@ -35,6 +35,21 @@ bool fileExists(const std::string& f) {
   return ::stat(f.c_str(), &st) == 0;
 }
 
+/// Closes @p bag (under the lifecycle mutex, held by the caller) and returns close()'s error, empty on
+/// success. After a failed write (a full disk) rosbag::Bag's close() throws again, and so would its
+/// destructor, which terminates the program: a bag that cannot close is leaked instead.
+std::string closeOrLeak(std::unique_ptr<rosbag::Bag>* bag) {
+  std::string error;
+  try {
+    (*bag)->close();
+  } catch (const std::exception& e) {
+    error = e.what();
+    (void)bag->release();
+  }
+  bag->reset();
+  return error;
+}
+
 }  // namespace
 
 Status readStrideBag(const std::string& file, StrideBagContents* out) {
@@ -75,18 +90,16 @@ StrideBagWriter::StrideBagWriter(std::string file, std::unique_ptr<rosbag::Bag> 
 
 StrideBagWriter::~StrideBagWriter() {
   std::lock_guard<std::mutex> lock(bagLifecycleMutex());
-  if (!closed_ && bag_) {
-    try {
-      bag_->close();
-    } catch (const std::exception&) {
-      // Nothing sensible to do while unwinding; the .partial file is left for inspection.
-    }
-  }
-  bag_.reset();
+  // A close that fails while unwinding has no one to tell; the .partial file is left for inspection.
+  if (bag_) closeOrLeak(&bag_);
 }
 
 Status StrideBagWriter::open(const std::string& file, const std::string& source,
                              std::unique_ptr<StrideBagWriter>* out) {
+  // The bag is renamed over FILE at close(): only over a regular file or nothing (not a device).
+  struct stat st;
+  if (::stat(file.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    return Status::failure("cannot write bag " + file + ": it exists and is not a regular file");
   std::lock_guard<std::mutex> lock(bagLifecycleMutex());
   auto bag = std::make_unique<rosbag::Bag>();
   try {
@@ -95,6 +108,7 @@ Status StrideBagWriter::open(const std::string& file, const std::string& source,
     label.data = source;
     bag->write(kDataSourceTopic, ros::TIME_MIN, label);
   } catch (const std::exception& e) {
+    closeOrLeak(&bag);
     return Status::failure("cannot write bag " + file + ".partial: " + e.what());
   }
   out->reset(new StrideBagWriter(file, std::move(bag)));
@@ -118,13 +132,13 @@ Status StrideBagWriter::write(const StrideRecord& sample) {
 
 Status StrideBagWriter::close() {
   if (closed_) return Status::success();
-  try {
+  std::string error;
+  {
     std::lock_guard<std::mutex> lock(bagLifecycleMutex());
-    bag_->close();
-  } catch (const std::exception& e) {
-    return Status::failure("cannot close bag " + file_ + ".partial: " + e.what());
+    error = closeOrLeak(&bag_);
   }
   closed_ = true;
+  if (!error.empty()) return Status::failure("cannot close bag " + file_ + ".partial: " + error);
   const std::string partial = file_ + ".partial";
   if (std::rename(partial.c_str(), file_.c_str()) != 0)
     return Status::failure("cannot rename " + partial + " to " + file_);
