@@ -104,8 +104,6 @@ VirtualGains GaitParams::gains() const {
 
 TrajectoryShape GaitParams::shape() const { return {stroke_length, nominal_leg_length, flight_offset, duty_cycle}; }
 
-bool isGait(Gait gait) { return static_cast<int>(gait) < llama_world::kNumGaits; }
-
 GaitParameter gaitParameter(Gait gait) {
   const char* key = llama_world::gaitParameterName(gait);
   switch (gait) {
@@ -125,16 +123,12 @@ Status checkInDomain(const GaitCommand& command) {
   }
   Status s = checkValue("f", command.f, kControlDomain.frequency);
   if (!s.ok()) return Status::failure("command " + s.error);
-  for (int i = 0; i < llama_world::kNumGaits; ++i) {
-    const GaitParameter p = gaitParameter(static_cast<Gait>(i));
-    const double value = command.*p.member;
-    if (static_cast<Gait>(i) == command.gait) {
-      s = checkValue(p.key, value, p.bounds);
-      if (!s.ok()) return Status::failure("command " + s.error);
-    } else if (value != 0.0) {
-      return Status::failure(std::string("command ") + p.key + " is not a parameter of the " +
-                             llama_world::gaitName(command.gait));
-    }
+  const GaitParameter p = gaitParameter(command.gait);
+  s = checkValue(p.key, command.parameter(), p.bounds);
+  if (!s.ok()) return Status::failure("command " + s.error);
+  if (const char* stray = llama_world::strayParameter(command)) {
+    return Status::failure(std::string("command ") + stray + " is not a parameter of the " +
+                           llama_world::gaitName(command.gait));
   }
   return Status::success();
 }

@@ -56,11 +56,6 @@ Eigen::Vector3d ToeTrajectory::point(double u, double h, const Eigen::Vector2d& 
   return {stroke.x() * u, lateral_offset + stroke.y() * u, -shape_.nominal_leg_length + shape_.flight_offset * h};
 }
 
-Eigen::Vector3d ToeTrajectory::point(double u, double h, double dy, double dy_sign, double lateral_offset,
-                                     double stroke_scale) const {
-  return point(u, h, trotStroke(shape_, dy, dy_sign, stroke_scale), lateral_offset);
-}
-
 Eigen::Vector3d ToeTrajectory::standPoint(double lateral_offset) const {
   return point(0.0, 0.0, Eigen::Vector2d::Zero(), lateral_offset);
 }

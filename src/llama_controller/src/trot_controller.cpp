@@ -71,7 +71,7 @@ TrotController::TrotController(const RobotDescription& description, const GaitPa
 void TrotController::reset(const RobotState& state) {
   schedule_.reset(state.time);
   status_.fill(LegStatus());
-  yaw_integral_ = yaw_duration_ = stride_yaw_rate_ = forward_integral_ = drift_correction_ = 0.0;
+  yaw_integral_ = stride_duration_ = stride_yaw_rate_ = forward_integral_ = drift_correction_ = 0.0;
   reference_start_ = reference_end_ = 0.0;
   last_time_ = state.time;
   started_ = true;
@@ -127,12 +127,12 @@ JointVector TrotController::update(const RobotState& state, double /*dt*/) {
   // Mean yaw rate per stride, for the inner stroke (rectangle rule on the update steps).
   yaw_integral_ += motion.angular_velocity.z() * (state.time - last_time_);
   forward_integral_ += motion.linear_velocity.x() * (state.time - last_time_);
-  yaw_duration_ += state.time - last_time_;
+  stride_duration_ += state.time - last_time_;
   last_time_ = state.time;
   if (schedule_.advance(state.time) > 0) {
-    stride_yaw_rate_ = yaw_duration_ > 0.0 ? yaw_integral_ / yaw_duration_ : 0.0;
-    const double forward_velocity = yaw_duration_ > 0.0 ? forward_integral_ / yaw_duration_ : 0.0;
-    yaw_integral_ = yaw_duration_ = forward_integral_ = 0.0;
+    stride_yaw_rate_ = stride_duration_ > 0.0 ? yaw_integral_ / stride_duration_ : 0.0;
+    const double forward_velocity = stride_duration_ > 0.0 ? forward_integral_ / stride_duration_ : 0.0;
+    yaw_integral_ = stride_duration_ = forward_integral_ = 0.0;
     updateDriftCorrection(forward_velocity);
     reference_start_ = reference_end_;
     reference_end_ = lateralReference(schedule_.activeCommand());

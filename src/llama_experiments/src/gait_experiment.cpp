@@ -23,7 +23,6 @@ bool finite(const GaitCommand& c) {
 
 /// What a sweep of @p gait measures its parameter by: the yaw rate, or for the sidestep the lateral speed.
 double response(Gait gait, const GaitMetrics& m) { return gait == Gait::kSidestep ? m.lateral_speed : m.yaw_rate; }
-double parameter(const GaitCommand& c) { return c.*llama_controller::gaitParameter(c.gait).member; }
 
 /// Accumulates the window metrics step by step.
 class WindowMeter {
@@ -206,10 +205,10 @@ std::vector<double> rangeOfMotionTurnGains() {
 }
 
 std::vector<double> rangeOfMotionValues(Gait gait) {
+  if (gait == Gait::kTrot) return rangeOfMotionTurnGains();  // the paper's grid, exactly
   const llama_controller::Bounds b = llama_controller::gaitParameter(gait).bounds;
   std::vector<double> values;
   for (int k = -6; k <= 6; ++k) values.push_back(b.max * k / 6.0);
-  if (gait == Gait::kTrot) return rangeOfMotionTurnGains();  // the paper's grid, exactly
   return values;
 }
 
@@ -218,16 +217,11 @@ Status runGaitSweep(const GaitExperiment& base, Gait gait, const std::vector<dou
                     const std::function<void(const SweepPoint&, int done, int total)>& progress,
                     std::vector<SweepPoint>* points) {
   if (jobs < 1) return Status::failure("jobs must be at least 1");
-  if (!llama_controller::isGait(gait)) return Status::failure("the sweep needs one of the gaits");
+  if (!llama_world::isGait(gait)) return Status::failure("the sweep needs one of the gaits");
   if (frequencies.empty() || values.empty()) return Status::failure("the sweep needs frequencies and values");
   std::vector<SweepPoint> grid;
   for (double f : frequencies) {
-    for (double value : values) {
-      SweepPoint p;
-      p.command = GaitCommand{f, 0.0, gait};
-      p.command.*llama_controller::gaitParameter(gait).member = value;
-      grid.push_back(p);
-    }
+    for (double value : values) grid.push_back({GaitCommand::of(gait, f, value), {}});
   }
   const int total = static_cast<int>(grid.size());
   std::atomic<int> next{0};
@@ -273,16 +267,16 @@ SweepTrends checkSweepTrends(const std::vector<SweepPoint>& points) {
         continue;
       }
       up.push_back(&p);
-      const double value = parameter(p.command);
+      const double value = p.command.parameter();
       if (value != 0.0 && (response(gait, m) > 0.0) != (value > 0.0)) ++t.sign_violations;
     }
     for (int side : {1, -1}) {
       std::vector<const SweepPoint*> branch;
       for (const SweepPoint* p : up) {
-        if (side * parameter(p->command) >= 0.0) branch.push_back(p);
+        if (side * p->command.parameter() >= 0.0) branch.push_back(p);
       }
       std::sort(branch.begin(), branch.end(), [](const SweepPoint* a, const SweepPoint* b) {
-        return std::abs(parameter(a->command)) < std::abs(parameter(b->command));
+        return std::abs(a->command.parameter()) < std::abs(b->command.parameter());
       });
       for (size_t i = 1; i < branch.size(); ++i) {
         if (std::abs(response(gait, branch[i]->result.metrics)) <=

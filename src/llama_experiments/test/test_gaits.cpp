@@ -80,12 +80,9 @@ GaitCommand randomCommand(std::mt19937* rng) {
   auto uniform = [rng](const llama_controller::Bounds& b) {
     return std::uniform_real_distribution<double>(b.min, b.max)(*rng);
   };
-  GaitCommand c;
-  c.gait = static_cast<Gait>(std::uniform_int_distribution<int>(0, llama_world::kNumGaits - 1)(*rng));
-  c.f = uniform(kControlDomain.frequency);
-  const llama_controller::GaitParameter p = llama_controller::gaitParameter(c.gait);
-  c.*p.member = uniform(p.bounds);
-  return c;
+  const auto gait = static_cast<Gait>(std::uniform_int_distribution<int>(0, llama_world::kNumGaits - 1)(*rng));
+  const double f = uniform(kControlDomain.frequency);
+  return GaitCommand::of(gait, f, uniform(llama_controller::gaitParameter(gait).bounds));
 }
 
 TEST(Gaits, RandomGaitSwitchesNeverFall) {

@@ -26,6 +26,13 @@ const char* gaitParameterName(Gait gait) {
   return "dy";
 }
 
+const char* strayParameter(const GaitCommand& command) {
+  if (command.gait != Gait::kTrot && command.dy != 0.0) return "dy";
+  if (command.gait != Gait::kTurn && command.yaw != 0.0) return "yaw";
+  if (command.gait != Gait::kSidestep && command.lateral != 0.0) return "lateral";
+  return nullptr;
+}
+
 bool parseGait(const std::string& name, Gait* gait) {
   for (int i = 0; i < kNumGaits; ++i) {
     if (name == gaitName(static_cast<Gait>(i))) {

@@ -37,13 +37,11 @@ std::string RunSpec::describe() const {
 
 Status CollectParams::validate() const {
   if (gaits.empty()) return Status::failure("gaits must name at least one gait");
-  for (Gait g : randomGaits()) {
-    const Status s = domains.of(g).validate();
-    if (!s.ok()) return s;
-  }
-  for (Gait g : gaits) {
-    const Status s = domains.of(g).validate();
-    if (!s.ok()) return s;
+  for (const std::vector<Gait>* list : {&gaits, &randomGaits()}) {
+    for (Gait g : *list) {
+      const Status s = domains.of(g).validate();
+      if (!s.ok()) return s;
+    }
   }
   const ControlDomain domain = domains.of(Gait::kTrot);
   for (double f : sweep_f)

@@ -319,7 +319,7 @@ const char* outputName(int index) {
 }
 
 Status ControlDomain::validate() const {
-  if (static_cast<int>(gait) >= llama_world::kNumGaits) return Status::failure("control domain names no gait");
+  if (!llama_world::isGait(gait)) return Status::failure("control domain names no gait");
   const std::string p = llama_world::gaitParameterName(gait);
   for (double x : {f_min, f_max, dy_min, dy_max})
     if (!std::isfinite(x)) return Status::failure("control domain bounds must be finite numbers");

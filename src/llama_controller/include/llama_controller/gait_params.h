@@ -84,8 +84,7 @@ struct GaitParameter {
 };
 /// The parameter of @p gait, one of the kNumGaits gaits.
 GaitParameter gaitParameter(Gait gait);
-/// True when @p gait is one of the gaits (a number read from a message may not be).
-bool isGait(Gait gait);
+using llama_world::isGait;
 
 /// Fails with a message naming the field when @p command is outside its gait's control domain, not
 /// finite, sets the parameter of another gait, or names no gait (for the planner and the stride

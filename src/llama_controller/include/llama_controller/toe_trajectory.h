@@ -74,9 +74,6 @@ class ToeTrajectory {
   Eigen::Vector3d standPoint(double lateral_offset) const;
   /// Hip-frame position of normalised (u, h) for the stroke vector @p stroke [m].
   Eigen::Vector3d point(double u, double h, const Eigen::Vector2d& stroke, double lateral_offset) const;
-  /// The same for the trot's stroke.
-  Eigen::Vector3d point(double u, double h, double dy, double dy_sign, double lateral_offset,
-                        double stroke_scale = 1.0) const;
 
   /// Leg phases of the three points.
   double touchdownPhase() const { return 0.0; }

@@ -118,12 +118,13 @@ class TrotController : public Controller {
   std::array<LegStatus, llama_description::kNumLegs> status_;
   std::string command_warning_;
   bool started_ = false;
-  // Yaw rate per stride: the integral over the current stride so far, its duration, the last update's time.
+  // Means per stride: the integrals of the yaw rate and the forward velocity over the current stride so
+  // far, its duration, the last update's time.
   double yaw_integral_ = 0.0;
-  double yaw_duration_ = 0.0;
+  double forward_integral_ = 0.0;
+  double stride_duration_ = 0.0;
   double last_time_ = 0.0;
   double stride_yaw_rate_ = 0.0;
-  double forward_integral_ = 0.0;  // of the trunk's forward velocity over the current stride
   double drift_correction_ = 0.0;  // fore-aft stroke added in a turn or sidestep [m]
   // lateralReference() at the start of the current stride and of its command.
   double reference_start_ = 0.0;

@@ -30,7 +30,7 @@ Status writeCsv(const fs::path& dir, const std::vector<SweepPoint>& points) {
     const llama_experiments::GaitMetrics& m = p.result.metrics;
     const bool down = m.fell || !m.window_reached;
     const std::string gait = llama_world::gaitName(p.command.gait);
-    const double value = p.command.*llama_controller::gaitParameter(p.command.gait).member;
+    const double value = p.command.parameter();
     sweep << gait << "," << p.command.f << "," << value << "," << (down ? 1 : 0) << "," << m.fall_time << ","
           << m.window_start << "," << m.window_end << "," << m.strides << "," << m.forward_speed << ","
           << m.lateral_speed << "," << m.yaw_rate << "," << m.power << "," << m.energy << ","
@@ -106,8 +106,8 @@ Status run(const Options& o, std::vector<SweepPoint>* points) {
   auto progress = [](const SweepPoint& p, int done, int total) {
     const auto& m = p.result.metrics;
     std::cerr << "gait_sweep: [" << done << "/" << total << "] " << llama_world::gaitName(p.command.gait) << " f "
-              << p.command.f << " " << llama_controller::gaitParameter(p.command.gait).key << " "
-              << p.command.*llama_controller::gaitParameter(p.command.gait).member << ": "
+              << p.command.f << " " << llama_world::gaitParameterName(p.command.gait) << " " << p.command.parameter()
+              << ": "
               << (m.fell
                       ? "FELL at " + std::to_string(m.fall_time) + " s (" + m.fall_reason + ")"
                       : "v " + std::to_string(m.forward_speed) + " m/s, lateral " + std::to_string(m.lateral_speed) +

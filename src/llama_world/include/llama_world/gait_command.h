@@ -20,6 +20,8 @@ const char* gaitName(Gait gait);
 bool parseGait(const std::string& name, Gait* gait);
 /// The name of @p gait's parameter besides f: "dy", "yaw" or "lateral" ("dy" for an unknown gait).
 const char* gaitParameterName(Gait gait);
+/// True when @p gait is one of the gaits (a number read from a message may not be).
+inline bool isGait(Gait gait) { return static_cast<int>(gait) < kNumGaits; }
 
 /// One stride's command (paper Section III-A, extended by the gaits; llama_msgs/GaitCommand): what a
 /// planner or a teleoperator sends and the trot controller applies at the next stride boundary. Only
@@ -47,6 +49,10 @@ struct GaitCommand {
   }
   bool operator!=(const GaitCommand& o) const { return !(*this == o); }
 };
+
+/// The name of a parameter of another gait that @p command sets (not 0), nullptr when there is none:
+/// only the gait's own parameter is used.
+const char* strayParameter(const GaitCommand& command);
 
 /// f = 0: one slowest straight stride, then stand (docs/navigation.md).
 constexpr GaitCommand kStandCommand{0.0, 0.0};

@@ -53,14 +53,10 @@ bool StrideModelRos::predict(llama_msgs::PredictStride::Request& req, llama_msgs
   Prediction p{};
   const llama_world::GaitCommand command{req.f, req.dy, static_cast<Gait>(req.gait), req.yaw, req.lateral};
   Status s;
-  if (req.gait >= llama_world::kNumGaits) {
+  if (!llama_world::isGait(command.gait)) {
     s = Status::failure("gait " + std::to_string(req.gait) + " is not TROT (0), TURN (1) or SIDESTEP (2)");
-  } else if (command.dy != 0.0 && command.gait != Gait::kTrot) {
-    s = Status::failure("dy is not a parameter of the " + std::string(llama_world::gaitName(command.gait)));
-  } else if (command.yaw != 0.0 && command.gait != Gait::kTurn) {
-    s = Status::failure("yaw is not a parameter of the " + std::string(llama_world::gaitName(command.gait)));
-  } else if (command.lateral != 0.0 && command.gait != Gait::kSidestep) {
-    s = Status::failure("lateral is not a parameter of the " + std::string(llama_world::gaitName(command.gait)));
+  } else if (const char* stray = llama_world::strayParameter(command)) {
+    s = Status::failure(std::string(stray) + " is not a parameter of the " + llama_world::gaitName(command.gait));
   } else {
     s = current(command.gait)->predictChecked(command.f, command.parameter(), &p);
   }
